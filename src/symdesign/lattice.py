@@ -1,0 +1,413 @@
+"""The subgroup lattice of Dih_n and the K-midpoint symmetry space (paper section 4.2, SPEC.md section 2).
+
+A *point* of the symmetry space is a :class:`~symdesign.group.Subgroup` or a :class:`Midpoint`
+``(G, G', t)`` on a covering pair ``G < G'``, ``t`` in ``{1/K, ..., (K-1)/K}``. Its mixing weight is
+``beta = 1 - t (1 - |G| / |G'|)``.
+"""
+
+from __future__ import annotations
+
+import numbers
+import re
+from fractions import Fraction
+from functools import cached_property
+from typing import Union
+
+import networkx as nx
+
+from .group import Dihedral, Subgroup, prime_factors
+
+__all__ = ["Lattice", "Midpoint", "Point", "SymmetrySpace", "point_endpoints"]
+
+
+class Lattice:
+    """The Hasse diagram of subgroup inclusion of ``Dih_n`` (covering pairs only), in closed form.
+
+    Use :meth:`Dihedral.lattice` to get the memoised instance.
+
+    Attributes
+    ----------
+    graph : networkx.DiGraph
+        Nodes are the :class:`Subgroup` objects; an edge ``lower -> upper`` for every covering pair, with the
+        index ``|upper| / |lower|`` as the edge attribute ``"index"``.
+
+    Examples
+    --------
+    >>> G = Dihedral(4)
+    >>> L = G.lattice()
+    >>> sorted(H.name for H in L.neighbors(G.subgroup("K_0")))
+    ['H_4', 'H_{2,0}', 'K_0']
+    >>> L.graph.edges[G.subgroup("K_0"), G.subgroup("H_{2,0}")]["index"]
+    2
+    """
+
+    def __init__(self, group: Dihedral) -> None:
+        if not isinstance(group, Dihedral):
+            raise TypeError(f"group must be a Dihedral, got {type(group).__name__}")
+        self.group = group
+        self._up: dict[Subgroup, list[Subgroup]] = {}
+        self._down: dict[Subgroup, list[Subgroup]] = {}
+        for H in group.subgroups():
+            self._up[H] = []
+            self._down[H] = []
+        for lo, hi in self._covering_pairs():
+            self._up[lo].append(hi)
+            self._down[hi].append(lo)
+
+    def _covering_pairs(self) -> list[tuple[Subgroup, Subgroup]]:
+        G = self.group
+        keys = G._by_key()
+        primes = {d: prime_factors(d) for d in {H.d for H in G.subgroups()}}
+        pairs = []
+        for H in G.subgroups():
+            d = H.d
+            if H.kind == "cyclic":
+                pairs.extend((H, keys[("cyclic", d // p, 0)]) for p in primes[d])
+                pairs.extend((H, keys[("dihedral", d, i)]) for i in range(d))
+            else:
+                pairs.extend((H, keys[("dihedral", d // p, H.i % (d // p))]) for p in primes[d])
+        return pairs
+
+    @cached_property
+    def graph(self) -> nx.DiGraph:
+        """The covering pairs as a ``networkx.DiGraph`` from smaller to larger, ``index`` on each edge.
+
+        >>> Dihedral(2).lattice().graph.number_of_nodes()
+        5
+        """
+        g = nx.DiGraph()
+        g.add_nodes_from(self.group.subgroups())
+        g.add_edges_from(
+            (lo, hi, {"index": hi.order // lo.order}) for lo, ups in self._up.items() for hi in ups
+        )
+        return g
+
+    @property
+    def edges(self) -> list[tuple[Subgroup, Subgroup]]:
+        """All covering pairs ``(lower, upper)``.
+
+        >>> len(Dihedral(4).lattice().edges)
+        15
+        """
+        return [(lo, hi) for lo, ups in self._up.items() for hi in ups]
+
+    def _check(self, H: object, name: str = "H") -> Subgroup:
+        if not isinstance(H, Subgroup):
+            raise TypeError(f"{name} must be a Subgroup, got {type(H).__name__}")
+        if H.group is not self.group:
+            raise ValueError(f"{name} is a subgroup of {H.group!r}, not of {self.group!r}")
+        return H
+
+    def upper_covers(self, H: Subgroup) -> tuple[Subgroup, ...]:
+        """The subgroups that cover ``H`` (minimal strictly larger).
+
+        >>> G = Dihedral(4); G.lattice().upper_covers(G.trivial)
+        (H_2, K_0, K_1, K_2, K_3)
+        """
+        return tuple(self._up[self._check(H)])
+
+    def lower_covers(self, H: Subgroup) -> tuple[Subgroup, ...]:
+        """The subgroups that ``H`` covers (maximal strictly smaller).
+
+        >>> G = Dihedral(4); G.lattice().lower_covers(G.whole)
+        (H_1, H_{2,0}, H_{2,1})
+        """
+        return tuple(self._down[self._check(H)])
+
+    def neighbors(self, H: Subgroup) -> frozenset[Subgroup]:
+        """The paper's ``Neighbor(H)``: ``H`` itself, the groups it covers and the groups that cover it.
+
+        >>> G = Dihedral(4)
+        >>> sorted(x.name for x in G.lattice().neighbors(G.subgroup("H_{2,0}")))
+        ['H_2', 'H_{1,0}', 'H_{2,0}', 'K_0', 'K_2']
+        """
+        H = self._check(H)
+        return frozenset([H, *self._up[H], *self._down[H]])
+
+
+class Midpoint:
+    """A point ``(G, G', t)`` strictly inside a covering pair ``G < G'`` of the symmetry space.
+
+    Parameters
+    ----------
+    lower, upper : Subgroup
+        A covering pair: ``upper`` covers ``lower``.
+    t : fractions.Fraction
+        The fraction of the way from ``lower`` to ``upper``, strictly between 0 and 1.
+
+    Examples
+    --------
+    >>> from fractions import Fraction
+    >>> G = Dihedral(4)
+    >>> m = Midpoint(G.subgroup("H_4"), G.subgroup("K_0"), Fraction(2, 3))
+    >>> m, m.beta, m.paper_name
+    (Midpoint(H_4, K_0, 2/3), Fraction(2, 3), '1/3 H_4 + 2/3 K_0')
+    """
+
+    __slots__ = ("lower", "upper", "t", "_hash")
+
+    def __init__(self, lower: Subgroup, upper: Subgroup, t: Fraction | int) -> None:
+        for name, H in (("lower", lower), ("upper", upper)):
+            if not isinstance(H, Subgroup):
+                raise TypeError(f"{name} must be a Subgroup, got {type(H).__name__}")
+        if lower.group is not upper.group:
+            raise ValueError(f"lower and upper must be subgroups of one group, got {lower.group!r} and {upper.group!r}")
+        if not upper.covers(lower):
+            raise ValueError(f"lower < upper must be a covering pair; {lower.name} < {upper.name} is not")
+        if isinstance(t, bool) or not isinstance(t, numbers.Rational):
+            raise TypeError(f"t must be a fractions.Fraction strictly between 0 and 1, got {t!r}")
+        t = Fraction(t)
+        if not 0 < t < 1:
+            raise ValueError(f"t must lie strictly between 0 and 1 (use the subgroup itself at an end), got {t}")
+        object.__setattr__(self, "lower", lower)
+        object.__setattr__(self, "upper", upper)
+        object.__setattr__(self, "t", t)
+        object.__setattr__(self, "_hash", hash((lower, upper, t)))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError("Midpoint is immutable")
+
+    def __reduce__(self) -> tuple:
+        return (Midpoint, (self.lower, self.upper, self.t))
+
+    def __eq__(self, other: object) -> bool:
+        return (
+            isinstance(other, Midpoint)
+            and (other.lower, other.upper, other.t) == (self.lower, self.upper, self.t)
+        )
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __repr__(self) -> str:
+        return f"Midpoint({self.lower.name}, {self.upper.name}, {self.t})"
+
+    @property
+    def group(self) -> Dihedral:
+        """The group ``Dih_n`` the point lives in.
+
+        >>> from fractions import Fraction
+        >>> G = Dihedral(4); Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 2)).group
+        Dihedral(4)
+        """
+        return self.lower.group
+
+    @property
+    def beta0(self) -> Fraction:
+        """``|G| / |G'|``: the weight at which the mix equals ``Pi_{G'}``.
+
+        >>> from fractions import Fraction
+        >>> G = Dihedral(4); Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 2)).beta0
+        Fraction(1, 2)
+        """
+        return Fraction(self.lower.order, self.upper.order)
+
+    @property
+    def beta(self) -> Fraction:
+        """The paper's mixing weight ``beta = 1 - t (1 - beta0)``, in ``(beta0, 1)``.
+
+        >>> from fractions import Fraction
+        >>> G = Dihedral(4); Midpoint(G.subgroup("K_0"), G.subgroup("H_{2,0}"), Fraction(1, 3)).beta
+        Fraction(5, 6)
+        """
+        return 1 - self.t * (1 - self.beta0)
+
+    @property
+    def name(self) -> str:
+        """A compact, parseable key: ``"lower->upper@t"``.
+
+        >>> from fractions import Fraction
+        >>> G = Dihedral(4); Midpoint(G.trivial, G.subgroup("K_0"), Fraction(2, 3)).name
+        'H_4->K_0@2/3'
+        """
+        return f"{self.lower.name}->{self.upper.name}@{self.t}"
+
+    @property
+    def paper_name(self) -> str:
+        """The paper's notation ``"(1-t) G + t G'"``.
+
+        >>> from fractions import Fraction
+        >>> G = Dihedral(4); Midpoint(G.subgroup("K_0"), G.subgroup("H_{2,0}"), Fraction(1, 3)).paper_name
+        '2/3 K_0 + 1/3 H_{2,0}'
+        """
+        return f"{1 - self.t} {self.lower.name} + {self.t} {self.upper.name}"
+
+
+Point = Union[Subgroup, Midpoint]
+
+
+def point_endpoints(point: Point) -> tuple[Subgroup, Subgroup, Fraction]:
+    """``(G, G', t)`` for any point; a subgroup ``H`` is ``(H, H, 0)``.
+
+    Examples
+    --------
+    >>> G = Dihedral(4)
+    >>> point_endpoints(G.subgroup("K_0"))
+    (K_0, K_0, Fraction(0, 1))
+    """
+    if isinstance(point, Subgroup):
+        return point, point, Fraction(0)
+    if isinstance(point, Midpoint):
+        return point.lower, point.upper, point.t
+    raise TypeError(f"point must be a Subgroup or a Midpoint, got {type(point).__name__}")
+
+
+class SymmetrySpace:
+    """The K-midpoint symmetry space: every covering pair of the lattice cut into ``K`` equal steps.
+
+    Parameters
+    ----------
+    group : Dihedral
+        The group ``Dih_n``.
+    K : int
+        Steps per covering pair, ``K >= 1``; ``K = 1`` is the plain lattice.
+
+    Examples
+    --------
+    >>> G = Dihedral(4)
+    >>> S = SymmetrySpace(G, K=3)
+    >>> sorted(p.name for p in S.neighbors(G.subgroup("K_0")))
+    ['H_4->K_0@2/3', 'K_0', 'K_0->H_{2,0}@1/3']
+    >>> len(S.points)
+    40
+    """
+
+    def __init__(self, group: Dihedral, K: int = 3) -> None:
+        if not isinstance(group, Dihedral):
+            raise TypeError(f"group must be a Dihedral, got {type(group).__name__}")
+        if isinstance(K, bool) or not isinstance(K, int):
+            raise TypeError(f"K must be an int >= 1, got {K!r}")
+        if K < 1:
+            raise ValueError(f"K must be an int >= 1, got {K}")
+        self.group = group
+        self.K = K
+        self.lattice = group.lattice()
+
+    def __repr__(self) -> str:
+        return f"SymmetrySpace({self.group!r}, K={self.K})"
+
+    @cached_property
+    def points(self) -> tuple[Point, ...]:
+        """All points: the subgroups, then the midpoints of each covering pair in increasing ``t``.
+
+        >>> len(SymmetrySpace(Dihedral(4), K=1).points)
+        10
+        """
+        steps = [Fraction(k, self.K) for k in range(1, self.K)]
+        mids = [Midpoint(lo, hi, t) for lo, hi in self.lattice.edges for t in steps]
+        return (*self.group.subgroups(), *mids)
+
+    @cached_property
+    def graph(self) -> nx.DiGraph:
+        """The subdivided lattice: an edge between consecutive points of each covering pair, towards the upper group.
+
+        >>> SymmetrySpace(Dihedral(4), K=3).graph.number_of_edges()
+        45
+        """
+        g = nx.DiGraph()
+        g.add_nodes_from(self.points)
+        for lo, hi in self.lattice.edges:
+            chain = self._chain(lo, hi)
+            g.add_edges_from(zip(chain[:-1], chain[1:]))
+        return g
+
+    def _chain(self, lo: Subgroup, hi: Subgroup) -> list[Point]:
+        return [lo, *(Midpoint(lo, hi, Fraction(k, self.K)) for k in range(1, self.K)), hi]
+
+    def _at(self, lo: Subgroup, hi: Subgroup, t: Fraction) -> Point:
+        if t == 0:
+            return lo
+        if t == 1:
+            return hi
+        return Midpoint(lo, hi, t)
+
+    def check_point(self, point: object, name: str = "point") -> Point:
+        """Return ``point`` if it belongs to this space, else raise a ``ValueError``/``TypeError`` naming it.
+
+        >>> S = SymmetrySpace(Dihedral(4), K=3)
+        >>> S.check_point(Dihedral(4).subgroup("K_1"))
+        K_1
+        """
+        lo, hi, t = (
+            point_endpoints(point)
+            if isinstance(point, (Subgroup, Midpoint))
+            else (None, None, None)
+        )
+        if lo is None:
+            raise TypeError(f"{name} must be a Subgroup or a Midpoint, got {type(point).__name__}")
+        if lo.group is not self.group:
+            raise ValueError(f"{name} lives in {lo.group!r}, not in this space's {self.group!r}")
+        if (t * self.K).denominator != 1:
+            raise ValueError(f"{name} has t = {t}, which is not a multiple of 1/K = 1/{self.K}")
+        return point  # type: ignore[return-value]
+
+    def neighbors(self, point: Point) -> frozenset[Point]:
+        """The adjacent points along the subdivided edges, plus the point itself.
+
+        >>> G = Dihedral(4); S = SymmetrySpace(G, K=3)
+        >>> m = Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 3))
+        >>> sorted(map(str, (p.name for p in S.neighbors(m))))
+        ['H_4', 'H_4->K_0@1/3', 'H_4->K_0@2/3']
+        """
+        point = self.check_point(point)
+        if isinstance(point, Midpoint):
+            step = Fraction(1, self.K)
+            lo, hi, t = point.lower, point.upper, point.t
+            return frozenset([point, self._at(lo, hi, t - step), self._at(lo, hi, t + step)])
+        step = Fraction(1, self.K)
+        out: list[Point] = [point]
+        out.extend(self._at(point, hi, step) for hi in self.lattice.upper_covers(point))
+        out.extend(self._at(lo, point, 1 - step) for lo in self.lattice.lower_covers(point))
+        return frozenset(out)
+
+    def point(self, name: str) -> Point:
+        """Parse a point from its name: a paper subgroup name, or ``"lower->upper@t"`` (see :attr:`Midpoint.name`).
+
+        >>> S = SymmetrySpace(Dihedral(4), K=3)
+        >>> S.point("H_4->K_0@2/3")
+        Midpoint(H_4, K_0, 2/3)
+        """
+        if not isinstance(name, str):
+            raise TypeError(f"name must be a str, got {type(name).__name__}")
+        m = re.fullmatch(r"\s*(.+?)\s*->\s*(.+?)\s*@\s*(\d+)\s*/\s*(\d+)\s*", name)
+        if not m:
+            return self.group.subgroup(name)
+        lo, hi = self.group.subgroup(m[1]), self.group.subgroup(m[2])
+        return self.check_point(Midpoint(lo, hi, Fraction(int(m[3]), int(m[4]))), "name")
+
+    def to_text(self) -> str:
+        """A plain-text rendering: one line per covering pair, with its midpoints and beta values.
+
+        >>> print(SymmetrySpace(Dihedral(2), K=2).to_text().splitlines()[1])
+          H_2 -> H_1    index 2: t=1/2 (beta=3/4)
+        """
+        lines = [f"{self!r}: {len(self.group.subgroups())} subgroups, {len(self.lattice.edges)} covering pairs"]
+        width = max(len(H.name) for H in self.group.subgroups())
+        for lo, hi in self.lattice.edges:
+            mids = [Midpoint(lo, hi, Fraction(k, self.K)) for k in range(1, self.K)]
+            desc = ", ".join(f"t={m.t} (beta={m.beta})" for m in mids) or "no midpoints"
+            lines.append(f"  {lo.name:<{width}} -> {hi.name:<{width}} index {hi.order // lo.order}: {desc}")
+        return "\n".join(lines)
+
+    def to_dot(self) -> str:
+        """A Graphviz DOT rendering: subgroups as boxes ranked by order, midpoints as small dots.
+
+        >>> print(SymmetrySpace(Dihedral(1), K=2).to_dot().splitlines()[0])
+        digraph symmetry_space {
+        """
+        ids = {p: f"p{i}" for i, p in enumerate(self.points)}
+        lines = ["digraph symmetry_space {", "  rankdir=BT;", '  node [fontname="Helvetica"];']
+        by_order: dict[int, list[Subgroup]] = {}
+        for H in self.group.subgroups():
+            by_order.setdefault(H.order, []).append(H)
+            label = f"{H.name}\\n|G|={H.order}"
+            lines.append(f'  {ids[H]} [shape=box, label="{label}"];')
+        for group in by_order.values():
+            lines.append("  { rank=same; " + " ".join(ids[H] for H in group) + " }")
+        for p in self.points:
+            if isinstance(p, Midpoint):
+                lines.append(f'  {ids[p]} [shape=point, width=0.08, xlabel="{p.t}"];')
+        for a, b in self.graph.edges:
+            lines.append(f"  {ids[a]} -> {ids[b]} [arrowhead=none];")
+        lines.append("}")
+        return "\n".join(lines)
