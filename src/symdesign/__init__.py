@@ -13,19 +13,40 @@ True
 from __future__ import annotations
 
 from .group import Dihedral, GroupElement, Subgroup, divisors, prime_factors
+from .design import DesignGraph, SkeletonAction, apply_skeleton_actions, skeleton_action_mask
 from .lattice import Lattice, Midpoint, Point, SymmetrySpace, point_endpoints
+from .maps import (
+    DesignBatch,
+    Orbits,
+    SkeletonClosureError,
+    orbits,
+    project_vectors,
+    symmetrize_scalars,
+    symmetrize_skeleton,
+)
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "DesignBatch",
+    "DesignGraph",
     "Dihedral",
     "GroupElement",
     "Lattice",
     "Midpoint",
+    "Orbits",
     "Point",
+    "SkeletonAction",
+    "SkeletonClosureError",
     "Subgroup",
     "SymmetrySpace",
+    "apply_skeleton_actions",
     "divisors",
+    "orbits",
     "point_endpoints",
     "prime_factors",
+    "project_vectors",
+    "skeleton_action_mask",
+    "symmetrize_scalars",
+    "symmetrize_skeleton",
 ]

@@ -1,0 +1,589 @@
+"""Design graphs: a torso, ``n`` root slots and trees of any depth and branching below them (SPEC.md section 3).
+
+A node's address is ``(j, c1, ..., cm)``: root slot ``j``, then the child index at each level. The library's one
+node order (used by every per-node array) is breadth-first: by depth, then by address; so the root slots come
+first, in slot order. :meth:`DesignGraph.permutation_from` gives the permutation to any other order.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from enum import IntEnum
+from typing import Any
+
+import numpy as np
+
+__all__ = ["Address", "DesignGraph", "SkeletonAction", "apply_skeleton_actions", "skeleton_action_mask"]
+
+Address = tuple[int, ...]
+
+
+class SkeletonAction(IntEnum):
+    """The skeleton design actions of the paper (Transform2Act's coding)."""
+
+    NO_CHANGE = 0
+    ADD_JOINT = 1
+    DEL_JOINT = 2
+
+
+class _Node:
+    __slots__ = ("scalars", "vectors", "children")
+
+    def __init__(self, scalars: np.ndarray, vectors: np.ndarray) -> None:
+        self.scalars = scalars
+        self.vectors = vectors
+        self.children: list[_Node] = []
+
+    def copy(self) -> _Node:
+        out = _Node(self.scalars.copy(), self.vectors.copy())
+        out.children = [c.copy() for c in self.children]
+        return out
+
+
+def _check_address(address: object, name: str = "address") -> Address:
+    if not isinstance(address, (tuple, list)):
+        raise TypeError(f"{name} must be a tuple of ints such as (0, 1), got {type(address).__name__}")
+    out = []
+    for a in address:
+        if isinstance(a, bool) or not isinstance(a, (int, np.integer)) or a < 0:
+            raise ValueError(f"{name} must hold non-negative ints, got {tuple(address)!r}")
+        out.append(int(a))
+    return tuple(out)
+
+
+def _as_attr(values: object, width: int, name: str) -> np.ndarray:
+    arr = np.asarray(values, dtype=np.float64)
+    if arr.shape != (width,):
+        raise ValueError(f"{name} must have shape ({width},), got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {arr}")
+    return arr.copy()
+
+
+class DesignGraph:
+    """A robot design: torso, ``n`` root slots, trees below them, and per-node attributes.
+
+    Parameters
+    ----------
+    n : int
+        Number of root slots (the ``n`` of ``Dih_n``); all ``n`` slots start present.
+    scalar_dim : int
+        Number of scalar attributes per node (gear, radius, ...), invariant under the group.
+    vector_dim : int
+        Width of the vector attribute per node (limb offset): 2 or 3. Attributes start at zero.
+
+    Examples
+    --------
+    >>> D = DesignGraph(4, scalar_dim=1)
+    >>> D.add_child((0,))
+    (0, 0)
+    >>> D.add_child((0,))
+    (0, 1)
+    >>> D.nodes
+    ((0,), (1,), (2,), (3,), (0, 0), (0, 1))
+    >>> D.remove((0, 0)); D.nodes[-1]
+    (0, 0)
+    """
+
+    def __init__(self, n: int, scalar_dim: int = 0, vector_dim: int = 3) -> None:
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+            raise ValueError(f"n must be an int >= 1, got {n!r}")
+        if isinstance(scalar_dim, bool) or not isinstance(scalar_dim, (int, np.integer)) or scalar_dim < 0:
+            raise ValueError(f"scalar_dim must be an int >= 0, got {scalar_dim!r}")
+        if vector_dim not in (2, 3):
+            raise ValueError(f"vector_dim must be 2 or 3, got {vector_dim!r}")
+        self.n = int(n)
+        self.scalar_dim = int(scalar_dim)
+        self.vector_dim = int(vector_dim)
+        self._slots: list[_Node | None] = [self._new_node() for _ in range(self.n)]
+        self._order: tuple[tuple[Address, _Node], ...] | None = None
+
+    # ----------------------------------------------------------------- structure
+    def _new_node(self) -> _Node:
+        return _Node(np.zeros(self.scalar_dim), np.zeros(self.vector_dim))
+
+    def _touch(self) -> None:
+        self._order = None
+
+    def _walk(self) -> tuple[tuple[Address, _Node], ...]:
+        if self._order is None:
+            level: list[tuple[Address, _Node]] = [((j,), s) for j, s in enumerate(self._slots) if s is not None]
+            out: list[tuple[Address, _Node]] = []
+            while level:
+                out.extend(level)
+                level = [(a + (c,), ch) for a, node in level for c, ch in enumerate(node.children)]
+            self._order = tuple(out)
+        return self._order
+
+    @property
+    def nodes(self) -> tuple[Address, ...]:
+        """The node addresses in the library's order (breadth-first, by address), torso excluded.
+
+        >>> DesignGraph(3).nodes
+        ((0,), (1,), (2,))
+        """
+        return tuple(a for a, _ in self._walk())
+
+    def __len__(self) -> int:
+        return len(self._walk())
+
+    def __contains__(self, address: object) -> bool:
+        try:
+            self._find(_check_address(address))
+        except (KeyError, ValueError, TypeError):
+            return False
+        return True
+
+    def _find(self, address: Address) -> _Node:
+        if not address:
+            raise KeyError("the torso () has no attributes and is not a node of D.nodes")
+        if address[0] >= self.n or self._slots[address[0]] is None:
+            raise KeyError(f"address {address} is not in the design")
+        node = self._slots[address[0]]
+        for c in address[1:]:
+            if c >= len(node.children):  # type: ignore[union-attr]
+                raise KeyError(f"address {address} is not in the design")
+            node = node.children[c]  # type: ignore[union-attr]
+        return node  # type: ignore[return-value]
+
+    def _get(self, address: object, name: str = "address") -> _Node:
+        addr = _check_address(address, name)
+        try:
+            return self._find(addr)
+        except KeyError as err:
+            raise ValueError(f"{name} {addr} is not a node of this design") from err
+
+    def index(self, address: Address) -> int:
+        """The position of ``address`` in :attr:`nodes`.
+
+        >>> D = DesignGraph(2); D.add_child((1,)); D.index((1, 0))
+        (1, 0)
+        2
+        """
+        addr = _check_address(address)
+        try:
+            return self._index_map()[addr]
+        except KeyError as err:
+            raise ValueError(f"address {addr} is not a node of this design") from err
+
+    def _index_map(self) -> dict[Address, int]:
+        return {a: i for i, a in enumerate(self.nodes)}
+
+    def children(self, address: Address) -> tuple[Address, ...]:
+        """The child addresses of a node (``()`` is the torso, whose children are the present root slots).
+
+        >>> D = DesignGraph(2); D.children(())
+        ((0,), (1,))
+        """
+        addr = _check_address(address)
+        if not addr:
+            return tuple((j,) for j, s in enumerate(self._slots) if s is not None)
+        return tuple(addr + (c,) for c in range(len(self._get(addr).children)))
+
+    def parent_indices(self) -> np.ndarray:
+        """For each node in :attr:`nodes`, the index of its parent, or -1 for a root slot (its parent is the torso).
+
+        >>> D = DesignGraph(2); D.add_child((1,)); D.parent_indices()
+        (1, 0)
+        array([-1, -1,  1])
+        """
+        idx = self._index_map()
+        return np.array([idx[a[:-1]] if len(a) > 1 else -1 for a in self.nodes], dtype=np.intp)
+
+    def depths(self) -> np.ndarray:
+        """The depth of each node: 1 for root slots.
+
+        >>> D = DesignGraph(1); D.add_child((0,)); D.depths()
+        (0, 0)
+        array([1, 2])
+        """
+        return np.array([len(a) for a in self.nodes], dtype=np.intp)
+
+    def add_child(self, address: Address) -> Address:
+        """Append a child (zero attributes) to the node at ``address`` and return the child's address.
+
+        >>> D = DesignGraph(2); D.add_child((1,))
+        (1, 0)
+        """
+        addr = _check_address(address)
+        if not addr:
+            raise ValueError("address () is the torso: its children are the n fixed root slots; use add_slot(j)")
+        node = self._get(addr)
+        node.children.append(self._new_node())
+        self._touch()
+        return addr + (len(node.children) - 1,)
+
+    def add_slot(self, j: int) -> Address:
+        """Put back root slot ``j`` after it was removed.
+
+        >>> D = DesignGraph(2); D.remove((1,)); D.add_slot(1)
+        (1,)
+        """
+        if isinstance(j, bool) or not isinstance(j, (int, np.integer)) or not 0 <= j < self.n:
+            raise ValueError(f"j must be a slot index in [0, {self.n}), got {j!r}")
+        if self._slots[j] is not None:
+            raise ValueError(f"root slot j = {j} is already present")
+        self._slots[j] = self._new_node()
+        self._touch()
+        return (int(j),)
+
+    def remove(self, address: Address) -> None:
+        """Remove the node at ``address`` with its whole subtree; later siblings' child indices are compacted.
+
+        Root slots keep their index (a slot is a fixed position on the torso), so removing ``(j,)`` leaves
+        slot ``j`` empty.
+
+        >>> D = DesignGraph(1); D.add_child((0,)); D.add_child((0,)); D.remove((0, 0)); D.nodes
+        (0, 0)
+        (0, 1)
+        ((0,), (0, 0))
+        """
+        addr = _check_address(address)
+        node = self._get(addr)
+        if len(addr) == 1:
+            self._slots[addr[0]] = None
+        else:
+            parent = self._find(addr[:-1])
+            parent.children = [c for c in parent.children if c is not node]
+        self._touch()
+
+    # ---------------------------------------------------------------- attributes
+    @property
+    def scalars(self) -> np.ndarray:
+        """A copy of the scalar attributes, shape ``(len(nodes), scalar_dim)``, in node order.
+
+        >>> DesignGraph(2, scalar_dim=1).scalars
+        array([[0.],
+               [0.]])
+        """
+        walk = self._walk()
+        if not walk:
+            return np.zeros((0, self.scalar_dim))
+        return np.stack([node.scalars for _, node in walk])
+
+    @property
+    def vectors(self) -> np.ndarray:
+        """A copy of the vector attributes, shape ``(len(nodes), vector_dim)``, in node order.
+
+        >>> DesignGraph(2, vector_dim=2).vectors.shape
+        (2, 2)
+        """
+        walk = self._walk()
+        if not walk:
+            return np.zeros((0, self.vector_dim))
+        return np.stack([node.vectors for _, node in walk])
+
+    def set_attributes(self, scalars: object = None, vectors: object = None) -> None:
+        """Set the attributes of every node from arrays in node order (numpy or torch; copied, finite only).
+
+        >>> D = DesignGraph(2, scalar_dim=1, vector_dim=2)
+        >>> D.set_attributes(scalars=[[1.0], [2.0]], vectors=[[1.0, 0.0], [-1.0, 0.0]])
+        >>> D.scalars[:, 0]
+        array([1., 2.])
+        """
+        walk = self._walk()
+        for values, width, name, field in (
+            (scalars, self.scalar_dim, "scalars", "scalars"),
+            (vectors, self.vector_dim, "vectors", "vectors"),
+        ):
+            if values is None:
+                continue
+            arr = _to_numpy(values)
+            if arr.shape != (len(walk), width):
+                raise ValueError(f"{name} must have shape ({len(walk)}, {width}) (nodes x width), got {arr.shape}")
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"{name} must be finite; got NaN or inf at nodes {np.argwhere(~np.isfinite(arr))[:, 0]}")
+            for (_, node), row in zip(walk, arr):
+                setattr(node, field, row.astype(np.float64).copy())
+
+    def set_node(self, address: Address, scalars: object = None, vectors: object = None) -> None:
+        """Set the attributes of one node.
+
+        >>> D = DesignGraph(2, vector_dim=2); D.set_node((1,), vectors=[-1.0, 0.0]); D.vectors[1]
+        array([-1.,  0.])
+        """
+        node = self._get(address)
+        if scalars is not None:
+            node.scalars = _as_attr(scalars, self.scalar_dim, "scalars")
+        if vectors is not None:
+            node.vectors = _as_attr(vectors, self.vector_dim, "vectors")
+
+    def node_attributes(self, address: Address) -> tuple[np.ndarray, np.ndarray]:
+        """``(scalars, vectors)`` of one node (copies).
+
+        >>> DesignGraph(1, scalar_dim=2).node_attributes((0,))[0]
+        array([0., 0.])
+        """
+        node = self._get(address)
+        return node.scalars.copy(), node.vectors.copy()
+
+    # ------------------------------------------------------------------ identity
+    @property
+    def skeleton_key(self) -> tuple[Address, ...]:
+        """A hashable key of the skeleton alone (the address tuple with ``n``), for caches.
+
+        >>> DesignGraph(2).skeleton_key
+        (2, (0,), (1,))
+        """
+        return (self.n, *self.nodes)  # type: ignore[return-value]
+
+    def copy(self) -> DesignGraph:
+        """A deep copy.
+
+        >>> D = DesignGraph(2); E = D.copy(); E.add_child((0,)); len(D), len(E)
+        (0, 0)
+        (2, 3)
+        """
+        out = DesignGraph(self.n, self.scalar_dim, self.vector_dim)
+        out._slots = [None if s is None else s.copy() for s in self._slots]
+        return out
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, DesignGraph):
+            return NotImplemented
+        return (
+            (self.n, self.scalar_dim, self.vector_dim) == (other.n, other.scalar_dim, other.vector_dim)
+            and self.nodes == other.nodes
+            and np.array_equal(self.scalars, other.scalars)
+            and np.array_equal(self.vectors, other.vectors)
+        )
+
+    __hash__ = None  # type: ignore[assignment]  # mutable
+
+    def __repr__(self) -> str:
+        depth = max((len(a) for a in self.nodes), default=0)
+        return (
+            f"DesignGraph(n={self.n}, nodes={len(self)}, depth={depth}, "
+            f"scalar_dim={self.scalar_dim}, vector_dim={self.vector_dim})"
+        )
+
+    def summary(self) -> str:
+        """A readable multi-line listing: one line per node with its attributes.
+
+        >>> print(DesignGraph(1, vector_dim=2).summary())
+        DesignGraph(n=1, nodes=1, depth=1, scalar_dim=0, vector_dim=2)
+          (0,)  s=[]  z=[0. 0.]
+        """
+        lines = [repr(self)]
+        for a, node in sorted(self._walk(), key=lambda x: x[0]):
+            pad = "  " * (len(a) - 1)
+            lines.append(f"  {pad}{a}  s={np.round(node.scalars, 4)}  z={np.round(node.vectors, 4)}")
+        return "\n".join(lines)
+
+    def permutation_from(self, addresses: Sequence[Address]) -> np.ndarray:
+        """The index array ``p`` with ``x_lib = x_caller[p]`` for a caller's node order ``addresses``.
+
+        Its inverse order is ``np.argsort(p)`` (``x_caller = x_lib[np.argsort(p)]``).
+
+        >>> D = DesignGraph(2); D.add_child((0,))
+        (0, 0)
+        >>> D.permutation_from([(0, 0), (1,), (0,)])
+        array([2, 1, 0])
+        """
+        pos = {}
+        for i, a in enumerate(addresses):
+            pos[_check_address(a, "addresses[i]")] = i
+        if set(pos) != set(self.nodes) or len(pos) != len(addresses):
+            raise ValueError("addresses must list every node of the design exactly once")
+        return np.array([pos[a] for a in self.nodes], dtype=np.intp)
+
+    # ------------------------------------------------------------- conversions
+    def to_dict(self) -> dict[str, Any]:
+        """A plain dict (JSON-ready) that round-trips exactly through :meth:`from_dict`.
+
+        >>> D = DesignGraph(2, scalar_dim=1); DesignGraph.from_dict(D.to_dict()) == D
+        True
+        """
+        return {
+            "n": self.n,
+            "scalar_dim": self.scalar_dim,
+            "vector_dim": self.vector_dim,
+            "nodes": [
+                {"address": list(a), "scalars": node.scalars.tolist(), "vectors": node.vectors.tolist()}
+                for a, node in self._walk()
+            ],
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> DesignGraph:
+        """Rebuild a design from :meth:`to_dict` output (nodes in any order; parents must be present).
+
+        >>> DesignGraph.from_dict({"n": 2, "scalar_dim": 0, "vector_dim": 2, "nodes": [
+        ...     {"address": [1], "scalars": [], "vectors": [0.0, 1.0]}]}).nodes
+        ((1,),)
+        """
+        if not isinstance(data, dict):
+            raise TypeError(f"data must be a dict, got {type(data).__name__}")
+        for key in ("n", "nodes"):
+            if key not in data:
+                raise ValueError(f"data is missing the key {key!r}")
+        out = cls(data["n"], data.get("scalar_dim", 0), data.get("vector_dim", 3))
+        out._slots = [None] * out.n
+        entries = sorted(
+            ((_check_address(e["address"], "data['nodes'][i]['address']"), e) for e in data["nodes"]),
+            key=lambda x: (len(x[0]), x[0]),
+        )
+        for addr, e in entries:
+            if not addr:
+                raise ValueError("data['nodes'] must not list the torso ()")
+            node = _Node(
+                _as_attr(e.get("scalars", [0.0] * out.scalar_dim), out.scalar_dim, f"scalars of {addr}"),
+                _as_attr(e.get("vectors", [0.0] * out.vector_dim), out.vector_dim, f"vectors of {addr}"),
+            )
+            if len(addr) == 1:
+                if addr[0] >= out.n:
+                    raise ValueError(f"root slot {addr[0]} is out of range for n = {out.n}")
+                out._slots[addr[0]] = node
+            else:
+                try:
+                    parent = out._find(addr[:-1])
+                except KeyError as err:
+                    raise ValueError(f"node {addr} is listed but its parent {addr[:-1]} is not") from err
+                if addr[-1] != len(parent.children):
+                    raise ValueError(f"child indices must be compact: {addr} listed after {len(parent.children)} siblings")
+                parent.children.append(node)
+        out._touch()
+        return out
+
+    def to_json(self) -> str:
+        """JSON text of :meth:`to_dict`; floats round-trip exactly.
+
+        >>> D = DesignGraph(1); D.set_node((0,), vectors=[0.1, 0.2, 0.3]); DesignGraph.from_json(D.to_json()) == D
+        True
+        """
+        return json.dumps(self.to_dict())
+
+    @classmethod
+    def from_json(cls, text: str) -> DesignGraph:
+        """Parse :meth:`to_json` output.
+
+        >>> DesignGraph.from_json(DesignGraph(3).to_json()).n
+        3
+        """
+        return cls.from_dict(json.loads(text))
+
+    def to_networkx(self) -> Any:
+        """A ``networkx.DiGraph`` with the torso ``()`` as root, edges parent -> child, attributes on nodes.
+
+        >>> g = DesignGraph(2).to_networkx(); sorted(g.successors(()))
+        [(0,), (1,)]
+        """
+        import networkx as nx
+
+        g = nx.DiGraph(n=self.n, scalar_dim=self.scalar_dim, vector_dim=self.vector_dim)
+        g.add_node(())
+        for a, node in self._walk():
+            g.add_node(a, scalars=node.scalars.copy(), vectors=node.vectors.copy())
+            g.add_edge(a[:-1], a)
+        return g
+
+    @classmethod
+    def from_networkx(cls, graph: Any) -> DesignGraph:
+        """Rebuild a design from :meth:`to_networkx` output.
+
+        >>> D = DesignGraph(2); D.add_child((0,)); DesignGraph.from_networkx(D.to_networkx()) == D
+        (0, 0)
+        True
+        """
+        meta = graph.graph
+        if "n" not in meta:
+            raise ValueError("graph must carry the graph attribute 'n' (as made by DesignGraph.to_networkx)")
+        nodes = [
+            {"address": list(a), "scalars": list(d.get("scalars", [])), "vectors": list(d.get("vectors", []))}
+            for a, d in graph.nodes(data=True)
+            if a != ()
+        ]
+        sd, vd = meta.get("scalar_dim", 0), meta.get("vector_dim", 3)
+        for e in nodes:
+            e["scalars"] = e["scalars"] or [0.0] * sd
+            e["vectors"] = e["vectors"] or [0.0] * vd
+        return cls.from_dict({"n": meta["n"], "scalar_dim": sd, "vector_dim": vd, "nodes": nodes})
+
+
+def _to_numpy(values: object) -> np.ndarray:
+    if hasattr(values, "detach"):
+        return values.detach().cpu().numpy()  # type: ignore[union-attr]
+    return np.asarray(values, dtype=np.float64)
+
+
+def _check_actions(design: DesignGraph, actions: object) -> np.ndarray:
+    a = np.asarray(_to_numpy(actions) if hasattr(actions, "detach") else actions)
+    if a.shape != (len(design),):
+        raise ValueError(f"actions must have shape ({len(design)},) (one per node), got {a.shape}")
+    if not np.issubdtype(a.dtype, np.integer):
+        if not np.all(np.isfinite(a)) or not np.all(a == np.round(a)):
+            raise TypeError(f"actions must be integers 0 (NoChange), 1 (AddJoint) or 2 (DelJoint), got {a}")
+        a = a.astype(np.int64)
+    bad = (a < 0) | (a > 2)
+    if bad.any():
+        raise ValueError(f"actions must be 0, 1 or 2; got {a[bad][:5]} at nodes {np.flatnonzero(bad)[:5]}")
+    return a
+
+
+def skeleton_action_mask(
+    design: DesignGraph, max_depth: int | None = None, max_children: int | None = None, delete_root_slots: bool = False
+) -> np.ndarray:
+    """Which actions are legal at each node: a bool array ``(len(nodes), 3)`` (NoChange, AddJoint, DelJoint).
+
+    AddJoint needs depth < ``max_depth`` and fewer than ``max_children`` children; DelJoint needs a leaf (and,
+    unless ``delete_root_slots``, not a root slot). NoChange is always legal.
+
+    >>> D = DesignGraph(2); skeleton_action_mask(D, max_depth=1).astype(int)
+    array([[1, 0, 0],
+           [1, 0, 0]])
+    """
+    walk = design._walk()
+    mask = np.ones((len(walk), 3), dtype=bool)
+    for i, (a, node) in enumerate(walk):
+        mask[i, 1] = (max_depth is None or len(a) < max_depth) and (
+            max_children is None or len(node.children) < max_children
+        )
+        mask[i, 2] = not node.children and (delete_root_slots or len(a) > 1)
+    return mask
+
+
+def apply_skeleton_actions(
+    design: DesignGraph,
+    actions: object,
+    max_depth: int | None = None,
+    max_children: int | None = None,
+    delete_root_slots: bool = False,
+) -> DesignGraph:
+    """Apply one skeleton step: every node acts at once on the current design; returns a new design.
+
+    AddJoint appends a child with zero attributes; DelJoint removes a leaf; illegal actions (see
+    :func:`skeleton_action_mask`) leave the node unchanged, which is the MDP's rule, so a policy should mask them.
+    Nodes in one orbit acting alike keep a G-symmetric design G-symmetric (children are appended and compacted the
+    same way everywhere).
+
+    Examples
+    --------
+    >>> D = DesignGraph(2)
+    >>> E = apply_skeleton_actions(D, [SkeletonAction.ADD_JOINT, SkeletonAction.NO_CHANGE])
+    >>> E.nodes
+    ((0,), (1,), (0, 0))
+    >>> apply_skeleton_actions(E, [0, 0, 2]).nodes
+    ((0,), (1,))
+    """
+    if not isinstance(design, DesignGraph):
+        raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
+    a = _check_actions(design, actions)
+    mask = skeleton_action_mask(design, max_depth, max_children, delete_root_slots)
+    out = design.copy()
+    walk = out._walk()
+    parents = {id(ch): node for _, node in walk for ch in node.children}
+    for i, (addr, node) in enumerate(walk):
+        if not mask[i, a[i]]:
+            continue
+        if a[i] == SkeletonAction.ADD_JOINT:
+            node.children.append(out._new_node())
+        elif a[i] == SkeletonAction.DEL_JOINT:
+            if len(addr) == 1:
+                out._slots[addr[0]] = None
+            else:
+                parent = parents[id(node)]
+                parent.children = [c for c in parent.children if c is not node]
+    out._touch()
+    return out
+

@@ -1,0 +1,535 @@
+"""The symmetry maps of the paper (eqs. 1-4), in index form, for numpy arrays and torch tensors.
+
+For a point with lower group ``G``, upper group ``G'`` and fraction ``t`` (a subgroup ``H`` is ``(H, H, 0)``):
+
+* skeleton (eq. 1): every node takes its orbit representative's action, ``a_v <- a_{rep(v)}``;
+* scalars (eq. 2): the representative's value (``mode="representative"``) or the orbit mean (``mode="mean"``);
+* vectors (eqs. 3-4): ``Pi_{G,G',beta} = (1 - t) Pi_G + t Pi_{G'}`` with
+  ``Pi_G(z)_v = (1/|G|) sum_{g in G} M(g) z_{alpha_g^-1(v)}``.
+
+At a strict midpoint the skeleton and representative maps use the orbits of ``G'`` (SPEC.md section 4), and every
+map needs a skeleton closed under ``G'``.
+
+``Pi_G`` is computed without dense ``|V| x |V|`` matrices. For each node ``u`` with representative ``r``,
+``B_u = (1/|G|) sum_{g : g u = r} M(g)``; ``y_r = sum_{u in orbit(r)} B_u z_u`` is one scatter-add over orbits and
+``Pi_G(z)_v = M(c_v) y_{rep(v)}`` (``c_v r = v``) one gather: ``O(|V|)`` work whatever ``|G|`` is.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+
+from .design import Address, DesignGraph
+from .group import Subgroup
+from .lattice import Midpoint, Point, point_endpoints
+
+__all__ = [
+    "DesignBatch",
+    "Orbits",
+    "SkeletonClosureError",
+    "orbits",
+    "project_vectors",
+    "symmetrize_scalars",
+    "symmetrize_skeleton",
+]
+
+
+class SkeletonClosureError(ValueError):
+    """The skeleton is not closed under the group a map needs (the upper group of a midpoint included)."""
+
+
+# --------------------------------------------------------------------------------------------- orbits
+@dataclass(frozen=True, eq=False)
+class Orbits:
+    """The orbits of one subgroup on one skeleton, with the index arrays the maps use (all read-only).
+
+    Attributes
+    ----------
+    subgroup : Subgroup
+    images : ndarray, shape (|H|, N)
+        ``images[g, v]`` is the node index of ``alpha_g(v)`` for the ``g``-th element of ``subgroup.elements``.
+    rep : ndarray, shape (N,)
+        Index of each node's orbit representative (the member with the smallest address).
+    orbit_id : ndarray, shape (N,)
+        Orbit number of each node, orbits numbered by their representatives' order.
+    reps : ndarray, shape (n_orbits,)
+        The representatives.
+    sizes : ndarray, shape (n_orbits,)
+        Orbit sizes.
+    B, C : ndarray, shape (N, 2, 2)
+        ``B_u = (1/|H|) sum_{g : g u = rep(u)} M(g)`` and ``C_v = M(c_v)`` with ``c_v rep(v) = v``.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(4); D = sd.DesignGraph(4)
+    >>> O = orbits(D, G.subgroup("K_0"))
+    >>> O.rep, O.sizes
+    (array([0, 1, 2, 1]), array([1, 2, 1]))
+    """
+
+    subgroup: Subgroup
+    images: np.ndarray
+    rep: np.ndarray
+    orbit_id: np.ndarray
+    reps: np.ndarray
+    sizes: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+
+    @property
+    def n_orbits(self) -> int:
+        """Number of orbits.
+
+        >>> import symdesign as sd
+        >>> orbits(sd.DesignGraph(4), sd.Dihedral(4).subgroup("H_1")).n_orbits
+        1
+        """
+        return len(self.reps)
+
+    def members(self) -> list[np.ndarray]:
+        """The node indices of each orbit, in orbit order.
+
+        >>> import symdesign as sd
+        >>> orbits(sd.DesignGraph(4), sd.Dihedral(4).subgroup("K_1")).members()
+        [array([0, 1]), array([2, 3])]
+        """
+        order = np.argsort(self.orbit_id, kind="stable")
+        return np.split(order, np.cumsum(self.sizes)[:-1])
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a = np.ascontiguousarray(a)
+    a.flags.writeable = False
+    return a
+
+
+@lru_cache(maxsize=4096)
+def _orbits_cached(skeleton_key: tuple, subgroup: Subgroup) -> Orbits:
+    n = skeleton_key[0]
+    nodes: tuple[Address, ...] = skeleton_key[1:]
+    N = len(nodes)
+    elem = subgroup.element_indices
+    perms = subgroup.group.permutations()[elem]  # (|H|, n)
+    paths: dict[Address, int] = {}
+    slot = np.empty(N, dtype=np.intp)
+    pid = np.empty(N, dtype=np.intp)
+    for v, a in enumerate(nodes):
+        slot[v] = a[0]
+        pid[v] = paths.setdefault(a[1:], len(paths))
+    table = np.full((n, max(len(paths), 1)), -1, dtype=np.intp)
+    table[slot, pid] = np.arange(N)
+    images = table[perms[:, slot], pid[None, :]]  # (|H|, N)
+    if N and (images < 0).any():
+        g, v = np.argwhere(images < 0)[0]
+        image = (int(perms[g, slot[v]]),) + nodes[v][1:]
+        raise SkeletonClosureError(
+            f"the skeleton is not closed under {subgroup.name}: {subgroup.elements[g]!r} maps node {nodes[v]} "
+            f"to {image}, which the design lacks; symmetrize the skeleton first (sd.symmetrize)"
+        )
+    rep = images.min(axis=0) if N else np.zeros(0, dtype=np.intp)
+    reps, orbit_id, sizes = np.unique(rep, return_inverse=True, return_counts=True)
+    M = subgroup.group.matrices(2)[elem]  # (|H|, 2, 2)
+    to_rep = images == rep[None, :]  # g with g u = rep(u)
+    B = np.einsum("gn,gab->nab", to_rep.astype(np.float64), M) / len(elem)
+    hit = images[:, rep] == np.arange(N)[None, :]  # g with g rep(v) = v
+    C = M[np.argmax(hit, axis=0)] if N else np.zeros((0, 2, 2))
+    return Orbits(
+        subgroup, _frozen(images), _frozen(rep), _frozen(orbit_id.reshape(-1)), _frozen(reps), _frozen(sizes),
+        _frozen(B), _frozen(C),
+    )
+
+
+def _check_design(design: object, group_n: int, name: str = "design") -> DesignGraph:
+    if not isinstance(design, DesignGraph):
+        raise TypeError(f"{name} must be a DesignGraph, got {type(design).__name__}")
+    if design.n != group_n:
+        raise ValueError(f"{name} has n = {design.n} root slots but the point lives in Dih_{group_n}")
+    return design
+
+
+def orbits(design: DesignGraph, subgroup: Subgroup) -> Orbits:
+    """The orbits of ``subgroup`` on the skeleton of ``design``, cached per (skeleton, subgroup).
+
+    Raises :class:`SkeletonClosureError` if the skeleton is not closed under ``subgroup``.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(4); D = sd.DesignGraph(4); D.add_child((1,))
+    (1, 0)
+    >>> orbits(D, G.trivial).n_orbits
+    5
+    """
+    if not isinstance(subgroup, Subgroup):
+        raise TypeError(f"subgroup must be a Subgroup, got {type(subgroup).__name__}")
+    _check_design(design, subgroup.group.n)
+    return _orbits_cached(design.skeleton_key, subgroup)
+
+
+# ------------------------------------------------------------------------------------------ the plan
+class _Side:
+    """Concatenated orbit arrays of one side (lower or upper group) over a packed batch of designs."""
+
+    def __init__(self, parts: Sequence[Orbits], offsets: np.ndarray) -> None:
+        orb_off = np.cumsum([0] + [p.n_orbits for p in parts])
+        self.rep = np.concatenate([p.rep + o for p, o in zip(parts, offsets)]).astype(np.intp)
+        self.orbit_id = np.concatenate([p.orbit_id + o for p, o in zip(parts, orb_off)]).astype(np.intp)
+        self.n_orbits = int(orb_off[-1])
+        self.sizes = np.concatenate([p.sizes for p in parts]).astype(np.float64)
+        self.B = np.concatenate([p.B for p in parts])
+        self.C = np.concatenate([p.C for p in parts])
+        self.sort = np.argsort(self.orbit_id, kind="stable")
+        self.starts = np.concatenate([[0], np.cumsum(np.bincount(self.orbit_id, minlength=self.n_orbits))[:-1]])
+        self._cache: dict[Any, tuple] = {}
+
+    def numpy(self, dtype: np.dtype) -> tuple:
+        key = ("np", np.dtype(dtype))
+        if key not in self._cache:
+            B, C = self.B.astype(dtype), self.C.astype(dtype)
+            inv = (1.0 / self.sizes).astype(dtype)
+            self._cache[key] = (B[:, 0, 0], B[:, 0, 1], B[:, 1, 0], B[:, 1, 1],
+                                C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1], inv)
+        return self._cache[key]
+
+    def torch(self, device: Any, dtype: Any) -> tuple:
+        import torch
+
+        key = ("torch", str(device), dtype)
+        if key not in self._cache:
+            def t(a: np.ndarray) -> Any:
+                return torch.as_tensor(np.ascontiguousarray(a), dtype=dtype, device=device)
+
+            self._cache[key] = (
+                t(self.B[:, 0, 0]), t(self.B[:, 0, 1]), t(self.B[:, 1, 0]), t(self.B[:, 1, 1]),
+                t(self.C[:, 0, 0]), t(self.C[:, 0, 1]), t(self.C[:, 1, 0]), t(self.C[:, 1, 1]),
+                t(1.0 / self.sizes),
+                torch.as_tensor(self.orbit_id, device=device),
+                torch.as_tensor(self.rep, device=device),
+            )
+        return self._cache[key]
+
+
+class DesignBatch:
+    """A packed batch of designs, each with its own skeleton and point, for one call of each map.
+
+    Per-node arrays of the batch are the designs' arrays concatenated along the node axis, in the given order
+    (``offsets[i]:offsets[i+1]`` are design ``i``'s nodes). No value crosses from one design to another.
+
+    Parameters
+    ----------
+    designs : sequence of DesignGraph
+    points : a point, or a sequence of points (one per design)
+
+    Examples
+    --------
+    >>> import numpy as np, symdesign as sd
+    >>> G = sd.Dihedral(4)
+    >>> D1 = sd.DesignGraph(4); D2 = sd.DesignGraph(4); _ = D2.add_child((0,))
+    >>> batch = DesignBatch([D1, D2], [G.subgroup("K_0"), G.trivial])
+    >>> batch.offsets
+    array([0, 4, 9])
+    >>> z = np.random.default_rng(0).normal(size=(9, 2))
+    >>> out = batch.project_vectors(z)
+    >>> np.allclose(out[:4], sd.project_vectors(D1, G.subgroup("K_0"), z[:4])), np.allclose(out[4:], z[4:])
+    (True, True)
+    """
+
+    def __init__(self, designs: Sequence[DesignGraph], points: Point | Sequence[Point]) -> None:
+        if isinstance(designs, DesignGraph) or not isinstance(designs, Sequence):
+            raise TypeError("designs must be a sequence of DesignGraph (use the map functions for one design)")
+        if isinstance(points, (Subgroup, Midpoint)):
+            points = [points] * len(designs)
+        points = list(points)
+        if len(points) != len(designs):
+            raise ValueError(f"points must hold one point per design: {len(points)} points for {len(designs)} designs")
+        keys = []
+        for i, (d, p) in enumerate(zip(designs, points)):
+            lo, hi, t = point_endpoints(p)
+            _check_design(d, lo.group.n, f"designs[{i}]")
+            keys.append((d.skeleton_key, lo, hi, t))
+        self._init(keys)
+
+    @classmethod
+    def _from_keys(cls, keys: list) -> DesignBatch:
+        self = cls.__new__(cls)
+        self._init(keys)
+        return self
+
+    def _init(self, keys: list) -> None:
+        self.keys = keys
+        sizes = [len(k[0]) - 1 for k in keys]
+        self.offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp)
+        self.num_nodes = int(self.offsets[-1])
+        self.lower = _Side([_orbits_cached(k[0], k[1]) for k in keys], self.offsets[:-1])
+        self.has_midpoints = any(k[3] != 0 for k in keys)
+        if self.has_midpoints:
+            self.upper = _Side([_orbits_cached(k[0], k[2]) for k in keys], self.offsets[:-1])
+            self.t = np.repeat(np.array([float(k[3]) for k in keys]), sizes)
+        else:
+            self.upper = self.lower
+            self.t = np.zeros(self.num_nodes)
+        self._t_cache: dict[Any, Any] = {}
+
+    def __len__(self) -> int:
+        return len(self.keys)
+
+    def __repr__(self) -> str:
+        return f"DesignBatch({len(self)} designs, {self.num_nodes} nodes, midpoints={self.has_midpoints})"
+
+    def _t_for(self, z: Any) -> Any:
+        key = (_kind(z), getattr(z, "device", None), z.dtype)
+        if key not in self._t_cache:
+            if _kind(z) == "torch":
+                import torch
+
+                self._t_cache[key] = torch.as_tensor(self.t, dtype=z.dtype, device=z.device)
+            else:
+                self._t_cache[key] = self.t.astype(z.dtype)
+        return self._t_cache[key]
+
+    # ------------------------------------------------------------------------------------------ maps
+    def project_vectors(self, z: Any, check_finite: bool = True) -> Any:
+        """``Pi`` of every design on packed vectors ``z`` of shape ``(..., num_nodes, 2 or 3)``; same kind back.
+
+        >>> import numpy as np, symdesign as sd
+        >>> G = sd.Dihedral(2); b = DesignBatch([sd.DesignGraph(2)], G.whole)
+        >>> b.project_vectors(np.array([[1.0, 2.0, 3.0], [0.0, 0.0, 1.0]]))
+        array([[ 0.5,  0. ,  2. ],
+               [-0.5,  0. ,  2. ]])
+        """
+        z = _check_values(z, self.num_nodes, "z", check_finite)
+        if z.shape[-1] not in (2, 3):
+            raise ValueError(f"z must have vectors of width 2 or 3 in its last axis, got width {z.shape[-1]}")
+        if z.shape[-1] == 3:
+            xy = self._project2(z[..., :2])
+            zz = self._mean(z[..., 2:])
+            return _cat(xy, zz)
+        return self._project2(z)
+
+    def symmetrize_scalars(self, s: Any, mode: str = "representative", check_finite: bool = True) -> Any:
+        """The scalar map on packed ``s`` of shape ``(..., num_nodes, m)``: ``"representative"`` or ``"mean"``.
+
+        >>> import numpy as np, symdesign as sd
+        >>> b = DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
+        >>> b.symmetrize_scalars(np.array([[1.0], [3.0]]), mode="mean")[:, 0]
+        array([2., 2.])
+        """
+        s = _check_values(s, self.num_nodes, "s", check_finite)
+        if mode == "representative":
+            return _take(s, self.upper.rep, axis=-2, side=self.upper)
+        if mode == "mean":
+            return self._mean(s)
+        raise ValueError(f"mode must be 'representative' or 'mean', got {mode!r}")
+
+    def symmetrize_skeleton(self, a: Any, num_actions: int | None = 3) -> Any:
+        """The skeleton map on packed integer actions ``a`` of shape ``(..., num_nodes)``.
+
+        ``num_actions`` bounds the action values (``None`` skips the range check).
+
+        >>> import numpy as np, symdesign as sd
+        >>> b = DesignBatch([sd.DesignGraph(4)], sd.Dihedral(4).subgroup("H_2"))
+        >>> b.symmetrize_skeleton(np.array([1, 2, 0, 0]))
+        array([1, 2, 1, 2])
+        """
+        a = _check_actions(a, self.num_nodes, num_actions)
+        return _take(a, self.upper.rep, axis=-1, side=self.upper)
+
+    # ------------------------------------------------------------------------------------ kernels
+    def _project2(self, z: Any) -> Any:
+        lo = _project_side(self.lower, z)
+        if not self.has_midpoints:
+            return lo
+        hi = _project_side(self.upper, z)
+        t = self._t_for(z)[:, None]
+        return lo + t * (hi - lo)
+
+    def _mean(self, s: Any) -> Any:
+        lo = _mean_side(self.lower, s)
+        if not self.has_midpoints:
+            return lo
+        hi = _mean_side(self.upper, s)
+        t = self._t_for(s)[:, None]
+        return lo + t * (hi - lo)
+
+
+def _kind(x: Any) -> str:
+    return "torch" if type(x).__module__.startswith("torch") else "numpy"
+
+
+def _check_values(x: Any, num_nodes: int, name: str, check_finite: bool) -> Any:
+    if _kind(x) == "numpy":
+        x = np.asarray(x)
+        if not np.issubdtype(x.dtype, np.floating):
+            x = x.astype(np.float64)
+    elif not x.is_floating_point():
+        x = x.double()
+    if x.ndim < 2 or x.shape[-2] != num_nodes:
+        raise ValueError(f"{name} must have shape (..., {num_nodes}, width) with one row per node, got {tuple(x.shape)}")
+    if check_finite:
+        bad = ~np.isfinite(x) if _kind(x) == "numpy" else ~x.isfinite()
+        if bad.any():
+            raise ValueError(f"{name} holds NaN or inf values (e.g. at index {tuple(int(i) for i in _argwhere(bad))})")
+    return x
+
+
+def _argwhere(mask: Any) -> Any:
+    if _kind(mask) == "numpy":
+        return np.argwhere(mask)[0]
+    return mask.nonzero()[0].tolist()
+
+
+def _check_actions(a: Any, num_nodes: int, num_actions: int | None) -> Any:
+    if _kind(a) == "numpy":
+        a = np.asarray(a)
+        is_int = np.issubdtype(a.dtype, np.integer)
+    else:
+        import torch
+
+        is_int = not (a.is_floating_point() or a.is_complex() or a.dtype == torch.bool)
+    if not is_int:
+        raise TypeError(f"a must hold integer actions, got dtype {a.dtype}")
+    if a.ndim < 1 or a.shape[-1] != num_nodes:
+        raise ValueError(f"a must have shape (..., {num_nodes}) with one action per node, got {tuple(a.shape)}")
+    if num_actions is not None:
+        bad = (a < 0) | (a >= num_actions)
+        if bad.any():
+            raise ValueError(f"a must hold actions in [0, {num_actions}); got values {a[bad][:5].tolist()}")
+    return a
+
+
+def _take(x: Any, index: np.ndarray, axis: int, side: _Side) -> Any:
+    if _kind(x) == "numpy":
+        return np.take(x, index, axis=axis)
+    rep = side.torch(x.device, _float_dtype(x))[10]
+    return x.index_select(x.ndim + axis, rep)
+
+
+def _float_dtype(x: Any) -> Any:
+    import torch
+
+    return x.dtype if x.is_floating_point() else torch.float64
+
+
+def _cat(a: Any, b: Any) -> Any:
+    if _kind(a) == "numpy":
+        return np.concatenate([a, b], axis=-1)
+    import torch
+
+    return torch.cat([a, b], dim=-1)
+
+
+def _project_side(side: _Side, z: Any) -> Any:
+    if z.shape[-2] == 0:
+        return z * 1
+    if _kind(z) == "numpy":
+        b00, b01, b10, b11, c00, c01, c10, c11, _ = side.numpy(z.dtype)
+        x, y = z[..., 0], z[..., 1]
+        w = np.stack([b00 * x + b01 * y, b10 * x + b11 * y], axis=-1)
+        s = np.add.reduceat(np.take(w, side.sort, axis=-2), side.starts, axis=-2)
+        g = np.take(s, side.orbit_id, axis=-2)
+        gx, gy = g[..., 0], g[..., 1]
+        return np.stack([c00 * gx + c01 * gy, c10 * gx + c11 * gy], axis=-1)
+    import torch
+
+    b00, b01, b10, b11, c00, c01, c10, c11, _, oid, _ = side.torch(z.device, z.dtype)
+    x, y = z[..., 0], z[..., 1]
+    w = torch.stack([b00 * x + b01 * y, b10 * x + b11 * y], dim=-1)
+    s = w.new_zeros((*w.shape[:-2], side.n_orbits, 2)).index_add(w.ndim - 2, oid, w)
+    g = s.index_select(w.ndim - 2, oid)
+    gx, gy = g[..., 0], g[..., 1]
+    return torch.stack([c00 * gx + c01 * gy, c10 * gx + c11 * gy], dim=-1)
+
+
+def _mean_side(side: _Side, s: Any) -> Any:
+    if s.shape[-2] == 0:
+        return s * 1
+    if _kind(s) == "numpy":
+        inv = side.numpy(s.dtype)[8]
+        tot = np.add.reduceat(np.take(s, side.sort, axis=-2), side.starts, axis=-2)
+        return np.take(tot, side.orbit_id, axis=-2) * inv[side.orbit_id, None]
+    parts = side.torch(s.device, s.dtype)
+    inv, oid = parts[8], parts[9]
+    tot = s.new_zeros((*s.shape[:-2], side.n_orbits, s.shape[-1])).index_add(s.ndim - 2, oid, s)
+    return tot.index_select(s.ndim - 2, oid) * inv.index_select(0, oid)[:, None]
+
+
+# ------------------------------------------------------------------------------------ public maps
+@lru_cache(maxsize=4096)
+def _single(skeleton_key: tuple, lo: Subgroup, hi: Subgroup, t: Any) -> DesignBatch:
+    return DesignBatch._from_keys([(skeleton_key, lo, hi, t)])
+
+
+def _batch_for(design: DesignGraph | DesignBatch | Sequence[DesignGraph], point: Any) -> DesignBatch:
+    if isinstance(design, DesignBatch):
+        if point is not None:
+            raise ValueError("point must be None when design is a DesignBatch (its points are fixed)")
+        return design
+    if isinstance(design, DesignGraph):
+        lo, hi, t = point_endpoints(point)
+        _check_design(design, lo.group.n)
+        return _single(design.skeleton_key, lo, hi, t)
+    return DesignBatch(design, point)
+
+
+def project_vectors(design: DesignGraph | DesignBatch | Sequence[DesignGraph], point: Point | None, z: Any,
+                    check_finite: bool = True) -> Any:
+    """``Pi_G(z)`` (eq. 3) or ``Pi_{G,G',beta}(z)`` (eq. 4) on node vectors ``z`` of shape ``(..., N, 2 or 3)``.
+
+    3-D vectors transform by ``blockdiag(M, 1)``: the z-coordinate is averaged over each orbit. ``design`` may
+    be one design, a sequence of designs (``z`` packed along the node axis, ``point`` one or one per design), or
+    a :class:`DesignBatch` (``point=None``). numpy in, numpy out; torch in, torch out (differentiable).
+
+    Examples
+    --------
+    The appendix's worked example, ``Pi_{K_0}`` on four root slots:
+
+    >>> import numpy as np, symdesign as sd
+    >>> G = sd.Dihedral(4)
+    >>> c = np.array([[1.0, 2.0], [3.0, 4.0], [5.0, 6.0], [7.0, 8.0]])   # rows (x_j, y_j)
+    >>> project_vectors(sd.DesignGraph(4), G.subgroup("K_0"), c)
+    array([[ 1.,  0.],
+           [ 5., -2.],
+           [ 5.,  0.],
+           [ 5.,  2.]])
+    """
+    return _batch_for(design, point).project_vectors(z, check_finite)
+
+
+def symmetrize_scalars(design: DesignGraph | DesignBatch | Sequence[DesignGraph], point: Point | None, s: Any,
+                       mode: str = "representative", check_finite: bool = True) -> Any:
+    """The scalar map (eq. 2) on ``s`` of shape ``(..., N, m)``: copy the representative, or the orbit mean.
+
+    At a midpoint, ``"representative"`` uses the orbits of the upper group; ``"mean"`` mixes the two orbit means
+    with the same ``t`` as the vectors.
+
+    Examples
+    --------
+    >>> import numpy as np, symdesign as sd
+    >>> G = sd.Dihedral(4); D = sd.DesignGraph(4)
+    >>> s = np.array([[1.0], [2.0], [3.0], [4.0]])
+    >>> symmetrize_scalars(D, G.subgroup("K_0"), s)[:, 0]
+    array([1., 2., 3., 2.])
+    >>> symmetrize_scalars(D, G.subgroup("K_0"), s, mode="mean")[:, 0]
+    array([1., 3., 3., 3.])
+    """
+    return _batch_for(design, point).symmetrize_scalars(s, mode, check_finite)
+
+
+def symmetrize_skeleton(design: DesignGraph | DesignBatch | Sequence[DesignGraph], point: Point | None, a: Any,
+                        num_actions: int | None = 3) -> Any:
+    """The skeleton map (eq. 1): every node takes its orbit representative's action; ``a`` is ``(..., N)``.
+
+    Examples
+    --------
+    >>> import numpy as np, symdesign as sd
+    >>> G = sd.Dihedral(4)
+    >>> symmetrize_skeleton(sd.DesignGraph(4), G.subgroup("K_0"), np.array([0, 1, 2, 0]))
+    array([0, 1, 2, 1])
+    """
+    return _batch_for(design, point).symmetrize_skeleton(a, num_actions)
