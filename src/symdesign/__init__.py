@@ -12,8 +12,9 @@ True
 
 from __future__ import annotations
 
-from .group import Dihedral, GroupElement, Subgroup, divisors, prime_factors
 from .design import DesignGraph, SkeletonAction, apply_skeleton_actions, skeleton_action_mask
+from .detect import is_symmetric, stabilizer, symmetric_elements, symmetrize
+from .group import Dihedral, GroupElement, Subgroup, divisors, prime_factors
 from .lattice import Lattice, Midpoint, Point, SymmetrySpace, point_endpoints
 from .maps import (
     DesignBatch,
@@ -42,11 +43,15 @@ __all__ = [
     "SymmetrySpace",
     "apply_skeleton_actions",
     "divisors",
+    "is_symmetric",
     "orbits",
     "point_endpoints",
     "prime_factors",
     "project_vectors",
     "skeleton_action_mask",
+    "stabilizer",
+    "symmetric_elements",
+    "symmetrize",
     "symmetrize_scalars",
     "symmetrize_skeleton",
 ]

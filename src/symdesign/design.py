@@ -293,7 +293,8 @@ class DesignGraph:
             if arr.shape != (len(walk), width):
                 raise ValueError(f"{name} must have shape ({len(walk)}, {width}) (nodes x width), got {arr.shape}")
             if not np.all(np.isfinite(arr)):
-                raise ValueError(f"{name} must be finite; got NaN or inf at nodes {np.argwhere(~np.isfinite(arr))[:, 0]}")
+                bad = np.argwhere(~np.isfinite(arr))[:, 0]
+                raise ValueError(f"{name} must be finite; got NaN or inf at nodes {bad}")
             for (_, node), row in zip(walk, arr):
                 setattr(node, field, row.astype(np.float64).copy())
 
@@ -441,7 +442,9 @@ class DesignGraph:
                 except KeyError as err:
                     raise ValueError(f"node {addr} is listed but its parent {addr[:-1]} is not") from err
                 if addr[-1] != len(parent.children):
-                    raise ValueError(f"child indices must be compact: {addr} listed after {len(parent.children)} siblings")
+                    raise ValueError(
+                        f"child indices must be compact: {addr} listed after {len(parent.children)} siblings"
+                    )
                 parent.children.append(node)
         out._touch()
         return out

@@ -233,7 +233,7 @@ class Midpoint:
         return f"{1 - self.t} {self.lower.name} + {self.t} {self.upper.name}"
 
 
-Point = Union[Subgroup, Midpoint]
+Point = Union[Subgroup, Midpoint]  # noqa: UP007 (a runtime alias, also for Python 3.11 isinstance users)
 
 
 def point_endpoints(point: Point) -> tuple[Subgroup, Subgroup, Fraction]:

@@ -31,6 +31,7 @@ from .lattice import Midpoint, Point, point_endpoints
 __all__ = [
     "DesignBatch",
     "Orbits",
+    "image_table",
     "SkeletonClosureError",
     "orbits",
     "project_vectors",
@@ -100,7 +101,7 @@ class Orbits:
         [array([0, 1]), array([2, 3])]
         """
         order = np.argsort(self.orbit_id, kind="stable")
-        return np.split(order, np.cumsum(self.sizes)[:-1])
+        return np.split(order, np.cumsum(self.sizes)[:-1]) if self.n_orbits else []
 
 
 def _frozen(a: np.ndarray) -> np.ndarray:
@@ -109,13 +110,20 @@ def _frozen(a: np.ndarray) -> np.ndarray:
     return a
 
 
-@lru_cache(maxsize=4096)
-def _orbits_cached(skeleton_key: tuple, subgroup: Subgroup) -> Orbits:
+def image_table(skeleton_key: tuple, perms: np.ndarray) -> np.ndarray:
+    """``images[g, v]``: the node index of ``alpha_g(v)`` for slot permutations ``perms`` (``-1`` where missing).
+
+    >>> import symdesign as sd
+    >>> D = sd.DesignGraph(2); D.remove((1,))
+    >>> image_table(D.skeleton_key, sd.Dihedral(2).permutations())
+    array([[ 0],
+           [-1],
+           [ 0],
+           [-1]])
+    """
     n = skeleton_key[0]
     nodes: tuple[Address, ...] = skeleton_key[1:]
     N = len(nodes)
-    elem = subgroup.element_indices
-    perms = subgroup.group.permutations()[elem]  # (|H|, n)
     paths: dict[Address, int] = {}
     slot = np.empty(N, dtype=np.intp)
     pid = np.empty(N, dtype=np.intp)
@@ -124,10 +132,19 @@ def _orbits_cached(skeleton_key: tuple, subgroup: Subgroup) -> Orbits:
         pid[v] = paths.setdefault(a[1:], len(paths))
     table = np.full((n, max(len(paths), 1)), -1, dtype=np.intp)
     table[slot, pid] = np.arange(N)
-    images = table[perms[:, slot], pid[None, :]]  # (|H|, N)
+    return table[perms[:, slot], pid[None, :]]
+
+
+@lru_cache(maxsize=4096)
+def _orbits_cached(skeleton_key: tuple, subgroup: Subgroup) -> Orbits:
+    nodes: tuple[Address, ...] = skeleton_key[1:]
+    N = len(nodes)
+    elem = subgroup.element_indices
+    perms = subgroup.group.permutations()[elem]  # (|H|, n)
+    images = image_table(skeleton_key, perms)  # (|H|, N)
     if N and (images < 0).any():
         g, v = np.argwhere(images < 0)[0]
-        image = (int(perms[g, slot[v]]),) + nodes[v][1:]
+        image = (int(perms[g, nodes[v][0]]),) + nodes[v][1:]
         raise SkeletonClosureError(
             f"the skeleton is not closed under {subgroup.name}: {subgroup.elements[g]!r} maps node {nodes[v]} "
             f"to {image}, which the design lacks; symmetrize the skeleton first (sd.symmetrize)"
@@ -370,7 +387,9 @@ def _check_values(x: Any, num_nodes: int, name: str, check_finite: bool) -> Any:
     elif not x.is_floating_point():
         x = x.double()
     if x.ndim < 2 or x.shape[-2] != num_nodes:
-        raise ValueError(f"{name} must have shape (..., {num_nodes}, width) with one row per node, got {tuple(x.shape)}")
+        raise ValueError(
+            f"{name} must have shape (..., {num_nodes}, width) with one row per node, got {tuple(x.shape)}"
+        )
     if check_finite:
         bad = ~np.isfinite(x) if _kind(x) == "numpy" else ~x.isfinite()
         if bad.any():
