@@ -369,7 +369,7 @@ class DesignGraph:
         lines = [repr(self)]
         for a, node in sorted(self._walk(), key=lambda x: x[0]):
             pad = "  " * (len(a) - 1)
-            lines.append(f"  {pad}{a}  s={np.round(node.scalars, 4)}  z={np.round(node.vectors, 4)}")
+            lines.append(f"  {pad}{a}  s={np.round(node.scalars, 4) + 0.0}  z={np.round(node.vectors, 4) + 0.0}")
         return "\n".join(lines)
 
     def permutation_from(self, addresses: Sequence[Address]) -> np.ndarray:

@@ -11,7 +11,6 @@ import numbers
 import re
 from fractions import Fraction
 from functools import cached_property
-from typing import Union
 
 import networkx as nx
 
@@ -164,6 +163,16 @@ class Midpoint:
         object.__setattr__(self, "t", t)
         object.__setattr__(self, "_hash", hash((lower, upper, t)))
 
+    @classmethod
+    def _unchecked(cls, lower: Subgroup, upper: Subgroup, t: Fraction) -> Midpoint:
+        """Construct without validation, for pairs already known to be covering (the space's own edges)."""
+        self = cls.__new__(cls)
+        object.__setattr__(self, "lower", lower)
+        object.__setattr__(self, "upper", upper)
+        object.__setattr__(self, "t", t)
+        object.__setattr__(self, "_hash", hash((lower, upper, t)))
+        return self
+
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError("Midpoint is immutable")
 
@@ -233,7 +242,7 @@ class Midpoint:
         return f"{1 - self.t} {self.lower.name} + {self.t} {self.upper.name}"
 
 
-Point = Union[Subgroup, Midpoint]  # noqa: UP007 (a runtime alias, also for Python 3.11 isinstance users)
+Point = Subgroup | Midpoint
 
 
 def point_endpoints(point: Point) -> tuple[Subgroup, Subgroup, Fraction]:
@@ -293,9 +302,7 @@ class SymmetrySpace:
         >>> len(SymmetrySpace(Dihedral(4), K=1).points)
         10
         """
-        steps = [Fraction(k, self.K) for k in range(1, self.K)]
-        mids = [Midpoint(lo, hi, t) for lo, hi in self.lattice.edges for t in steps]
-        return (*self.group.subgroups(), *mids)
+        return (*self.group.subgroups(), *(m for lo, hi in self.lattice.edges for m in self._chain(lo, hi)[1:-1]))
 
     @cached_property
     def graph(self) -> nx.DiGraph:
@@ -312,14 +319,14 @@ class SymmetrySpace:
         return g
 
     def _chain(self, lo: Subgroup, hi: Subgroup) -> list[Point]:
-        return [lo, *(Midpoint(lo, hi, Fraction(k, self.K)) for k in range(1, self.K)), hi]
+        return [lo, *(Midpoint._unchecked(lo, hi, Fraction(k, self.K)) for k in range(1, self.K)), hi]
 
     def _at(self, lo: Subgroup, hi: Subgroup, t: Fraction) -> Point:
         if t == 0:
             return lo
         if t == 1:
             return hi
-        return Midpoint(lo, hi, t)
+        return Midpoint._unchecked(lo, hi, t)
 
     def check_point(self, point: object, name: str = "point") -> Point:
         """Return ``point`` if it belongs to this space, else raise a ``ValueError``/``TypeError`` naming it.

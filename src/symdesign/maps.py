@@ -205,16 +205,21 @@ class _Side:
         self.starts = np.concatenate([[0], np.cumsum(np.bincount(self.orbit_id, minlength=self.n_orbits))[:-1]])
         self._cache: dict[Any, tuple] = {}
 
-    def numpy(self, dtype: np.dtype) -> tuple:
+    def numpy(self, dtype: np.dtype) -> tuple[np.ndarray, ...]:
+        """Coefficients for the numpy kernel: stage 1 (B, and 1/|O| for z and scalars) in orbit-sorted node
+        order, stage 2 (C) in node order."""
         key = ("np", np.dtype(dtype))
         if key not in self._cache:
-            B, C = self.B.astype(dtype), self.C.astype(dtype)
-            inv = (1.0 / self.sizes).astype(dtype)
-            self._cache[key] = (B[:, 0, 0], B[:, 0, 1], B[:, 1, 0], B[:, 1, 1],
-                                C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1], inv)
+            Bs = self.B[self.sort].astype(dtype)
+            inv = (1.0 / self.sizes)[self.orbit_id].astype(dtype)
+            C = self.C.astype(dtype)
+            coefs = (Bs[:, 0, 0], Bs[:, 0, 1], Bs[:, 1, 0], Bs[:, 1, 1], inv[self.sort],
+                     C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1])
+            self._cache[key] = tuple(np.ascontiguousarray(a)[:, None] for a in coefs)  # (N, 1): broadcast over R
         return self._cache[key]
 
-    def torch(self, device: Any, dtype: Any) -> tuple:
+    def torch(self, device: Any, dtype: Any) -> tuple[Any, ...]:
+        """Coefficients and indices for the torch kernel, on ``device``."""
         import torch
 
         key = ("torch", str(device), dtype)
@@ -222,10 +227,10 @@ class _Side:
             def t(a: np.ndarray) -> Any:
                 return torch.as_tensor(np.ascontiguousarray(a), dtype=dtype, device=device)
 
+            inv = (1.0 / self.sizes)[self.orbit_id]
             self._cache[key] = (
-                t(self.B[:, 0, 0]), t(self.B[:, 0, 1]), t(self.B[:, 1, 0]), t(self.B[:, 1, 1]),
+                t(self.B[:, 0, 0]), t(self.B[:, 0, 1]), t(self.B[:, 1, 0]), t(self.B[:, 1, 1]), t(inv),
                 t(self.C[:, 0, 0]), t(self.C[:, 0, 1]), t(self.C[:, 1, 0]), t(self.C[:, 1, 1]),
-                t(1.0 / self.sizes),
                 torch.as_tensor(self.orbit_id, device=device),
                 torch.as_tensor(self.rep, device=device),
             )
@@ -323,11 +328,7 @@ class DesignBatch:
         z = _check_values(z, self.num_nodes, "z", check_finite)
         if z.shape[-1] not in (2, 3):
             raise ValueError(f"z must have vectors of width 2 or 3 in its last axis, got width {z.shape[-1]}")
-        if z.shape[-1] == 3:
-            xy = self._project2(z[..., :2])
-            zz = self._mean(z[..., 2:])
-            return _cat(xy, zz)
-        return self._project2(z)
+        return self._mix(_project_side, z)
 
     def symmetrize_scalars(self, s: Any, mode: str = "representative", check_finite: bool = True) -> Any:
         """The scalar map on packed ``s`` of shape ``(..., num_nodes, m)``: ``"representative"`` or ``"mean"``.
@@ -341,7 +342,7 @@ class DesignBatch:
         if mode == "representative":
             return _take(s, self.upper.rep, axis=-2, side=self.upper)
         if mode == "mean":
-            return self._mean(s)
+            return self._mix(_mean_side, s)
         raise ValueError(f"mode must be 'representative' or 'mean', got {mode!r}")
 
     def symmetrize_skeleton(self, a: Any, num_actions: int | None = 3) -> Any:
@@ -358,21 +359,14 @@ class DesignBatch:
         return _take(a, self.upper.rep, axis=-1, side=self.upper)
 
     # ------------------------------------------------------------------------------------ kernels
-    def _project2(self, z: Any) -> Any:
-        lo = _project_side(self.lower, z)
+    def _mix(self, kernel: Any, x: Any) -> Any:
+        """``kernel`` on the lower side, mixed with the upper side as ``(1 - t) lo + t hi`` where there are
+        midpoints."""
+        lo = kernel(self.lower, x)
         if not self.has_midpoints:
             return lo
-        hi = _project_side(self.upper, z)
-        t = self._t_for(z)[:, None]
-        return lo + t * (hi - lo)
-
-    def _mean(self, s: Any) -> Any:
-        lo = _mean_side(self.lower, s)
-        if not self.has_midpoints:
-            return lo
-        hi = _mean_side(self.upper, s)
-        t = self._t_for(s)[:, None]
-        return lo + t * (hi - lo)
+        hi = kernel(self.upper, x)
+        return lo + self._t_for(x)[:, None] * (hi - lo)
 
 
 def _kind(x: Any) -> str:
@@ -390,11 +384,22 @@ def _check_values(x: Any, num_nodes: int, name: str, check_finite: bool) -> Any:
         raise ValueError(
             f"{name} must have shape (..., {num_nodes}, width) with one row per node, got {tuple(x.shape)}"
         )
-    if check_finite:
+    if check_finite and not _sum_is_finite(x):  # one cheap reduction; the exact test only when it fails
         bad = ~np.isfinite(x) if _kind(x) == "numpy" else ~x.isfinite()
         if bad.any():
             raise ValueError(f"{name} holds NaN or inf values (e.g. at index {tuple(int(i) for i in _argwhere(bad))})")
     return x
+
+
+def _sum_is_finite(x: Any) -> bool:
+    """NaN and inf propagate through a sum; a finite sum proves every entry finite (an overflowing sum of finite
+    values only costs the exact test)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return bool(np.isfinite(x.sum() if _kind(x) == "numpy" else float(x.sum())))
+
+
+def _numel(x: Any) -> int:
+    return int(x.size) if _kind(x) == "numpy" else int(x.numel())
 
 
 def _argwhere(mask: Any) -> Any:
@@ -435,47 +440,83 @@ def _float_dtype(x: Any) -> Any:
     return x.dtype if x.is_floating_point() else torch.float64
 
 
-def _cat(a: Any, b: Any) -> Any:
-    if _kind(a) == "numpy":
-        return np.concatenate([a, b], axis=-1)
-    import torch
+def _segment_sum(side: _Side, w: np.ndarray) -> np.ndarray:
+    """Per-orbit sums of ``w`` (shape ``(d, N, R)``, nodes in orbit-sorted order), shape ``(d, n_orbits, R)``.
 
-    return torch.cat([a, b], dim=-1)
+    Long rows (a leading batch, ``R > 1``) reduce fastest with ``reduceat``; single rows (a packed ragged batch)
+    with one ``bincount`` over all components."""
+    d, N, R = w.shape
+    if R > 1:
+        return np.add.reduceat(w, side.starts, axis=1)
+    flat = np.repeat(np.arange(side.n_orbits), np.diff(np.append(side.starts, N)))
+    flat = (flat[None, :] + side.n_orbits * np.arange(d)[:, None]).ravel()
+    tot = np.bincount(flat, weights=w.ravel(), minlength=d * side.n_orbits)
+    return tot.astype(w.dtype, copy=False).reshape(d, side.n_orbits, 1)
+
+
+def _to_soa(x: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``(..., N, d)`` -> ``(d, N, R)`` contiguous, nodes gathered by ``index``: every later step runs on
+    contiguous memory (strided per-component arithmetic is several times slower)."""
+    lead = x.shape[:-2]
+    R = int(np.prod(lead)) if lead else 1
+    y = np.take(x.reshape(R, x.shape[-2], x.shape[-1]), index, axis=1)  # (R, N, d)
+    return np.ascontiguousarray(y.transpose(2, 1, 0))
+
+
+def _from_soa(y: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+    """Inverse layout of :func:`_to_soa` (without the gather)."""
+    return np.ascontiguousarray(y.transpose(2, 1, 0)).reshape(shape)
 
 
 def _project_side(side: _Side, z: Any) -> Any:
-    if z.shape[-2] == 0:
+    """``Pi_G`` of one side: ``out_v = C_v sum_{u in orbit(v)} B_u z_u`` (the z-coordinate: the orbit mean)."""
+    if _numel(z) == 0:
         return z * 1
     if _kind(z) == "numpy":
-        b00, b01, b10, b11, c00, c01, c10, c11, _ = side.numpy(z.dtype)
-        x, y = z[..., 0], z[..., 1]
-        w = np.stack([b00 * x + b01 * y, b10 * x + b11 * y], axis=-1)
-        s = np.add.reduceat(np.take(w, side.sort, axis=-2), side.starts, axis=-2)
-        g = np.take(s, side.orbit_id, axis=-2)
-        gx, gy = g[..., 0], g[..., 1]
-        return np.stack([c00 * gx + c01 * gy, c10 * gx + c11 * gy], axis=-1)
+        b00, b01, b10, b11, inv, c00, c01, c10, c11 = side.numpy(z.dtype)
+        w = _to_soa(z, side.sort)  # (d, N, R), orbit-sorted, transformed in place
+        x, y = w[0], w[1]
+        tmp = x * b10
+        x *= b00
+        x += b01 * y
+        y *= b11
+        y += tmp
+        if len(w) == 3:
+            w[2] *= inv
+        g = np.take(_segment_sum(side, w), side.orbit_id, axis=1)  # (d, N, R) in node order
+        x, y = g[0], g[1]
+        tmp = x * c10
+        x *= c00
+        x += c01 * y
+        y *= c11
+        y += tmp
+        return _from_soa(g, z.shape)
     import torch
 
-    b00, b01, b10, b11, c00, c01, c10, c11, _, oid, _ = side.torch(z.device, z.dtype)
+    b00, b01, b10, b11, inv, c00, c01, c10, c11, oid, _ = side.torch(z.device, z.dtype)
     x, y = z[..., 0], z[..., 1]
-    w = torch.stack([b00 * x + b01 * y, b10 * x + b11 * y], dim=-1)
-    s = w.new_zeros((*w.shape[:-2], side.n_orbits, 2)).index_add(w.ndim - 2, oid, w)
-    g = s.index_select(w.ndim - 2, oid)
+    parts = [b00 * x + b01 * y, b10 * x + b11 * y] + ([inv * z[..., 2]] if z.shape[-1] == 3 else [])
+    w = torch.stack(parts, dim=-1)
+    g = w.new_zeros((*w.shape[:-2], side.n_orbits, w.shape[-1])).index_add(w.ndim - 2, oid, w)
+    g = g.index_select(w.ndim - 2, oid)
     gx, gy = g[..., 0], g[..., 1]
-    return torch.stack([c00 * gx + c01 * gy, c10 * gx + c11 * gy], dim=-1)
+    out = [c00 * gx + c01 * gy, c10 * gx + c11 * gy] + ([g[..., 2]] if z.shape[-1] == 3 else [])
+    return torch.stack(out, dim=-1)
 
 
 def _mean_side(side: _Side, s: Any) -> Any:
-    if s.shape[-2] == 0:
+    """The orbit mean of one side, for every column of ``s``."""
+    if _numel(s) == 0:
         return s * 1
     if _kind(s) == "numpy":
-        inv = side.numpy(s.dtype)[8]
-        tot = np.add.reduceat(np.take(s, side.sort, axis=-2), side.starts, axis=-2)
-        return np.take(tot, side.orbit_id, axis=-2) * inv[side.orbit_id, None]
+        w = _to_soa(s, side.sort)
+        w *= side.numpy(s.dtype)[4]
+        return _from_soa(np.take(_segment_sum(side, w), side.orbit_id, axis=1), s.shape)
     parts = side.torch(s.device, s.dtype)
-    inv, oid = parts[8], parts[9]
-    tot = s.new_zeros((*s.shape[:-2], side.n_orbits, s.shape[-1])).index_add(s.ndim - 2, oid, s)
-    return tot.index_select(s.ndim - 2, oid) * inv.index_select(0, oid)[:, None]
+    inv, oid = parts[4], parts[9]
+    w = s * inv[:, None]
+    tot = w.new_zeros((*s.shape[:-2], side.n_orbits, s.shape[-1])).index_add(s.ndim - 2, oid, w)
+    return tot.index_select(s.ndim - 2, oid)
 
 
 # ------------------------------------------------------------------------------------ public maps

@@ -1,0 +1,25 @@
+site_name: symdesign
+site_description: Symmetry-aware robot design (SARD, ICML 2023) as a plug-and-play library
+theme:
+  name: material
+nav:
+  - Home: index.md
+  - Concepts: concepts.md
+  - Symmetric designs: symmetric-designs.md
+  - API reference: api.md
+  - Errata: errata.md
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [src]
+          options:
+            docstring_style: numpy
+            show_source: false
+            members_order: source
+            filters: ["!^_"]
+markdown_extensions:
+  - admonition
+  - tables
+  - pymdownx.superfences
