@@ -395,7 +395,7 @@ def _sum_is_finite(x: Any) -> bool:
     """NaN and inf propagate through a sum; a finite sum proves every entry finite (an overflowing sum of finite
     values only costs the exact test)."""
     with np.errstate(over="ignore", invalid="ignore"):
-        return bool(np.isfinite(x.sum() if _kind(x) == "numpy" else float(x.sum())))
+        return bool(np.isfinite(x.sum() if _kind(x) == "numpy" else float(x.detach().sum())))
 
 
 def _numel(x: Any) -> int:
