@@ -10,3 +10,10 @@ settings.register_profile("ci", max_examples=200, deadline=None, suppress_health
                           print_blob=True)
 settings.register_profile("dev", max_examples=30, deadline=None)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+try:  # tiny networks and a 2-core machine: one torch thread is faster and avoids oversubscription
+    import torch
+
+    torch.set_num_threads(1)
+except ImportError:  # the core's tests run without torch
+    pass
