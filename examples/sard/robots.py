@@ -1,0 +1,866 @@
+"""Designs to MuJoCo robots: attribute bounds, the ``DesignGraph -> MjSpec -> MjModel`` builder, MJCF export, a
+content-keyed compile cache and an importer for existing MJCF robots (gymnasium's Ant).
+
+Conventions
+-----------
+**Attributes.** A design for this builder has ``scalar_dim == 3`` and ``vector_dim`` 3 (or 2: then the vertical
+offset is 0). Every attribute is *normalised* to ``[-1, 1]`` and mapped linearly onto the physical range of
+:class:`AttributeBounds` (``-1`` is the lower bound, ``1`` the upper). The scalar order is
+``scalars = (gear, radius, ext_start)`` (:data:`SCALAR_NAMES`); the vector is the limb offset ``(x, y, z)``.
+A value outside ``[-1, 1]`` (beyond a ``1e-9`` slack for rounding) or a NaN raises a :class:`ValueError` naming the
+node and the attribute: nothing is clipped silently. The offset bound is a per-axis box, symmetric about zero, so
+the linear map commutes with every ``M(g)``; rotations by angles other than multiples of 90 degrees can carry a
+vector out of the box, so a design whose horizontal offsets lie in the unit disc stays in bounds under every group
+element.
+
+**Vector frame.** Every offset is expressed in the *torso frame* (x, y horizontal, z up), for root-slot limbs and
+deeper limbs alike. Root-slot limb ``j`` has its joint on the torso at ``attach_radius * u_j``, ``u_j`` the unit
+vector at the slot angle (layout ``"plus"``: ``2 pi j / n``; ``"cross"``: ``pi / n + 2 pi j / n``); a deeper
+limb's joint sits at the end of its parent's offset. Hence the group acts on a design as a rigid motion of the
+whole robot about the torso's vertical axis: ``M(g)`` maps joint positions, offsets and limb geometry of node
+``v`` onto those of ``alpha_g(v)``, and symmetric designs give symmetric models. Every limb body frame is parallel
+to the torso frame at ``qpos0``.
+
+**Limb.** A capsule from ``joint - ext_start * d`` to ``joint + offset`` (``d`` the unit offset direction), with the
+node's radius; a hinge at the joint; a motor with the node's gear (``ctrlrange [-1, 1]``); a touch sensor on a
+capsule site slightly larger than the limb.
+
+**Hinge rule.** ``axis = normalize(cross(e_z, h))`` with ``h`` the horizontal part of the offset, or, for a vertical
+limb, the horizontal part of the joint position (so a vertical leg swings radially), or ``e_x`` if both vanish
+(a vertical limb on the torso's axis, the one case that is not equivariant). For an orthogonal ``Q = blockdiag(M,
+1)``, ``cross(e_z, Q h) = det(Q) Q cross(e_z, h)``: rotations carry axes onto axes, a mirror carries an axis onto
+the *negated* image. A hinge about ``-a`` at angle ``q`` is the hinge about ``a`` at ``-q``, and the joint range is
+symmetric, so the mirrored model is the same mechanism with the mirrored joints' angles and controls negated.
+
+**Contacts.** Limbs touch the terrain and objects but not each other (``contype=1, conaffinity=0`` as in the Ant);
+parent-child pairs are also excluded explicitly, so :attr:`BuildConfig.self_collision` can switch the rest on.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import os
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import mujoco
+import numpy as np
+
+import symdesign as sd
+
+__all__ = [
+    "SCALAR_NAMES",
+    "Arena",
+    "AttributeBounds",
+    "BuildConfig",
+    "FlatArena",
+    "ImportedRobot",
+    "LimbGeometry",
+    "ModelCache",
+    "RobotModel",
+    "add_floor_plane",
+    "add_light_and_floor_material",
+    "add_robot",
+    "address_name",
+    "ant_xml_path",
+    "build_spec",
+    "compile_design",
+    "default_cache",
+    "design_digest",
+    "import_ant",
+    "import_mjcf_robot",
+    "limb_geometry",
+    "model_symmetric_elements",
+    "to_mjcf",
+]
+
+SCALAR_NAMES = ("gear", "radius", "ext_start")
+_SLACK = 1e-9  # rounding slack on the normalised bounds
+_TINY = 1e-6  # metres: below this a horizontal direction counts as zero
+
+
+@dataclass(frozen=True)
+class AttributeBounds:
+    """Physical ranges of the normalised attributes (Transform2Act's defaults). ``-1`` maps to ``lo``, ``1`` to ``hi``.
+
+    Examples
+    --------
+    >>> b = AttributeBounds()
+    >>> b.scalars_to_physical([[-1.0, 1.0, 0.0]])
+    array([[20. ,  0.1,  0.1]])
+    >>> b.vectors_to_physical([[1.0, -1.0, 0.5]])
+    array([[ 0.5 , -0.5 ,  0.25]])
+    """
+
+    offset: tuple[float, float] = (-0.5, 0.5)
+    gear: tuple[float, float] = (20.0, 400.0)
+    radius: tuple[float, float] = (0.03, 0.10)
+    ext_start: tuple[float, float] = (0.0, 0.2)
+
+    def __post_init__(self) -> None:
+        for name in ("offset", *SCALAR_NAMES):
+            lo, hi = getattr(self, name)
+            if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+                raise ValueError(f"AttributeBounds.{name} must be finite (lo, hi) with lo < hi, got {(lo, hi)}")
+        if self.offset[0] != -self.offset[1]:
+            raise ValueError(f"AttributeBounds.offset must be symmetric about 0 (so M(g) commutes), got {self.offset}")
+        if self.radius[0] <= 0 or self.gear[0] < 0 or self.ext_start[0] < 0:
+            raise ValueError("AttributeBounds: radius must be > 0, gear and ext_start >= 0")
+
+    def scalars_to_physical(self, scalars: Any) -> np.ndarray:
+        """Normalised ``(N, 3)`` scalars ``(gear, radius, ext_start)`` to physical units (no checking)."""
+        s = np.asarray(scalars, dtype=np.float64)
+        lo = np.array([getattr(self, k)[0] for k in SCALAR_NAMES])
+        hi = np.array([getattr(self, k)[1] for k in SCALAR_NAMES])
+        return lo + (s + 1.0) * 0.5 * (hi - lo)
+
+    def scalars_from_physical(self, values: Any) -> np.ndarray:
+        """Inverse of :meth:`scalars_to_physical`.
+
+        >>> AttributeBounds().scalars_from_physical([[150.0, 0.08, 0.0]]).round(4)
+        array([[-0.3158,  0.4286, -1.    ]])
+        """
+        v = np.asarray(values, dtype=np.float64)
+        lo = np.array([getattr(self, k)[0] for k in SCALAR_NAMES])
+        hi = np.array([getattr(self, k)[1] for k in SCALAR_NAMES])
+        return 2.0 * (v - lo) / (hi - lo) - 1.0
+
+    def vectors_to_physical(self, vectors: Any) -> np.ndarray:
+        """Normalised offsets ``(N, 2 or 3)`` to metres ``(N, 3)`` (a 2-D offset gets ``z = 0``)."""
+        z = np.asarray(vectors, dtype=np.float64)
+        if z.shape[-1] == 2:
+            z = np.concatenate([z, np.zeros(z.shape[:-1] + (1,))], axis=-1)
+        return z * self.offset[1]
+
+    def vectors_from_physical(self, offsets: Any) -> np.ndarray:
+        """Inverse of :meth:`vectors_to_physical` for 3-D offsets.
+
+        >>> AttributeBounds().vectors_from_physical([[0.2, 0.2, 0.0]])
+        array([[0.4, 0.4, 0. ]])
+        """
+        return np.asarray(offsets, dtype=np.float64) / self.offset[1]
+
+
+@dataclass(frozen=True)
+class BuildConfig:
+    """Everything of the built model that is not a design attribute.
+
+    ``layout`` places the root slots (``"plus"``: slot 0 on +x; ``"cross"``: between the axes, like the Ant);
+    ``attach_radius`` is the distance of root-slot joints from the torso centre (``None``: the torso radius; where it
+    is larger a rigid strut joins torso and joint). Physics defaults follow DERL/the Ant: timestep 0.005 s, joint
+    damping 1 and armature 1, density 5. ``clearance`` is the gap between the lowest point and the ground at
+    ``qpos0``.
+    """
+
+    layout: str = "plus"
+    torso_radius: float = 0.25
+    attach_radius: float | None = None
+    joint_range_deg: float = 30.0
+    density: float = 5.0
+    damping: float = 1.0
+    armature: float = 1.0
+    friction: tuple[float, float, float] = (1.0, 0.5, 0.5)
+    timestep: float = 0.005
+    integrator: str = "implicitfast"
+    min_limb_length: float = 1e-3
+    clearance: float = 0.05
+    self_collision: bool = False
+
+    def __post_init__(self) -> None:
+        if self.layout not in ("plus", "cross"):
+            raise ValueError(f"BuildConfig.layout must be 'plus' or 'cross', got {self.layout!r}")
+        if self.integrator not in ("euler", "rk4", "implicit", "implicitfast"):
+            raise ValueError(
+                f"BuildConfig.integrator must be euler, rk4, implicit or implicitfast, got {self.integrator!r}"
+            )
+        for name in ("torso_radius", "density", "timestep", "min_limb_length"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"BuildConfig.{name} must be > 0, got {getattr(self, name)!r}")
+        if not 0 < self.joint_range_deg <= 180:
+            raise ValueError(f"BuildConfig.joint_range_deg must be in (0, 180], got {self.joint_range_deg!r}")
+        if self.attach_radius is not None and not self.attach_radius >= 0:
+            raise ValueError(f"BuildConfig.attach_radius must be >= 0 or None, got {self.attach_radius!r}")
+
+    @property
+    def attach(self) -> float:
+        """The root-slot joint distance from the torso centre."""
+        return self.torso_radius if self.attach_radius is None else self.attach_radius
+
+
+class Arena(Protocol):
+    """What a task adds to the world: hashable (it is part of the cache key) and able to add itself to a spec."""
+
+    def __hash__(self) -> int: ...
+
+    def add_to(self, spec: mujoco.MjSpec) -> None: ...
+
+
+@dataclass(frozen=True)
+class FlatArena:
+    """A flat floor plane of ``size`` (x, y) metres, centred on the origin, and a light.
+
+    >>> s = mujoco.MjSpec(); FlatArena((10.0, 10.0)).add_to(s); s.geom("floor").size[:2]
+    array([5., 5.])
+    """
+
+    size: tuple[float, float] = (150.0, 150.0)
+
+    def add_to(self, spec: mujoco.MjSpec) -> None:
+        add_light_and_floor_material(spec)
+        add_floor_plane(spec, self.size)
+
+
+def add_floor_plane(spec: mujoco.MjSpec, size: tuple[float, float]) -> None:
+    """A floor plane ``"floor"`` of ``size`` (x, y) metres with the ``"floor"`` material."""
+    spec.worldbody.add_geom(
+        name="floor",
+        type=mujoco.mjtGeom.mjGEOM_PLANE,
+        size=[size[0] / 2, size[1] / 2, 0.1],
+        material="floor",
+        conaffinity=1,
+        contype=1,
+    )
+
+
+def add_light_and_floor_material(spec: mujoco.MjSpec) -> None:
+    """A directional light, a checker floor material ``"floor"`` and a skybox (shared by the arenas)."""
+    spec.worldbody.add_light(pos=[0, 0, 4], dir=[0, 0, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
+    spec.add_texture(
+        name="checker",
+        type=mujoco.mjtTexture.mjTEXTURE_2D,
+        builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+        width=64,
+        height=64,
+        rgb1=[0.25, 0.3, 0.35],
+        rgb2=[0.45, 0.5, 0.55],
+    )
+    spec.add_texture(
+        name="sky",
+        type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+        builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+        width=64,
+        height=64,
+        rgb1=[0.6, 0.75, 0.9],
+        rgb2=[0.1, 0.1, 0.15],
+    )
+    spec.add_material(name="floor", textures=["", "checker"], texrepeat=[1, 1], texuniform=True)
+
+
+def address_name(address: tuple[int, ...]) -> str:
+    """The name suffix used for a node's elements: ``(0, 1) -> "0_1"``.
+
+    >>> address_name((2, 0, 1))
+    '2_0_1'
+    """
+    return "_".join(str(a) for a in address)
+
+
+@dataclass(frozen=True)
+class LimbGeometry:
+    """A design in physical units, torso frame, node order (``D.nodes``); see the module docstring.
+
+    ``joint``: joint positions ``(N, 3)``; ``offset``: limb vectors ``(N, 3)``; ``axis``: hinge axes ``(N, 3)``;
+    ``gear``, ``radius``, ``ext_start``: ``(N,)``; ``parent``: parent node index or -1 (the torso); ``depth``.
+    """
+
+    addresses: tuple[tuple[int, ...], ...]
+    parent: np.ndarray
+    depth: np.ndarray
+    joint: np.ndarray
+    offset: np.ndarray
+    axis: np.ndarray
+    gear: np.ndarray
+    radius: np.ndarray
+    ext_start: np.ndarray
+
+    @property
+    def capsule_from(self) -> np.ndarray:
+        """Capsule start points ``joint - ext_start * d``, torso frame."""
+        d = self.offset / np.linalg.norm(self.offset, axis=1, keepdims=True)
+        return self.joint - self.ext_start[:, None] * d
+
+    @property
+    def capsule_to(self) -> np.ndarray:
+        """Capsule end points ``joint + offset``, torso frame."""
+        return self.joint + self.offset
+
+
+def _check_design(design: Any) -> sd.DesignGraph:
+    if not isinstance(design, sd.DesignGraph):
+        raise TypeError(f"design must be a symdesign.DesignGraph, got {type(design).__name__}")
+    if len(design) == 0:
+        raise ValueError("design has no limbs: every root slot was removed; a robot needs at least one limb")
+    if design.scalar_dim != len(SCALAR_NAMES):
+        raise ValueError(
+            f"design.scalar_dim must be {len(SCALAR_NAMES)} (scalars = {SCALAR_NAMES}), got {design.scalar_dim}"
+        )
+    return design
+
+
+def _check_normalised(values: np.ndarray, names: tuple[str, ...], kind: str, nodes: tuple) -> None:
+    bad_nan = ~np.isfinite(values)
+    if bad_nan.any():
+        i, k = np.argwhere(bad_nan)[0]
+        raise ValueError(f"design node {nodes[i]}: {kind} attribute {names[k]!r} is {values[i, k]} (must be finite)")
+    bad = np.abs(values) > 1.0 + _SLACK
+    if bad.any():
+        i, k = np.argwhere(bad)[0]
+        raise ValueError(
+            f"design node {nodes[i]}: {kind} attribute {names[k]!r} = {values[i, k]:.6g} is outside the normalised "
+            "range [-1, 1] (see AttributeBounds)"
+        )
+
+
+def limb_geometry(
+    design: sd.DesignGraph,
+    bounds: AttributeBounds | None = None,
+    config: BuildConfig | None = None,
+    scalars: Any = None,
+    vectors: Any = None,
+) -> LimbGeometry:
+    """Check a design's normalised attributes and compute its limbs in physical units (torso frame).
+
+    Parameters
+    ----------
+    design : symdesign.DesignGraph
+        ``scalar_dim == 3`` (gear, radius, ext_start), ``vector_dim`` 2 or 3, at least one node.
+    bounds, config : AttributeBounds, BuildConfig
+        Defaults: ``AttributeBounds()``, ``BuildConfig()``.
+    scalars, vectors : array_like, optional
+        Attributes to use instead of the design's own (e.g. a policy's output before it is written to the design).
+
+    Raises
+    ------
+    ValueError
+        An attribute that is NaN, infinite or outside ``[-1, 1]`` (naming node and attribute), a limb shorter than
+        ``config.min_limb_length``, a design without limbs or with the wrong ``scalar_dim``.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> D = sd.DesignGraph(2, scalar_dim=3); D.set_attributes(vectors=[[0.4, 0, 0], [-0.4, 0, 0]])
+    >>> g = limb_geometry(D)
+    >>> g.joint[:, 0], g.offset[:, 0], g.axis
+    (array([ 0.25, -0.25]), array([ 0.2, -0.2]), array([[ 0.,  1.,  0.],
+           [ 0., -1.,  0.]]))
+    """
+    design = _check_design(design)
+    bounds = AttributeBounds() if bounds is None else bounds
+    config = BuildConfig() if config is None else config
+    nodes = design.nodes
+    s = np.asarray(design.scalars if scalars is None else scalars, dtype=np.float64)
+    z = np.asarray(design.vectors if vectors is None else vectors, dtype=np.float64)
+    if s.shape != (len(nodes), len(SCALAR_NAMES)):
+        raise ValueError(f"scalars must have shape ({len(nodes)}, {len(SCALAR_NAMES)}), got {s.shape}")
+    if z.shape != (len(nodes), design.vector_dim):
+        raise ValueError(f"vectors must have shape ({len(nodes)}, {design.vector_dim}), got {z.shape}")
+    _check_normalised(s, SCALAR_NAMES, "scalar", nodes)
+    _check_normalised(z, ("offset_x", "offset_y", "offset_z")[: z.shape[1]], "vector", nodes)
+    phys = bounds.scalars_to_physical(s)
+    offset = bounds.vectors_to_physical(z)
+    length = np.linalg.norm(offset, axis=1)
+    short = length < config.min_limb_length
+    if short.any():
+        i = int(np.argmax(short))
+        raise ValueError(
+            f"design node {nodes[i]}: limb offset {offset[i]} m is shorter than BuildConfig.min_limb_length = "
+            f"{config.min_limb_length} m"
+        )
+    parent = design.parent_indices()
+    angles = sd.Dihedral(design.n, config.layout).slot_angles()
+    joint = np.zeros((len(nodes), 3))
+    for i, a in enumerate(nodes):  # BFS order: parents first
+        if parent[i] < 0:
+            joint[i] = config.attach * np.array([np.cos(angles[a[0]]), np.sin(angles[a[0]]), 0.0])
+        else:
+            joint[i] = joint[parent[i]] + offset[parent[i]]
+    h = offset.copy()
+    h[:, 2] = 0.0
+    vertical = np.linalg.norm(h, axis=1) < _TINY
+    h[vertical] = joint[vertical] * np.array([1.0, 1.0, 0.0])
+    axis = np.cross(np.array([0.0, 0.0, 1.0]), h)
+    norm = np.linalg.norm(axis, axis=1)
+    degenerate = norm < _TINY
+    axis[degenerate] = (1.0, 0.0, 0.0)
+    norm[degenerate] = 1.0
+    return LimbGeometry(
+        addresses=nodes,
+        parent=parent,
+        depth=design.depths(),
+        joint=joint,
+        offset=offset,
+        axis=axis / norm[:, None],
+        gear=phys[:, 0],
+        radius=phys[:, 1],
+        ext_start=phys[:, 2],
+    )
+
+
+_INTEGRATORS = {
+    "euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "rk4": mujoco.mjtIntegrator.mjINT_RK4,
+    "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+}
+
+
+def build_spec(
+    design: sd.DesignGraph,
+    bounds: AttributeBounds | None = None,
+    config: BuildConfig | None = None,
+    arena: Arena | None = None,
+) -> mujoco.MjSpec:
+    """The ``MjSpec`` of a design's robot in an arena (default: a 150 m flat floor); not compiled.
+
+    Element names: body ``torso`` (free joint ``root``, geom ``torso_geom``, site ``imu``), per node with address
+    ``a``: body/geom/joint/actuator/site/sensor ``limb_a``/``limb_geom_a``/``joint_a``/``motor_a``/``touch_site_a``/
+    ``touch_a`` (``a`` as :func:`address_name`); torso sensors ``torso_accel``, ``torso_gyro``, ``torso_vel``.
+    The robot comes first, so the torso's free joint is ``qpos[0:7]`` (position, quaternion) and ``qvel[0:6]``;
+    actuators are in node order, so ``ctrl[i]`` drives node ``D.nodes[i]``.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> D = sd.DesignGraph(3, scalar_dim=3); D.set_attributes(vectors=[[0.5, 0, 0], [-0.25, 0.4, 0], [-0.25, -0.4, 0]])
+    >>> m = build_spec(D).compile()
+    >>> m.nu, m.body("limb_1").name
+    (3, 'limb_1')
+    """
+    bounds = AttributeBounds() if bounds is None else bounds
+    config = BuildConfig() if config is None else config
+    geo = limb_geometry(design, bounds, config)
+    spec = mujoco.MjSpec()
+    spec.modelname = "symdesign_robot"
+    spec.compiler.degree = False
+    spec.option.timestep = config.timestep
+    spec.option.integrator = _INTEGRATORS[config.integrator]
+    add_robot(spec, geo, config)  # first: the torso's free joint is qpos[0:7], qvel[0:6]
+    (FlatArena() if arena is None else arena).add_to(spec)
+    return spec
+
+
+def add_robot(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig) -> None:
+    """Add the torso (free joint) and the limbs of ``geo`` to ``spec`` (see :func:`build_spec` for names)."""
+    start, end = geo.capsule_from, geo.capsule_to
+    lowest = min(-config.torso_radius, float(np.min(np.minimum(start[:, 2], end[:, 2]) - geo.radius)))
+    affinity = 1 if config.self_collision else 0
+    common = dict(density=config.density, friction=list(config.friction), contype=1, conaffinity=affinity)
+    torso = spec.worldbody.add_body(name="torso", pos=[0.0, 0.0, config.clearance - lowest])
+    torso.add_freejoint(name="root")
+    torso.add_geom(
+        name="torso_geom", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[config.torso_radius, 0, 0],
+        rgba=[0.8, 0.6, 0.4, 1], **common,
+    )
+    torso.add_site(name="imu", size=[0.01, 0, 0])
+    bodies = []
+    lo, hi = -np.deg2rad(config.joint_range_deg), np.deg2rad(config.joint_range_deg)
+    for i, a in enumerate(geo.addresses):
+        name = address_name(a)
+        p = geo.parent[i]
+        parent_body = torso if p < 0 else bodies[p]
+        pos = geo.joint[i] if p < 0 else geo.joint[i] - geo.joint[p]
+        if p < 0 and config.attach > config.torso_radius:
+            torso.add_geom(
+                name=f"strut_{name}", type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, *geo.joint[i]],
+                size=[geo.radius[i], 0, 0], rgba=[0.8, 0.6, 0.4, 1], **common,
+            )
+        body = parent_body.add_body(name=f"limb_{name}", pos=pos)
+        bodies.append(body)
+        body.add_joint(
+            name=f"joint_{name}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=geo.axis[i], range=[lo, hi],
+            limited=mujoco.mjtLimited.mjLIMITED_TRUE, damping=config.damping, armature=config.armature,
+        )
+        fromto = [*(start[i] - geo.joint[i]), *(end[i] - geo.joint[i])]
+        body.add_geom(
+            name=f"limb_geom_{name}", type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=fromto, size=[geo.radius[i], 0, 0],
+            rgba=[0.3, 0.55, 0.8, 1], **common,
+        )
+        body.add_site(
+            name=f"touch_site_{name}", type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=fromto,
+            size=[geo.radius[i] * 1.1, 0, 0], rgba=[0, 0, 0, 0],
+        )
+        spec.add_exclude(bodyname1=parent_body.name, bodyname2=body.name)
+    for i, a in enumerate(geo.addresses):
+        name = address_name(a)
+        spec.add_actuator(
+            name=f"motor_{name}", target=f"joint_{name}", trntype=mujoco.mjtTrn.mjTRN_JOINT,
+            gear=[geo.gear[i], 0, 0, 0, 0, 0], ctrlrange=[-1.0, 1.0], ctrllimited=mujoco.mjtLimited.mjLIMITED_TRUE,
+        )
+    for a in geo.addresses:
+        name = address_name(a)
+        spec.add_sensor(
+            name=f"touch_{name}", type=mujoco.mjtSensor.mjSENS_TOUCH, objtype=mujoco.mjtObj.mjOBJ_SITE,
+            objname=f"touch_site_{name}",
+        )
+    for kind, sensor in (("accel", "mjSENS_ACCELEROMETER"), ("gyro", "mjSENS_GYRO"), ("vel", "mjSENS_VELOCIMETER")):
+        spec.add_sensor(
+            name=f"torso_{kind}", type=getattr(mujoco.mjtSensor, sensor), objtype=mujoco.mjtObj.mjOBJ_SITE,
+            objname="imu",
+        )
+
+
+@dataclass(frozen=True)
+class RobotModel:
+    """A compiled design: the shared ``MjModel`` (treat it as read-only; copy it to write heightfield data) and
+    index arrays in node order.
+
+    ``limb_body``, ``qpos_adr``, ``dof_adr``, ``touch_adr``: per node; ``ctrl[i]`` drives node ``i``;
+    ``imu_adr``: start of the 9 IMU values (accelerometer, gyro, velocimeter); ``init_height``: torso height at
+    ``qpos0``; ``key``: the cache key.
+    """
+
+    model: mujoco.MjModel
+    n: int
+    config: BuildConfig
+    geometry: LimbGeometry
+    torso_body: int
+    limb_body: np.ndarray
+    qpos_adr: np.ndarray
+    dof_adr: np.ndarray
+    touch_adr: np.ndarray
+    imu_adr: int
+    init_height: float
+    key: tuple = field(repr=False)
+
+
+def design_digest(design: sd.DesignGraph) -> str:
+    """The content hash of a design (skeleton and attributes), the cache's key.
+
+    >>> import symdesign as sd
+    >>> design_digest(sd.DesignGraph(2, 3)) == design_digest(sd.DesignGraph(2, 3))
+    True
+    """
+    return hashlib.sha1(design.to_json().encode()).hexdigest()
+
+
+def _compile(design: sd.DesignGraph, bounds: AttributeBounds, config: BuildConfig, arena: Arena | None, key: tuple):
+    spec = build_spec(design, bounds, config, arena)
+    model = spec.compile()
+    geo = limb_geometry(design, bounds, config)
+    names = [address_name(a) for a in geo.addresses]
+    joints = [model.joint(f"joint_{s}").id for s in names]
+    return RobotModel(
+        model=model,
+        n=design.n,
+        config=config,
+        geometry=geo,
+        torso_body=model.body("torso").id,
+        limb_body=np.array([model.body(f"limb_{s}").id for s in names], dtype=np.intp),
+        qpos_adr=model.jnt_qposadr[joints].astype(np.intp),
+        dof_adr=model.jnt_dofadr[joints].astype(np.intp),
+        touch_adr=np.array([model.sensor_adr[model.sensor(f"touch_{s}").id] for s in names], dtype=np.intp),
+        imu_adr=int(model.sensor_adr[model.sensor("torso_accel").id]),
+        init_height=float(model.body_pos[model.body("torso").id][2]),
+        key=key,
+    )
+
+
+class ModelCache:
+    """An LRU cache of compiled designs keyed by content: ``(design_digest, bounds, config, arena)``.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> D = sd.DesignGraph(2, 3); D.set_attributes(vectors=[[0.4, 0, 0], [-0.4, 0, 0]])
+    >>> cache = ModelCache(maxsize=4)
+    >>> cache.get(D) is cache.get(D.copy()), cache.hits, cache.misses
+    (True, 1, 1)
+    """
+
+    def __init__(self, maxsize: int = 256) -> None:
+        if isinstance(maxsize, bool) or not isinstance(maxsize, int) or maxsize < 1:
+            raise ValueError(f"maxsize must be an int >= 1, got {maxsize!r}")
+        self.maxsize = maxsize
+        self.hits = 0
+        self.misses = 0
+        self._store: OrderedDict[tuple, RobotModel] = OrderedDict()
+
+    def __len__(self) -> int:
+        return len(self._store)
+
+    def clear(self) -> None:
+        """Drop every entry and reset the counters."""
+        self._store.clear()
+        self.hits = self.misses = 0
+
+    def get(
+        self,
+        design: sd.DesignGraph,
+        bounds: AttributeBounds | None = None,
+        config: BuildConfig | None = None,
+        arena: Arena | None = None,
+    ) -> RobotModel:
+        """The compiled model of ``design``, compiling it only the first time its content is seen."""
+        bounds = AttributeBounds() if bounds is None else bounds
+        config = BuildConfig() if config is None else config
+        key = (design_digest(_check_design(design)), bounds, config, arena)
+        hit = self._store.get(key)
+        if hit is not None:
+            self.hits += 1
+            self._store.move_to_end(key)
+            return hit
+        self.misses += 1
+        out = _compile(design, bounds, config, arena, key)
+        self._store[key] = out
+        if len(self._store) > self.maxsize:
+            self._store.popitem(last=False)
+        return out
+
+
+default_cache = ModelCache()
+
+
+def compile_design(
+    design: sd.DesignGraph,
+    bounds: AttributeBounds | None = None,
+    config: BuildConfig | None = None,
+    arena: Arena | None = None,
+    cache: ModelCache | None = None,
+) -> RobotModel:
+    """Compile a design through a cache (default: the module's :data:`default_cache`).
+
+    >>> import symdesign as sd
+    >>> D = sd.DesignGraph(1, 3); D.set_node((0,), vectors=[0.0, 0.0, -1.0])
+    >>> compile_design(D).model.nu
+    1
+    """
+    return (default_cache if cache is None else cache).get(design, bounds, config, arena)
+
+
+def to_mjcf(
+    design: sd.DesignGraph,
+    bounds: AttributeBounds | None = None,
+    config: BuildConfig | None = None,
+    arena: Arena | None = None,
+    path: str | os.PathLike | None = None,
+) -> str:
+    """The design's model as MJCF XML text (written to ``path`` too if given); it loads with
+    ``mujoco.MjModel.from_xml_string``.
+
+    >>> import symdesign as sd
+    >>> D = sd.DesignGraph(1, 3); D.set_node((0,), vectors=[1.0, 0.0, 0.0])
+    >>> xml = to_mjcf(D); mujoco.MjModel.from_xml_string(xml).nu
+    1
+    """
+    spec = build_spec(design, bounds, config, arena)
+    spec.compile()
+    xml = spec.to_xml()
+    if path is not None:
+        with open(path, "w") as f:
+            f.write(xml)
+    return xml
+
+
+def model_symmetric_elements(robot: RobotModel, atol: float = 1e-9) -> tuple[sd.GroupElement, ...]:
+    """The elements ``g`` of ``Dih_n`` (the robot's layout) that map the *compiled model* onto itself at ``qpos0``.
+
+    Read from the compiled model after ``mj_forward``, in the torso frame: ``g`` passes when for every limb ``v``
+    the limb ``w = alpha_g(v)`` exists and its body position is ``Q x_v`` (``Q = blockdiag(M(g), 1)``), its body
+    frame ``Q R_v Q^T``, its capsule centre ``Q c_v`` and axis ``+-Q a_v``, its hinge anchor ``Q p_v`` and axis
+    ``det(Q) Q axis_v`` (the hinge rule), and its geom size, mass, gear, joint range and damping equal ``v``'s.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> D = sd.DesignGraph(2, 3); D.set_attributes(vectors=[[0.6, 0.2, 0], [-0.6, -0.2, 0]])
+    >>> model_symmetric_elements(compile_design(D))
+    (e, rho^1)
+    """
+    m = robot.model
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    t = robot.torso_body
+    Rt, pt = d.xmat[t].reshape(3, 3), d.xpos[t]
+    bodies = robot.limb_body
+    geoms = np.array([m.body_geomadr[b] for b in bodies])
+    joints = np.array([m.body_jntadr[b] for b in bodies])
+
+    def local(x: np.ndarray) -> np.ndarray:
+        return (x - pt) @ Rt
+
+    xpos = local(d.xpos[bodies])
+    xmat = np.einsum("ji,njk->nik", Rt, d.xmat[bodies].reshape(-1, 3, 3))
+    gpos = local(d.geom_xpos[geoms])
+    gaxis = np.einsum("ji,nj->ni", Rt, d.geom_xmat[geoms].reshape(-1, 3, 3)[:, :, 2])
+    anchor = local(d.xanchor[joints])
+    jaxis = d.xaxis[joints] @ Rt
+    invariant = np.column_stack([
+        m.geom_size[geoms], m.body_mass[bodies], m.actuator_gear[:, 0], m.jnt_range[joints], m.dof_damping[
+            m.jnt_dofadr[joints]],
+    ])
+    group = sd.Dihedral(robot.n, robot.config.layout)
+    index = {a: i for i, a in enumerate(robot.geometry.addresses)}
+    out = []
+    for g, Q in zip(group.elements, group.matrices(3)):
+        sigma = g.permutation
+        try:
+            img = np.array([index[(sigma[a[0]], *a[1:])] for a in robot.geometry.addresses])
+        except KeyError:
+            continue
+        det = np.linalg.det(Q)
+        ok = (
+            np.allclose(xpos[img], xpos @ Q.T, atol=atol)
+            and np.allclose(xmat[img], Q @ xmat @ Q.T, atol=atol)
+            and np.allclose(gpos[img], gpos @ Q.T, atol=atol)
+            and np.allclose(np.abs(np.sum(gaxis[img] * (gaxis @ Q.T), axis=1)), 1.0, atol=atol)
+            and np.allclose(anchor[img], anchor @ Q.T, atol=atol)
+            and np.allclose(jaxis[img], det * jaxis @ Q.T, atol=atol)
+            and np.allclose(invariant[img], invariant, atol=atol)
+        )
+        if ok:
+            out.append(g)
+    return tuple(out)
+
+
+# --------------------------------------------------------------------------------------------------- importer
+@dataclass(frozen=True)
+class ImportedRobot:
+    """An existing robot as a design: the design (normalised attributes), and the bounds and build config that
+    rebuild it (``attach_radius``, ``torso_radius`` and ``layout`` taken from the source)."""
+
+    design: sd.DesignGraph
+    bounds: AttributeBounds
+    config: BuildConfig
+
+
+def ant_xml_path() -> str:
+    """The path of gymnasium's bundled ``ant.xml`` (the paper's "Handcrafted Robot")."""
+    import gymnasium
+
+    return os.path.join(os.path.dirname(gymnasium.__file__), "envs", "mujoco", "assets", "ant.xml")
+
+
+def import_mjcf_robot(
+    path: str | os.PathLike,
+    torso: str = "torso",
+    bounds: AttributeBounds | None = None,
+    config: BuildConfig | None = None,
+    atol: float = 1e-6,
+) -> ImportedRobot:
+    """Turn an MJCF robot of hinged capsule limbs below a free torso into a design.
+
+    Every body below ``torso`` with a hinge joint becomes a node; its parent is the nearest ancestor with a hinge
+    (root slot if none). The offset is the vector from the hinge anchor to the farther end of the body's capsule,
+    at ``qpos0`` in the torso frame; gear comes from the joint's motor (its first gear entry), radius from the
+    capsule, ``ext_start`` from the capsule's part behind the anchor. Root slots are matched to the slot angles
+    of the layout (``"plus"`` or ``"cross"``) that fits the anchors' angles (within ``atol``); fixed capsules between
+    torso and root joints become the struts of ``attach_radius``. Joint axes and ranges of the source are not
+    attributes: the rebuilt robot follows this module's hinge rule. Attributes are rounded to 12 decimals, which
+    removes the forward kinematics' rounding noise (a symmetric source gives an exactly symmetric design).
+
+    Raises
+    ------
+    ValueError
+        The source has no such torso, a hinged body without a capsule, root joints at different distances, or root
+        anchors at angles fitting neither layout, or attributes beyond ``bounds``.
+
+    Examples
+    --------
+    >>> r = import_mjcf_robot(ant_xml_path())
+    >>> r.design.nodes, r.config.layout
+    (((0,), (1,), (2,), (3,), (0, 0), (1, 0), (2, 0), (3, 0)), 'cross')
+    """
+    bounds = AttributeBounds() if bounds is None else bounds
+    base = BuildConfig() if config is None else config
+    model = mujoco.MjModel.from_xml_path(os.fspath(path))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    try:
+        t = model.body(torso).id
+    except KeyError as err:
+        raise ValueError(f"the robot in {path} has no body named {torso!r} (torso=...)") from err
+    R, p0 = data.xmat[t].reshape(3, 3), data.xpos[t]
+    hinge_of: dict[int, int] = {}
+    for j in range(model.njnt):
+        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE:
+            hinge_of.setdefault(int(model.jnt_bodyid[j]), j)
+    motor_gear = {int(model.actuator_trnid[a, 0]): float(model.actuator_gear[a, 0]) for a in range(model.nu)}
+
+    def hinged_ancestor(b: int) -> int:
+        b = int(model.body_parentid[b])
+        while b != t and b not in hinge_of:
+            b = int(model.body_parentid[b])
+        return b
+
+    limbs = [b for b in sorted(hinge_of) if _descends(model, b, t)]
+    rows = {}
+    for b in limbs:
+        caps = [g for g in _body_geoms(model, b) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE]
+        if not caps:
+            raise ValueError(f"body {model.body(b).name!r} has a hinge but no capsule geom")
+        g = caps[0]
+        anchor = R.T @ (data.xanchor[hinge_of[b]] - p0)
+        axis = R.T @ data.geom_xmat[g].reshape(3, 3)[:, 2]
+        centre = R.T @ (data.geom_xpos[g] - p0)
+        ends = [centre + model.geom_size[g, 1] * axis, centre - model.geom_size[g, 1] * axis]
+        far, near = sorted(ends, key=lambda e: -np.linalg.norm(e - anchor))
+        rows[b] = dict(
+            anchor=anchor,
+            offset=far - anchor,
+            radius=float(model.geom_size[g, 0]),
+            ext=max(0.0, float(np.dot(anchor - near, (far - anchor) / np.linalg.norm(far - anchor)))),
+            gear=motor_gear.get(hinge_of[b], float(np.mean(bounds.gear))),
+        )
+    roots = [b for b in limbs if hinged_ancestor(b) == t]
+    radii = np.array([np.linalg.norm(rows[b]["anchor"][:2]) for b in roots])
+    if not len(roots) or np.ptp(radii) > atol:
+        raise ValueError(f"the root joints of {path} must all sit at one distance from the torso axis, got {radii}")
+    n = len(roots)
+    angles = {b: np.arctan2(rows[b]["anchor"][1], rows[b]["anchor"][0]) for b in roots}
+    slot_of = layout = None
+    for candidate in ("plus", "cross"):
+        slots = sd.Dihedral(n, candidate).slot_angles()
+        match = {b: int(np.argmin(np.abs(np.angle(np.exp(1j * (slots - a)))))) for b, a in angles.items()}
+        err = max(abs(np.angle(np.exp(1j * (slots[match[b]] - a)))) for b, a in angles.items())
+        if err <= atol and len(set(match.values())) == n:
+            slot_of, layout = match, candidate
+            break
+    if slot_of is None:
+        raise ValueError(f"the root joints of {path} sit at angles {sorted(angles.values())} fitting no slot layout")
+    torso_geoms = [g for g in _body_geoms(model, t) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE]
+    torso_radius = float(model.geom_size[torso_geoms[0], 0]) if torso_geoms else base.torso_radius
+    design = sd.DesignGraph(n, scalar_dim=3, vector_dim=3)
+    address = {b: (slot_of[b],) for b in roots}
+    children: dict[int, list[int]] = {}
+    for b in limbs:
+        if b not in address:
+            children.setdefault(hinged_ancestor(b), []).append(b)
+    order = sorted(roots, key=lambda b: slot_of[b])
+    while order:
+        b = order.pop(0)
+        r = rows[b]
+        phys = [[r["gear"], r["radius"], r["ext"]]]
+        design.set_node(address[b], scalars=np.round(bounds.scalars_from_physical(phys)[0], 12),
+                        vectors=np.round(bounds.vectors_from_physical(r["offset"]), 12) + 0.0)
+        for c in children.get(b, []):
+            address[c] = design.add_child(address[b])
+            order.append(c)
+    config = dataclasses.replace(base, layout=layout, torso_radius=torso_radius, attach_radius=float(np.mean(radii)))
+    limb_geometry(design, bounds, config)  # bounds check with named errors
+    return ImportedRobot(design=design, bounds=bounds, config=config)
+
+
+def _body_geoms(model: mujoco.MjModel, b: int) -> range:
+    return range(model.body_geomadr[b], model.body_geomadr[b] + model.body_geomnum[b])
+
+
+def _descends(model: mujoco.MjModel, b: int, ancestor: int) -> bool:
+    while b > 0:
+        b = int(model.body_parentid[b])
+        if b == ancestor:
+            return True
+    return False
+
+
+def import_ant(bounds: AttributeBounds | None = None, config: BuildConfig | None = None) -> ImportedRobot:
+    """Gymnasium's Ant as a design: 4 root slots in the cross layout, two limbs per leg (hip, ankle).
+
+    Its geometry is fully symmetric, so its stabilizer is the whole ``Dih_4`` (``H_{1,0}``):
+
+    >>> r = import_ant()
+    >>> sd.stabilizer(r.design, layout=r.config.layout, atol=0.0).name
+    'H_{1,0}'
+    """
+    return import_mjcf_robot(ant_xml_path(), bounds=bounds, config=config)

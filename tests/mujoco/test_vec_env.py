@@ -1,0 +1,82 @@
+"""The vectorised environment: batching, padding, agreement with the single env, autoreset, design swaps."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("mujoco")
+gymnasium = pytest.importorskip("gymnasium")
+
+from gymnasium.vector import AutoresetMode  # noqa: E402
+
+from sard import tasks, vec_env  # noqa: E402
+
+
+def test_matches_single_envs_with_padding(quad_design, random_design):
+    designs = [quad_design, random_design(4, seed=5), quad_design]
+    venv = vec_env.SardVectorEnv("PointNav", designs, max_episode_steps=20)
+    assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
+    singles = [tasks.PointNavEnv(D, max_episode_steps=20) for D in designs]
+    obs, _ = venv.reset(seed=3)
+    assert venv.observation_space.contains(obs)
+    for b, env in enumerate(singles):
+        ref, _ = env.reset(seed=3 + b)
+        np.testing.assert_allclose(obs["nodes"][b, : len(designs[b]) + 1], ref["nodes"], rtol=1e-6, atol=1e-6)
+    rng = np.random.default_rng(0)
+    for _ in range(4):
+        actions = rng.uniform(-1, 1, venv.action_space.shape).astype(np.float32)
+        obs, rewards, terminated, truncated, info = venv.step(actions)
+        for b, env in enumerate(singles):
+            N = len(designs[b])
+            ref, r, *_ = env.step(actions[b, :N])
+            np.testing.assert_allclose(obs["nodes"][b, : N + 1], ref["nodes"], rtol=1e-6, atol=1e-6)
+            np.testing.assert_allclose(obs["global"][b], ref["global"], rtol=1e-6, atol=1e-6)
+            np.testing.assert_array_equal(obs["edge_index"][b, :, :N], ref["edge_index"])
+            assert np.all(obs["edge_index"][b, :, N:] == -1) and np.all(obs["nodes"][b, N + 1 :] == 0)
+            assert obs["node_mask"][b].sum() == N + 1
+            assert rewards[b] == pytest.approx(r, rel=1e-9)
+    assert info["goal_distance"].shape == (3,) and info["_goal_distance"].all()
+
+
+def test_next_step_autoreset(quad_design):
+    venv = vec_env.SardVectorEnv("LocomotionFlat", [quad_design] * 2, max_episode_steps=2)
+    first, _ = venv.reset(seed=0)
+    zero = np.zeros(venv.action_space.shape, dtype=np.float32)
+    for _ in range(2):
+        _, _, _, truncated, _ = venv.step(zero)
+    assert truncated.all()
+    obs, rewards, terminated, truncated, _ = venv.step(zero)  # the autoreset step
+    assert not terminated.any() and not truncated.any() and np.all(rewards == 0)
+    assert obs["global"][:, 0] == pytest.approx(first["global"][:, 0], abs=0.05)  # back at the start height
+    _, _, _, truncated, _ = venv.step(zero)
+    assert not truncated.any()
+
+
+def test_partial_reset_and_design_swap(quad_design, random_design):
+    venv = vec_env.SardVectorEnv("LocomotionFlat", [quad_design] * 2, max_nodes=12, max_episode_steps=5)
+    venv.reset(seed=0)
+    other = random_design(4, seed=8, max_nodes=10)
+    obs, _ = venv.reset(seed=1, options={"designs": [None, other], "reset_mask": [False, True]})
+    assert obs["node_mask"].sum(axis=1).tolist() == [9, len(other) + 1]
+    venv.step(venv.action_space.sample())
+    too_big = quad_design.copy()
+    for _ in range(5):
+        too_big.set_node(too_big.add_child((0, 0)), vectors=[0.0, 0.0, -0.5])
+    with pytest.raises(ValueError, match=r"designs\[0\] has 13 limbs, more than max_nodes = 12"):
+        venv.reset(options={"designs": [too_big, None]})
+    with pytest.raises(ValueError, match="more than max_nodes = 8"):
+        vec_env.SardVectorEnv("LocomotionFlat", [quad_design, other], max_nodes=8)
+
+
+def test_bad_inputs(quad_design):
+    with pytest.raises(ValueError, match="unknown task"):
+        vec_env.SardVectorEnv("Fly", [quad_design])
+    with pytest.raises(ValueError, match="at least one design"):
+        vec_env.SardVectorEnv("PointNav", [])
+    venv = vec_env.SardVectorEnv("PointNav", [quad_design] * 2)
+    venv.reset(seed=0)
+    with pytest.raises(ValueError, match="actions must have shape"):
+        venv.step(np.zeros((3, 8)))
+    with pytest.raises(ValueError, match="unknown reset options"):
+        venv.reset(options={"design": quad_design})
