@@ -17,7 +17,14 @@ from symdesign import testing
 from symdesign.distributions import SymmetricCategorical, SymmetricNormal
 from symdesign.testing import strategies as sst
 
-torch.set_default_dtype(torch.float64)
+
+@pytest.fixture(autouse=True)
+def float64_default():
+    """These tests compare densities to 1e-7: float64 by default here, restored afterwards for other modules."""
+    old = torch.get_default_dtype()
+    torch.set_default_dtype(torch.float64)
+    yield
+    torch.set_default_dtype(old)
 
 
 @st.composite

@@ -25,6 +25,7 @@ from .maps import (
     symmetrize_scalars,
     symmetrize_skeleton,
 )
+from .search import SearchRecord, SymmetrySearch
 
 __version__ = "0.1.0"
 
@@ -37,9 +38,11 @@ __all__ = [
     "Midpoint",
     "Orbits",
     "Point",
+    "SearchRecord",
     "SkeletonAction",
     "SkeletonClosureError",
     "Subgroup",
+    "SymmetrySearch",
     "SymmetrySpace",
     "apply_skeleton_actions",
     "divisors",

@@ -239,8 +239,9 @@ def _pad(a: np.ndarray, shape: tuple[int, ...], fill: Any) -> np.ndarray:
     return out
 
 
-def _batch_blocks(batch: DesignBatch, vector: bool, device: torch.device, dtype: torch.dtype) -> dict[str, Any]:
-    """The packed blocks of every design of ``batch``, as tensors on ``device`` (cached on the batch)."""
+def _batch_blocks(batch: DesignBatch, vector: bool, device: torch.device, dtype: torch.dtype) -> list[dict[str, Any]]:
+    """The packed blocks of every design of ``batch`` as tensors on ``device``, in groups of equal coordinate count
+    (1, 2, or more: closed forms for the first two), each padded only to its own sizes; cached on the batch."""
     cache = batch.__dict__.setdefault("_dist_cache", {})
     key = ("blocks", vector, str(device), dtype)
     if key in cache:
@@ -252,24 +253,39 @@ def _batch_blocks(batch: DesignBatch, vector: bool, device: torch.device, dtype:
     nodes, H, coord_rep, A, kmask, block_rep = [], [], [], [], [], []
     for p, off in zip(parts, batch.offsets[:-1]):
         nb = len(p.block_rep)
-        nodes.append(np.where(_pad(p.nodes, (nb, L), -1) >= 0, _pad(p.nodes, (nb, L), -1) + off, -1))
+        padded = _pad(p.nodes, (nb, L), -1)
+        nodes.append(np.where(padded >= 0, padded + off, -1))
         H.append(_pad(p.H, (nb, K, L, d), 0.0))
         coord_rep.append(_pad(p.coord_rep, (nb, K), 0) + off)
         A.append(_pad(p.A, (nb, K, d), 0.0))
         kmask.append(_pad(p.kmask, (nb, K), False))
         block_rep.append(p.block_rep + off)
-    nodes_np = np.concatenate(nodes)
-    out = {
-        "nodes": torch.as_tensor(np.maximum(nodes_np, 0), device=device),
-        "lmask": torch.as_tensor(nodes_np >= 0, device=device),
-        "H": torch.as_tensor(np.concatenate(H), dtype=dtype, device=device),
-        "coord_rep": torch.as_tensor(np.concatenate(coord_rep), device=device),
-        "A": torch.as_tensor(np.concatenate(A), dtype=dtype, device=device),
-        "kmask": torch.as_tensor(np.concatenate(kmask), device=device),
-        "block_rep": torch.as_tensor(np.concatenate(block_rep), device=device),
-    }
-    cache[key] = out
-    return out
+    nodes_np, H_np, kmask_np = np.concatenate(nodes), np.concatenate(H), np.concatenate(kmask)
+    coord_np, A_np, brep_np = np.concatenate(coord_rep), np.concatenate(A), np.concatenate(block_rep)
+    k_all = kmask_np.sum(1)
+    groups = []
+    for rows in (np.flatnonzero(k_all == 1), np.flatnonzero(k_all == 2), np.flatnonzero(k_all > 2)):
+        if not len(rows):
+            continue
+        Kg = int(k_all[rows].max())
+        Lg = int((nodes_np[rows] >= 0).sum(1).max())
+        g_nodes = nodes_np[rows, :Lg]
+        g = {
+            "nodes": torch.as_tensor(np.maximum(g_nodes, 0), device=device),
+            "H_flat": torch.as_tensor(H_np[rows, :Kg, :Lg].reshape(len(rows), Kg, Lg * d), dtype=dtype,
+                                      device=device),
+            "lmask_flat": torch.as_tensor(np.repeat(g_nodes >= 0, d, axis=1), dtype=dtype, device=device),
+            "coord_rep": torch.as_tensor(coord_np[rows, :Kg], device=device),
+            "A": torch.as_tensor(A_np[rows, :Kg], dtype=dtype, device=device),
+            "kmask": torch.as_tensor(kmask_np[rows, :Kg], device=device),
+            "block_rep": torch.as_tensor(brep_np[rows], device=device),
+            "k": torch.as_tensor(k_all[rows], dtype=dtype, device=device),
+            "d": d,
+        }
+        g["pad_eye"] = torch.diag_embed((~g["kmask"]).to(dtype))
+        groups.append(g)
+    cache[key] = groups
+    return groups
 
 
 # -------------------------------------------------------------------------------------- continuous
@@ -289,6 +305,10 @@ class SymmetricNormal:
         the exact push-forward density. ``"representative"`` (scalars only): copy each representative's draw,
         scored at the representatives. ``"raw"`` (vectors only): sample and score the base sample; the environment
         applies :meth:`apply` of it.
+    validate_args : bool, optional
+        Check in ``log_prob`` that a push-forward value lies in the symmetric subspace (``-inf`` where not). Like
+        torch's own flag it defaults to ``torch.distributions.Distribution``'s global setting; turn it off in hot
+        PPO loops whose values come from :meth:`sample`.
 
     Examples
     --------
@@ -303,7 +323,8 @@ class SymmetricNormal:
     torch.Size([4, 2])
     """
 
-    def __init__(self, base: Normal, batch: DesignBatch, kind: str = "vector", mode: str = "pushforward") -> None:
+    def __init__(self, base: Normal, batch: DesignBatch, kind: str = "vector", mode: str = "pushforward",
+                 validate_args: bool | None = None) -> None:
         if not isinstance(base, Normal):
             raise TypeError(f"base must be a torch.distributions.Normal, got {type(base).__name__}")
         self.batch = _check_batch(batch)
@@ -318,6 +339,7 @@ class SymmetricNormal:
         if kind == "vector" and base.batch_shape[-1] not in (2, 3):
             raise ValueError(f"vector attributes must have width 2 or 3, got {base.batch_shape[-1]}")
         self.base, self.kind, self.mode = base, kind, mode
+        self.validate = torch.distributions.Distribution._validate_args if validate_args is None else validate_args
         self.rep, self.is_rep = _rep_tensors(batch, base.loc.device)
 
     # ---------------------------------------------------------------------------------------- maps
@@ -416,14 +438,14 @@ class SymmetricNormal:
         N = loc.shape[-2]
         total = None
         for cols, vector in parts:
-            blocks = _batch_blocks(self.batch, vector, loc.device, loc.dtype)
-            lp = _block_log_prob(blocks, loc[..., cols], scale[..., cols],
-                                 None if value is None else value[..., cols], entropy)
-            if total is None:
-                total = lp.new_zeros((*lp.shape[:-1], N))
-            total = total.index_add(total.ndim - 1, blocks["block_rep"], lp)
+            for blocks in _batch_blocks(self.batch, vector, loc.device, loc.dtype):
+                lp = _block_log_prob(blocks, loc[..., cols], scale[..., cols],
+                                     None if value is None else value[..., cols], entropy)
+                if total is None:
+                    total = lp.new_zeros((*lp.shape[:-1], N))
+                total = total.index_add(total.ndim - 1, blocks["block_rep"], lp)
         shape = (*total.shape, D)
-        if value is not None:  # the applied action must lie in the symmetric subspace of the lower groups
+        if value is not None and self.validate:  # the applied action must lie in the symmetric subspace
             ref, v = _lower_only(self.batch), value.detach()
             back = ref.project_vectors(v) if self.kind == "vector" else ref.symmetrize_scalars(v, mode="mean")
             tol = 1e-4 if loc.dtype == torch.float32 else 1e-8
@@ -443,21 +465,38 @@ def _lower_only(batch: DesignBatch) -> DesignBatch:
 
 def _block_log_prob(blocks: dict[str, Any], loc: torch.Tensor, scale: torch.Tensor, value: torch.Tensor | None,
                     entropy: bool) -> torch.Tensor:
-    """Log-density (or entropy) of each block's coordinates ``c ~ N(H mu, H diag(sigma^2) H^T)``."""
-    nodes, lmask, H, kmask = blocks["nodes"], blocks["lmask"], blocks["H"], blocks["kmask"]
-    mu = loc.index_select(-2, nodes.reshape(-1)).reshape(*loc.shape[:-2], *nodes.shape, loc.shape[-1])
-    var = (scale**2).index_select(-2, nodes.reshape(-1)).reshape(mu.shape) * lmask[..., None]
-    cov = torch.einsum("bkld,...bld,bjld->...bkj", H, var, H)
-    eye = torch.diag_embed((~kmask).to(cov.dtype))
-    chol = torch.linalg.cholesky(cov + eye)
-    logdet = 2 * torch.log(torch.diagonal(chol, dim1=-2, dim2=-1)).sum(-1)
-    k = kmask.sum(-1).to(cov.dtype)
+    """Log-density (or entropy) of each block's coordinates ``c ~ N(H mu, H diag(sigma^2) H^T)``.
+
+    Blocks of one or two coordinates (every block at a subgroup point) use closed forms; larger blocks (at
+    midpoints) a batched Cholesky factorisation."""
+    nodes, Hf, kmask, d = blocks["nodes"], blocks["H_flat"], blocks["kmask"], blocks["d"]
+    nb, K = kmask.shape
+    L = nodes.shape[1]
+    flat = nodes.reshape(-1)
+    var = (scale**2).index_select(-2, flat).reshape(*scale.shape[:-2], nb, L * d) * blocks["lmask_flat"]
+    cov = (Hf * var[..., None, :]) @ Hf.transpose(-1, -2) + blocks["pad_eye"]  # (..., nb, K, K)
+    k = blocks["k"]
+    if K == 1:
+        logdet = torch.log(cov[..., 0, 0])
+    elif K == 2:
+        a, b, c = cov[..., 0, 0], cov[..., 0, 1], cov[..., 1, 1]
+        det = a * c - b * b
+        logdet = torch.log(det)
+    else:
+        chol = torch.linalg.cholesky(cov)
+        logdet = 2 * torch.log(torch.diagonal(chol, dim1=-2, dim2=-1)).sum(-1)
     if entropy:
         return 0.5 * logdet + 0.5 * k * (1 + _LOG_2PI)
-    mean = torch.einsum("bkld,...bld->...bk", H, mu)
+    mu = loc.index_select(-2, flat).reshape(*loc.shape[:-2], nb, L * d, 1)
+    mean = (Hf @ mu)[..., 0]  # (..., nb, K)
     rep = blocks["coord_rep"]
-    y = value.index_select(-2, rep.reshape(-1)).reshape(*value.shape[:-2], *rep.shape, value.shape[-1])
-    c = torch.einsum("bkd,...bkd->...bk", blocks["A"], y)
-    diff = (c - mean) * kmask
-    sol = torch.linalg.solve_triangular(chol, diff[..., None], upper=False)[..., 0]
-    return -0.5 * (sol**2).sum(-1) - 0.5 * logdet - 0.5 * k * _LOG_2PI
+    y = value.index_select(-2, rep.reshape(-1)).reshape(*value.shape[:-2], nb, K, d)
+    diff = ((blocks["A"] * y).sum(-1) - mean) * kmask
+    if K == 1:
+        quad = diff[..., 0] ** 2 / cov[..., 0, 0]
+    elif K == 2:
+        x0, x1 = diff[..., 0], diff[..., 1]
+        quad = (c * x0 * x0 - 2 * b * x0 * x1 + a * x1 * x1) / det
+    else:
+        quad = (torch.linalg.solve_triangular(chol, diff[..., None], upper=False)[..., 0] ** 2).sum(-1)
+    return -0.5 * quad - 0.5 * logdet - 0.5 * k * _LOG_2PI
