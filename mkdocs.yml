@@ -6,6 +6,7 @@ nav:
   - Home: index.md
   - Concepts: concepts.md
   - Symmetric designs: symmetric-designs.md
+  - Adapters and search: adapters.md
   - API reference: api.md
   - Errata: errata.md
 plugins:
@@ -13,7 +14,7 @@ plugins:
   - mkdocstrings:
       handlers:
         python:
-          paths: [src]
+          paths: [src, .]
           options:
             docstring_style: numpy
             show_source: false
