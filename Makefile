@@ -32,7 +32,7 @@ docs: install
 
 # Build the wheel, install it into a fresh venv WITHOUT torch or mujoco, import the core and the adapters.
 wheel-check: install
-	rm -rf dist build/wheel-venv
+	rm -rf dist build
 	$(PY) -m build --wheel -q -o dist .
 	$(PYTHON) -m venv build/wheel-venv
 	build/wheel-venv/bin/python -m pip --disable-pip-version-check -q install dist/symdesign-*.whl
