@@ -17,7 +17,7 @@ from symdesign import testing
 def build(n: int, K: int = 3) -> tuple[float, int, int, int]:
     """Seconds to enumerate the subgroups, build the lattice graph and the K-space (points and graph) from scratch."""
     group_module._GROUPS.pop((n, "plus"), None)  # forget the memoised group
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     G = sd.Dihedral(n)
     subs = G.subgroups()
     L = G.lattice()
@@ -25,19 +25,19 @@ def build(n: int, K: int = 3) -> tuple[float, int, int, int]:
     S = sd.SymmetrySpace(G, K)
     S.points  # noqa: B018
     S.graph  # noqa: B018
-    return time.perf_counter() - t0, len(subs), L.graph.number_of_edges(), len(S.points)
+    return time.process_time() - t0, len(subs), L.graph.number_of_edges(), len(S.points)
 
 
 def brute(n: int) -> float:
     """Seconds for brute force: closures of all pairs, inclusion of all pairs, transitive reduction."""
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     G = sd.Dihedral(n)
     sets = list(testing.brute_force_subgroups(G))
     inc = nx.DiGraph()
     inc.add_nodes_from(sets)
     inc.add_edges_from((a, b) for a in sets for b in sets if a < b)
     nx.transitive_reduction(inc)
-    return time.perf_counter() - t0
+    return time.process_time() - t0
 
 
 def best_of(fn, *args, repeat: int = 3):

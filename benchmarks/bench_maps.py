@@ -1,7 +1,8 @@
 """Benchmark: the index-form symmetry maps against the paper's formula computed with dense matrices.
 
 Run: ``python benchmarks/bench_maps.py``. Every ratio is against a baseline measured in the same run; asserts
-nothing. Threads are pinned to 1 so that numbers are comparable between machines.
+nothing. Threads are pinned to 1 and times are CPU time of this process, so that other load on the machine
+barely moves the numbers.
 """
 
 from __future__ import annotations
@@ -23,10 +24,10 @@ def timeit(fn, repeat: int = 7, number: int = 3) -> float:
     fn()
     best = float("inf")
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(number):
             fn()
-        best = min(best, (time.perf_counter() - t0) / number)
+        best = min(best, (time.process_time() - t0) / number)
     return best
 
 

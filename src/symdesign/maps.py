@@ -215,7 +215,7 @@ class _Side:
             C = self.C.astype(dtype)
             coefs = (Bs[:, 0, 0], Bs[:, 0, 1], Bs[:, 1, 0], Bs[:, 1, 1], inv[self.sort],
                      C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1])
-            self._cache[key] = tuple(np.ascontiguousarray(a)[:, None] for a in coefs)  # (N, 1): broadcast over R
+            self._cache[key] = tuple(np.ascontiguousarray(a) for a in coefs)  # contiguous: strided is slower
         return self._cache[key]
 
     def torch(self, device: Any, dtype: Any) -> tuple[Any, ...]:
@@ -440,57 +440,29 @@ def _float_dtype(x: Any) -> Any:
     return x.dtype if x.is_floating_point() else torch.float64
 
 
-def _segment_sum(side: _Side, w: np.ndarray) -> np.ndarray:
-    """Per-orbit sums of ``w`` (shape ``(d, N, R)``, nodes in orbit-sorted order), shape ``(d, n_orbits, R)``.
-
-    Long rows (a leading batch, ``R > 1``) reduce fastest with ``reduceat``; single rows (a packed ragged batch)
-    with one ``bincount`` over all components."""
-    d, N, R = w.shape
-    if R > 1:
-        return np.add.reduceat(w, side.starts, axis=1)
-    flat = np.repeat(np.arange(side.n_orbits), np.diff(np.append(side.starts, N)))
-    flat = (flat[None, :] + side.n_orbits * np.arange(d)[:, None]).ravel()
-    tot = np.bincount(flat, weights=w.ravel(), minlength=d * side.n_orbits)
-    return tot.astype(w.dtype, copy=False).reshape(d, side.n_orbits, 1)
-
-
-def _to_soa(x: np.ndarray, index: np.ndarray) -> np.ndarray:
-    """``(..., N, d)`` -> ``(d, N, R)`` contiguous, nodes gathered by ``index``: every later step runs on
-    contiguous memory (strided per-component arithmetic is several times slower)."""
-    lead = x.shape[:-2]
-    R = int(np.prod(lead)) if lead else 1
-    y = np.take(x.reshape(R, x.shape[-2], x.shape[-1]), index, axis=1)  # (R, N, d)
-    return np.ascontiguousarray(y.transpose(2, 1, 0))
-
-
-def _from_soa(y: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-    """Inverse layout of :func:`_to_soa` (without the gather)."""
-    return np.ascontiguousarray(y.transpose(2, 1, 0)).reshape(shape)
-
-
 def _project_side(side: _Side, z: Any) -> Any:
     """``Pi_G`` of one side: ``out_v = C_v sum_{u in orbit(v)} B_u z_u`` (the z-coordinate: the orbit mean)."""
     if _numel(z) == 0:
         return z * 1
     if _kind(z) == "numpy":
         b00, b01, b10, b11, inv, c00, c01, c10, c11 = side.numpy(z.dtype)
-        w = _to_soa(z, side.sort)  # (d, N, R), orbit-sorted, transformed in place
-        x, y = w[0], w[1]
+        w = np.take(z, side.sort, axis=-2)  # an orbit-contiguous copy, transformed in place (few temporaries)
+        x, y = w[..., 0], w[..., 1]
         tmp = x * b10
         x *= b00
         x += b01 * y
         y *= b11
         y += tmp
-        if len(w) == 3:
-            w[2] *= inv
-        g = np.take(_segment_sum(side, w), side.orbit_id, axis=1)  # (d, N, R) in node order
-        x, y = g[0], g[1]
+        if w.shape[-1] == 3:
+            w[..., 2] *= inv
+        out = np.take(np.add.reduceat(w, side.starts, axis=-2), side.orbit_id, axis=-2)
+        x, y = out[..., 0], out[..., 1]
         tmp = x * c10
         x *= c00
         x += c01 * y
         y *= c11
         y += tmp
-        return _from_soa(g, z.shape)
+        return out
     import torch
 
     b00, b01, b10, b11, inv, c00, c01, c10, c11, oid, _ = side.torch(z.device, z.dtype)
@@ -509,9 +481,9 @@ def _mean_side(side: _Side, s: Any) -> Any:
     if _numel(s) == 0:
         return s * 1
     if _kind(s) == "numpy":
-        w = _to_soa(s, side.sort)
-        w *= side.numpy(s.dtype)[4]
-        return _from_soa(np.take(_segment_sum(side, w), side.orbit_id, axis=1), s.shape)
+        w = np.take(s, side.sort, axis=-2)
+        w *= side.numpy(s.dtype)[4][:, None]
+        return np.take(np.add.reduceat(w, side.starts, axis=-2), side.orbit_id, axis=-2)
     parts = side.torch(s.device, s.dtype)
     inv, oid = parts[4], parts[9]
     w = s * inv[:, None]
