@@ -262,6 +262,8 @@ def test_map_errors():
     D.add_child((0,))
     with pytest.raises(sd.SkeletonClosureError, match="maps node \\(0, 0\\) to \\(1, 0\\)"):
         sd.project_vectors(D, G.subgroup("H_1"), np.zeros((5, 2)))
+    with pytest.raises(ValueError, match="at least one design"):
+        sd.DesignBatch([], G.trivial)
     with pytest.raises(ValueError, match="one point per design"):
         sd.DesignBatch([D, D], [G.trivial])
     with pytest.raises(ValueError, match="designs\\[1\\] has n = 3"):

@@ -265,6 +265,8 @@ class DesignBatch:
     def __init__(self, designs: Sequence[DesignGraph], points: Point | Sequence[Point]) -> None:
         if isinstance(designs, DesignGraph) or not isinstance(designs, Sequence):
             raise TypeError("designs must be a sequence of DesignGraph (use the map functions for one design)")
+        if not designs:
+            raise ValueError("designs must hold at least one design")
         if isinstance(points, (Subgroup, Midpoint)):
             points = [points] * len(designs)
         points = list(points)
