@@ -7,6 +7,7 @@ nav:
   - Concepts: concepts.md
   - Symmetric designs: symmetric-designs.md
   - Adapters and search: adapters.md
+  - MuJoCo pipeline: mujoco.md
   - API reference: api.md
   - Errata: errata.md
 plugins:
