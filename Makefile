@@ -43,6 +43,8 @@ wheel-check: install
 bench: install
 	$(PY) benchmarks/bench_lattice.py
 	$(PY) benchmarks/bench_maps.py
+	$(PY) benchmarks/bench_distributions.py
+	$(PY) benchmarks/bench_nge.py
 
 demo: install
 	$(PY) examples/demo.py
