@@ -47,7 +47,7 @@ bench: install
 	$(PY) benchmarks/bench_nge.py
 
 demo: install
-	$(PY) examples/demo.py
+	PYTHONPATH=examples $(PY) -m sard.demo
 
 clean:
 	rm -rf $(VENV) build dist site

@@ -1,7 +1,7 @@
 """A two-minute tour of symdesign: Dih_4's lattice, its K = 3 symmetry space, and an asymmetric robot made
 symmetric.
 
-Run with ``make demo`` (or ``python examples/demo.py``).
+Run with ``python examples/tour.py``.
 """
 
 from __future__ import annotations
