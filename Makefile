@@ -15,7 +15,7 @@ PIP := $(PY) -m pip --disable-pip-version-check -q
 $(VENV)/.installed: pyproject.toml Makefile
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install "$(TORCH_SPEC)"
-	$(PIP) install -e ".[dev,torch,docs,mujoco]"
+	$(PIP) install -e ".[dev,torch,docs,mujoco,train]"
 	touch $@
 
 install: $(VENV)/.installed

@@ -8,7 +8,10 @@ Registered ids (``gymnasium.make(id, design=D, ...)``): ``symdesign/LocomotionFl
 Common rules (DERL's where the paper is silent): timestep 0.005 s, frame skip 4 (``dt = 0.02`` s), episodes of
 1,000 steps (truncated), control cost ``w_c ||a||^2`` with ``w_c = 1e-3``, termination when the torso falls (its
 height above the ground below it drops under ``fall_fraction`` of its height at ``qpos0``) or leaves the arena
-(closer than 1 m to its edge). Resets add uniform noise of ``reset_noise`` to the hinge angles and velocities.
+(closer than 1 m to its edge), or when the simulation diverges (MuJoCo's ``BADQACC`` warning, after which it
+resets the state, or a joint speed above :data:`DIVERGED_QVEL`; the step then earns no task reward, only the
+control cost, and ``info["unstable"]`` is set). Resets add uniform noise of ``reset_noise`` to the hinge angles and
+velocities.
 Terrain is regenerated per episode by writing ``model.hfield_data`` (each terrain env owns a copy of the cached
 model), never by recompiling. Goals and boxes are given in the torso frame.
 
@@ -61,6 +64,7 @@ from . import robots
 
 __all__ = [
     "Batch",
+    "DIVERGED_QVEL",
     "GLOBAL_DIM",
     "NODE_DIM",
     "NODE_FEATURES",
@@ -89,6 +93,9 @@ NODE_FEATURES = (
 NODE_DIM = len(NODE_FEATURES)
 GLOBAL_DIM = 16
 OBS_LIMIT = 1e6
+#: Joint speed (rad/s or m/s) beyond which a simulation counts as diverged (see :meth:`SardEnv.advance`); a damped
+#: walker stays far below it (random actions: about 20).
+DIVERGED_QVEL = 100.0
 
 
 @dataclass(frozen=True)
@@ -453,10 +460,17 @@ class SardEnv(gymnasium.Env):
         if a.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
         before = self.data.qpos[:3].copy()
+        badqacc = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number
         self.data.ctrl[:] = a  # MuJoCo clamps controls to ctrlrange [-1, 1]; the control cost uses a as given
         mujoco.mj_step(self.model, self.data, self.config.frame_skip)
         self._steps += 1
         reward, terminated, info = self.step_outcome(before, a)
+        # a diverged simulation (MuJoCo then resets the state, teleporting the torso) earns no task reward
+        unstable = (self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number != badqacc
+                    or not np.abs(self.data.qvel).max(initial=0.0) <= DIVERGED_QVEL)
+        info["unstable"] = unstable
+        if unstable:
+            reward, terminated = info["reward_ctrl"], True
         return reward, terminated, self._steps >= self.config.max_episode_steps, info
 
     def step_outcome(self, before: np.ndarray, action: np.ndarray) -> tuple[float, bool, dict[str, Any]]:

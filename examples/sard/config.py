@@ -1,0 +1,268 @@
+"""The one configuration of a training run (:class:`TrainConfig`), its two presets and its TOML file format.
+
+:meth:`TrainConfig.paper` holds the paper's Table 5 values (a full run: 50M steps, batch 50,000, minibatch 2,048,
+10 epochs, learning rates 5e-5 / 3e-4); :meth:`TrainConfig.cpu` (also the plain ``TrainConfig()``) is the small
+default that trains SARD on a 2-core laptop CPU in about ten minutes: 600,000 steps, 32 environments, batches of
+8,192 transitions, minibatches of 2,048, 2 epochs, episodes of 200 steps (so every environment's first episode
+finishes inside a batch), gamma 0.99, learning rates 3e-4 / 1e-3; the networks are Table 5's in both presets.
+
+A run saves its configuration as ``config.toml`` (:func:`save_toml`); :func:`load_toml` reads one back, and a
+hand-written file may set any subset of the fields on top of a preset (``preset = "paper"`` or ``"cpu"``, default
+``"cpu"``).
+
+Examples
+--------
+>>> cfg = TrainConfig(task="PointNav", seed=3)
+>>> TrainConfig.from_dict(cfg.to_dict()) == cfg
+True
+>>> TrainConfig(batch_size=-1)
+Traceback (most recent call last):
+...
+ValueError: TrainConfig.batch_size must be an int >= 1, got -1
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import tomllib
+from dataclasses import dataclass
+from typing import Any
+
+import symdesign as sd
+
+from . import tasks
+
+__all__ = ["TrainConfig", "load_toml", "save_toml"]
+
+_POSITIVE_INTS = ("n", "K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
+                  "batch_size", "minibatch_size", "epochs", "threads", "timesteps")
+_POSITIVE_FLOATS = ("lr_policy", "lr_value", "max_grad_norm")
+_UNIT_FLOATS = ("gamma", "gae_lambda", "epsilon")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything a training run depends on.
+
+    Attributes
+    ----------
+    task : str
+        A task short name of :data:`sard.tasks.TASKS` (``"LocomotionFlat"``, ...).
+    timesteps : int
+        The step budget: the run stops after the first iteration that reaches it. Counted are *all* stored
+        transitions, control steps (one MuJoCo env step each, frame skip 4) and design steps (6 per episode), see
+        :mod:`sard.train`.
+    seed : int
+        Seeds the networks, the environments, the minibatch order and the symmetry search.
+    symmetry : str
+        ``"search"`` (SARD), ``"fixed:<point name>"`` (e.g. ``"fixed:H_{2,0}"``) or ``"none"`` (the trivial group
+        throughout: Transform2Act-like).
+    K, unstructured, epsilon, estimator
+        The symmetry space and search (:class:`symdesign.search.SymmetrySearch`).
+    n, max_depth, max_children
+        The design space: ``Dih_n`` with ``n`` root slots, limb depth and children limits.
+    skeleton_steps : int
+        Skeleton design steps per episode (the attribute stage is always one step).
+    max_episode_steps : int
+        Control steps after which an episode is truncated (bootstrapped).
+    num_envs : int
+        Environments stepped together by the sampler (one batched forward per step).
+    batch_size, minibatch_size, epochs, gamma, gae_lambda, clip, lr_policy, lr_value, max_grad_norm
+        PPO with GAE.
+    gnn, jsmlp : tuple of int
+        The GraphConv widths and the joint-specialised MLP widths of every tower.
+    control_log_std, attribute_log_std : float
+        Initial log standard deviations of the Gaussian heads (learned, state-independent).
+    threads : int
+        ``torch.set_num_threads`` for the run (1 is fastest for these small networks on a laptop).
+    """
+
+    task: str = "LocomotionFlat"
+    timesteps: int = 600_000
+    seed: int = 0
+    symmetry: str = "search"
+    K: int = 3
+    unstructured: bool = False
+    epsilon: float = 0.01
+    estimator: str = "latest"
+    n: int = 4
+    max_depth: int = 3
+    max_children: int = 1
+    skeleton_steps: int = 5
+    max_episode_steps: int = 200
+    num_envs: int = 32
+    batch_size: int = 8192
+    minibatch_size: int = 2048
+    epochs: int = 2
+    gamma: float = 0.99
+    gae_lambda: float = 0.95
+    clip: float = 0.2
+    lr_policy: float = 3e-4
+    lr_value: float = 1e-3
+    max_grad_norm: float = 0.5
+    gnn: tuple[int, ...] = (64, 64, 64)
+    jsmlp: tuple[int, ...] = (128, 128)
+    control_log_std: float = -0.5
+    attribute_log_std: float = -0.5
+    threads: int = 1
+
+    def __post_init__(self) -> None:
+        if self.task not in tasks.TASKS:
+            raise ValueError(f"TrainConfig.task: unknown task {self.task!r}; the tasks are {sorted(tasks.TASKS)}")
+        for name in _POSITIVE_INTS:
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                raise ValueError(f"TrainConfig.{name} must be an int >= 1, got {v!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise ValueError(f"TrainConfig.seed must be an int >= 0, got {self.seed!r}")
+        for name in _POSITIVE_FLOATS:
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ValueError(f"TrainConfig.{name} must be a finite number > 0, got {v!r}")
+        for name in _UNIT_FLOATS:
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and 0 <= v <= 1):
+                raise ValueError(f"TrainConfig.{name} must be a number in [0, 1], got {v!r}")
+        if not (isinstance(self.clip, (int, float)) and 0 < self.clip < 1):
+            raise ValueError(f"TrainConfig.clip must be a number in (0, 1), got {self.clip!r}")
+        if self.minibatch_size > self.batch_size:
+            raise ValueError(f"TrainConfig.minibatch_size ({self.minibatch_size}) must be <= batch_size "
+                             f"({self.batch_size})")
+        for name in ("gnn", "jsmlp"):
+            v = getattr(self, name)
+            if not v or any(isinstance(w, bool) or not isinstance(w, int) or w < 1 for w in v):
+                raise ValueError(f"TrainConfig.{name} must be a non-empty tuple of ints >= 1, got {v!r}")
+        self.symmetry_point()  # validates symmetry, K and n
+
+    def space(self) -> sd.SymmetrySpace:
+        """The symmetry space ``(Dih_n, K)``.
+
+        >>> TrainConfig().space()
+        SymmetrySpace(Dihedral(4), K=3)
+        """
+        return sd.SymmetrySpace(sd.Dihedral(self.n), K=self.K)
+
+    def symmetry_point(self) -> sd.Point | None:
+        """The fixed point of ``"fixed:<name>"`` / ``"none"`` (the trivial group), ``None`` for ``"search"``.
+
+        >>> TrainConfig(symmetry="fixed:K_0").symmetry_point()
+        K_0
+        """
+        if self.symmetry == "search":
+            return None
+        if self.symmetry == "none":
+            return self.space().group.trivial
+        if self.symmetry.startswith("fixed:"):
+            name = self.symmetry[len("fixed:"):]
+            try:
+                return self.space().point(name)
+            except (KeyError, ValueError) as exc:
+                raise ValueError(f"TrainConfig.symmetry: unknown symmetry point {name!r} in Dih_{self.n} with "
+                                 f"K = {self.K} ({exc})") from None
+        raise ValueError(f"TrainConfig.symmetry must be 'search', 'fixed:<point name>' or 'none', got "
+                         f"{self.symmetry!r}")
+
+    @property
+    def max_nodes(self) -> int:
+        """The largest design the design space allows (the padding size of observations).
+
+        >>> TrainConfig(n=4, max_depth=3, max_children=1).max_nodes
+        12
+        """
+        per_slot = sum(self.max_children ** d for d in range(self.max_depth))
+        return self.n * per_slot
+
+    @classmethod
+    def paper(cls, **overrides: Any) -> TrainConfig:
+        """The paper's Table 5 settings (a full run of 50M steps, episodes of 1,000 steps).
+
+        >>> TrainConfig.paper().batch_size, TrainConfig.paper().lr_policy
+        (50000, 5e-05)
+        """
+        values: dict[str, Any] = dict(timesteps=50_000_000, max_episode_steps=1000, num_envs=32, batch_size=50_000,
+                                      minibatch_size=2048, epochs=10, gamma=0.995, gae_lambda=0.95, clip=0.2,
+                                      lr_policy=5e-5, lr_value=3e-4, epsilon=0.01)
+        values.update(overrides)
+        return cls(**values)
+
+    @classmethod
+    def cpu(cls, **overrides: Any) -> TrainConfig:
+        """The small CPU default (the plain ``TrainConfig()``).
+
+        >>> TrainConfig.cpu() == TrainConfig()
+        True
+        """
+        return cls(**overrides)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields as a plain dict (tuples as lists), as saved in ``config.toml`` and checkpoints.
+
+        >>> TrainConfig().to_dict()["gnn"]
+        [64, 64, 64]
+        """
+        return {f.name: list(v) if isinstance(v := getattr(self, f.name), tuple) else v
+                for f in dataclasses.fields(self)}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], preset: str = "cpu") -> TrainConfig:
+        """A configuration from ``data`` (any subset of the fields) on top of a preset (``"cpu"`` or ``"paper"``).
+
+        >>> TrainConfig.from_dict({"epochs": 3}, preset="paper").epochs
+        3
+        """
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - names)
+        if unknown:
+            raise ValueError(f"unknown configuration keys {unknown}; the keys are {sorted(names)}")
+        values = {k: tuple(v) if isinstance(v, list) else v for k, v in data.items()}
+        if preset == "paper":
+            return cls.paper(**values)
+        if preset == "cpu":
+            return cls.cpu(**values)
+        raise ValueError(f"preset must be 'cpu' or 'paper', got {preset!r}")
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise TypeError(f"cannot write {type(value).__name__} to TOML")
+
+
+def save_toml(cfg: TrainConfig, path: str | os.PathLike) -> None:
+    """Write ``cfg`` as a flat TOML file (every field, one ``key = value`` line each).
+
+    >>> import tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "c.toml"
+    >>> save_toml(TrainConfig(symmetry="fixed:H_{2,0}"), p); load_toml(p).symmetry
+    'fixed:H_{2,0}'
+    """
+    lines = [f"{k} = {_toml_value(v)}" for k, v in cfg.to_dict().items()]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def load_toml(path: str | os.PathLike) -> TrainConfig:
+    """Read a configuration file: any subset of the fields, plus an optional ``preset = "cpu" | "paper"``.
+
+    >>> import tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "c.toml"
+    >>> _ = p.write_text('preset = "paper"\\nepochs = 4\\n'); c = load_toml(p); c.batch_size, c.epochs
+    (50000, 4)
+    """
+    try:
+        with open(path, "rb") as f:
+            data = tomllib.load(f)
+    except FileNotFoundError:
+        raise FileNotFoundError(f"config file {os.fspath(path)!r} does not exist") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"config file {os.fspath(path)!r} is not valid TOML: {exc}") from None
+    preset = data.pop("preset", "cpu")
+    return TrainConfig.from_dict(data, preset=preset)

@@ -1,0 +1,373 @@
+"""Transform2Act-style GNN policies for the three stages of an episode, and a value network.
+
+Every state, design or control, is one graph in a *dense* layout: ``P = max_nodes + 1`` rows, row 0 the torso and
+row ``i + 1`` the design's node ``i`` (breadth-first order, as in :mod:`sard.tasks`), padding rows masked out
+(:class:`States`). A node's input is its row of the task's ``"nodes"`` observation (17 columns; in the design
+stages only the static columns: depth, attributes, is-torso), its slot direction ``(cos, sin)``, the ``"global"``
+observation, the stage (one-hot: skeleton, attribute, control) and the current symmetry point
+(:func:`point_features`).
+
+A :class:`Tower` is a linear embedding, GraphConv layers (``torch_geometric``, parent-child edges both ways) and a
+joint-specialised MLP: one MLP per node index, computed for all index groups at once as a batched matmul over the
+dense layout (never a weight matrix gathered per node). :class:`Agent` holds four towers (skeleton, attribute,
+control, value) and their heads: a 3-way categorical over :class:`~symdesign.SkeletonAction`, a diagonal Gaussian
+over the six attributes ``(gear, radius, ext_start, x, y, z)``, a Gaussian over each limb's control, and the value
+(the mean over a graph's nodes). :meth:`Agent.design` wraps the design heads with the adapter
+:class:`~symdesign.adapters.transform2act.SymmetricDesignPolicy` (scalars copied from orbit representatives,
+vectors in ``"raw"`` mode: PPO scores the pre-projection sample and the projection belongs to the environment).
+
+Squashing (:func:`squash_attributes`): the builder needs every normalised attribute in ``[-1, 1]``. The applied
+attributes are a deterministic map of the (projected) sample, so they also belong to the environment and PPO's
+log-probability stays exact: scalars and the vertical offset by ``tanh``; the horizontal offset ``h`` by
+``h tanh(|h|) / |h|`` into the open unit disc; an offset shorter than :data:`MIN_OFFSET` (normalised; the builder
+rejects limbs under 1 mm) is stretched to that length along its direction (straight down if it is zero). All maps
+commute with every ``M(g)`` (elementwise on invariant
+columns; radial on the vector), so a symmetric sample stays symmetric, and horizontal offsets in the unit disc stay
+within the builder's per-axis box under every group element.
+
+Examples
+--------
+>>> import torch, symdesign as sd
+>>> agent = Agent(node_dim=NODE_INPUT_DIM, global_dim=16, point_dim=3, max_nodes=4)
+>>> states = design_states([sd.DesignGraph(2, 3, 3)], SKELETON, torch.zeros(3), max_nodes=4, global_dim=16)
+>>> agent.value(states).shape
+torch.Size([1])
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from torch import nn
+from torch.distributions import Categorical, Normal
+
+import symdesign as sd
+from symdesign.adapters.transform2act import AttributeLayout, DesignDistributions, SymmetricDesignPolicy
+
+from . import tasks
+
+with warnings.catch_warnings():  # torch_geometric's import triggers torch.jit deprecation warnings
+    warnings.simplefilter("ignore")
+    from torch_geometric.nn import GraphConv
+
+__all__ = ["ATTRIBUTE", "CONTROL", "LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "SKELETON", "Agent", "JointMLP", "States",
+           "Tower", "adjacency", "design_states", "point_features", "segment_sum", "slot_directions",
+           "squash_attributes"]
+
+SKELETON, ATTRIBUTE, CONTROL = 0, 1, 2
+#: The attribute columns: scalars ``(gear, radius, ext_start)``, then the offset vector ``(x, y, z)``.
+LAYOUT = AttributeLayout(scalars=(0, 1, 2), vector=(3, 4, 5))
+#: The shortest applied offset (normalised units: 5 mm with the default offset bound of 0.5 m).
+MIN_OFFSET = 0.01
+#: Per-node observation columns fed to the towers: the task's 17 plus the slot direction (cos, sin).
+NODE_INPUT_DIM = tasks.NODE_DIM + 2
+
+
+@dataclass
+class States:
+    """A batch of graphs in the dense layout (see the module docstring); every field has the batch on axis 0.
+
+    Attributes
+    ----------
+    nodes : Tensor ``(B, P, NODE_INPUT_DIM)``
+    glob : Tensor ``(B, global_dim)``
+    mask : Tensor bool ``(B, P)``
+        Real rows (the torso and the design's limbs).
+    edges : Tensor int64 ``(B, 2, P - 1)``
+        Parent and child rows of every limb, ``-1`` padding.
+    stage : Tensor int64 ``(B,)``
+    point : Tensor ``(B, point_dim)``
+    """
+
+    nodes: torch.Tensor
+    glob: torch.Tensor
+    mask: torch.Tensor
+    edges: torch.Tensor
+    stage: torch.Tensor
+    point: torch.Tensor
+
+    def __len__(self) -> int:
+        return self.nodes.shape[0]
+
+    def __getitem__(self, index: torch.Tensor | slice) -> States:
+        return States(self.nodes[index], self.glob[index], self.mask[index], self.edges[index], self.stage[index],
+                      self.point[index])
+
+    @staticmethod
+    def cat(parts: Sequence[States]) -> States:
+        """Concatenate batches along axis 0."""
+        return States(*(torch.cat([getattr(p, f) for p in parts]) for f in
+                        ("nodes", "glob", "mask", "edges", "stage", "point")))
+
+    def limb_rows(self) -> torch.Tensor:
+        """Bool ``(B, P)``: the design's nodes (real rows but the torso), in :class:`~symdesign.DesignBatch` order
+        when flattened."""
+        rows = self.mask.clone()
+        rows[:, 0] = False
+        return rows
+
+
+def point_features(point: sd.Point, group: sd.Dihedral) -> torch.Tensor:
+    """A symmetry point as a vector: one-hot of its lower subgroup, one-hot of its upper subgroup, and ``t``.
+
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(4); point_features(G.subgroup("K_0"), G).shape
+    torch.Size([21])
+    """
+    subgroups = group.subgroups()
+    lower, upper, t = sd.point_endpoints(point)
+    out = torch.zeros(2 * len(subgroups) + 1)
+    out[subgroups.index(lower)] = 1.0
+    out[len(subgroups) + subgroups.index(upper)] = 1.0
+    out[-1] = float(t)
+    return out
+
+
+def slot_directions(design: sd.DesignGraph) -> np.ndarray:
+    """``(len(design) + 1, 2)``: each node's root-slot direction ``(cos, sin)`` (the torso row zero).
+
+    >>> import symdesign as sd
+    >>> slot_directions(sd.DesignGraph(2)).round(6).tolist()
+    [[0.0, 0.0], [1.0, 0.0], [-1.0, 0.0]]
+    """
+    angles = 2 * np.pi * np.array([a[0] for a in design.nodes]) / design.n
+    out = np.zeros((len(design) + 1, 2))
+    out[1:, 0], out[1:, 1] = np.cos(angles), np.sin(angles)
+    return out
+
+
+def design_states(designs: Sequence[sd.DesignGraph], stage: int, point: torch.Tensor, max_nodes: int,
+                  global_dim: int) -> States:
+    """The design-stage states of ``designs``: static node columns only, the global observation zero.
+
+    >>> import torch, symdesign as sd
+    >>> s = design_states([sd.DesignGraph(2, 3, 3)], ATTRIBUTE, torch.zeros(1), max_nodes=3, global_dim=5)
+    >>> s.nodes.shape, s.mask.tolist(), s.edges.tolist()
+    (torch.Size([1, 4, 19]), [[True, True, True, False]], [[[0, 0, -1], [1, 2, -1]]])
+    """
+    B, P = len(designs), max_nodes + 1
+    nodes = np.zeros((B, P, NODE_INPUT_DIM), dtype=np.float32)
+    mask = np.zeros((B, P), dtype=bool)
+    edges = np.full((B, 2, max_nodes), -1, dtype=np.int64)
+    for b, D in enumerate(designs):
+        N = len(D)
+        if N > max_nodes:
+            raise ValueError(f"designs[{b}] has {N} nodes, more than max_nodes = {max_nodes}")
+        nodes[b, 1:N + 1, 9] = D.depths()
+        nodes[b, 1:N + 1, 10:13] = D.scalars
+        nodes[b, 1:N + 1, 13:16] = D.vectors
+        nodes[b, 0, 16] = 1.0
+        nodes[b, :N + 1, tasks.NODE_DIM:] = slot_directions(D)
+        mask[b, :N + 1] = True
+        edges[b, :, :N] = tasks.edge_index(D)
+    return States(torch.from_numpy(nodes), torch.zeros(B, global_dim), torch.from_numpy(mask),
+                  torch.from_numpy(edges), torch.full((B,), stage, dtype=torch.int64), point.expand(B, -1).clone())
+
+
+def segment_sum(values: torch.Tensor, rows: torch.Tensor) -> torch.Tensor:
+    """Sum packed per-node values (``values[k]`` belongs to the ``k``-th true entry of ``rows``) per graph.
+
+    >>> segment_sum(torch.tensor([1.0, 2.0, 3.0]), torch.tensor([[True, True], [False, True]]))
+    tensor([3., 3.])
+    """
+    owner = torch.arange(rows.shape[0]).unsqueeze(1).expand_as(rows)[rows]
+    return torch.zeros(rows.shape[0], dtype=values.dtype).index_add(0, owner, values)
+
+
+def squash_attributes(applied: torch.Tensor) -> torch.Tensor:
+    """Map (projected) attribute samples ``(..., 6)`` into the builder's range, equivariantly (module docstring).
+
+    >>> out = squash_attributes(torch.tensor([[10.0, 0.0, -10.0, 3.0, 4.0, 0.5]]))
+    >>> bool(out.abs().max() <= 1), round(float(out[0, 3:5].norm()), 4)
+    (True, 1.0)
+    >>> squash_attributes(torch.zeros(1, 6))[0, 3:].tolist()
+    [0.0, 0.0, -0.01]
+    """
+    scalars = torch.tanh(applied[..., :3])
+    h = applied[..., 3:5]
+    r = h.norm(dim=-1, keepdim=True)
+    gain = torch.where(r > 1e-12, torch.tanh(r) / r.clamp_min(1e-12), torch.ones_like(r))
+    v = torch.cat([h * gain, torch.tanh(applied[..., 5:6])], dim=-1)
+    length = v.norm(dim=-1, keepdim=True)
+    down = torch.zeros_like(v)
+    down[..., 2] = -MIN_OFFSET
+    v = torch.where(length >= MIN_OFFSET, v, torch.where(length > 0, v * MIN_OFFSET / length.clamp_min(1e-30), down))
+    return torch.cat([scalars, v], dim=-1)
+
+
+class JointMLP(nn.Module):
+    """A joint-specialised MLP: one tanh MLP per node index ``0 .. P - 1``, applied to ``(B, P, in)`` as batched
+    matmuls over the index groups.
+
+    >>> JointMLP(5, (8, 8), num_index=3)(torch.zeros(2, 3, 5)).shape
+    torch.Size([2, 3, 8])
+    """
+
+    def __init__(self, in_dim: int, sizes: Sequence[int], num_index: int) -> None:
+        super().__init__()
+        self.weights = nn.ParameterList()
+        self.biases = nn.ParameterList()
+        for width in sizes:
+            bound = 1.0 / math.sqrt(in_dim)
+            self.weights.append(nn.Parameter(torch.empty(num_index, in_dim, width).uniform_(-bound, bound)))
+            self.biases.append(nn.Parameter(torch.empty(num_index, 1, width).uniform_(-bound, bound)))
+            in_dim = width
+        self.out_dim = in_dim
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        h = x.transpose(0, 1)  # (P, B, in): one group per node index
+        for w, b in zip(self.weights, self.biases):
+            h = torch.tanh(torch.baddbmm(b, h, w))
+        return h.transpose(0, 1)
+
+
+class Tower(nn.Module):
+    """Linear embedding, GraphConv layers (tanh) and a :class:`JointMLP`; ``(B, P, in)`` to ``(B, P, out)``.
+
+    >>> t = Tower(4, (8, 8), (16,), num_index=3)
+    >>> x = torch.zeros(1, 3, 4); e = torch.tensor([[0, 0, 1, 2], [1, 2, 0, 0]])   # or a sparse adjacency
+    >>> t(x, e).shape
+    torch.Size([1, 3, 16])
+    """
+
+    def __init__(self, in_dim: int, gnn: Sequence[int], jsmlp: Sequence[int], num_index: int) -> None:
+        super().__init__()
+        self.embed = nn.Linear(in_dim, gnn[0])
+        self.convs = nn.ModuleList(GraphConv(a, b) for a, b in zip(gnn, gnn))
+        self.mlp = JointMLP(gnn[-1], jsmlp, num_index)
+        self.out_dim = self.mlp.out_dim
+
+    def forward(self, x: torch.Tensor, adj: torch.Tensor) -> torch.Tensor:
+        """``x`` ``(B, P, in)`` and the flattened batch's adjacency (:func:`adjacency`, or a ``(2, E)`` edge
+        index)."""
+        B, P, _ = x.shape
+        h = torch.tanh(self.embed(x)).reshape(B * P, -1)
+        for conv in self.convs:
+            h = torch.tanh(conv(h, adj))
+        return self.mlp(h.reshape(B, P, -1))
+
+
+def adjacency(states: States) -> torch.Tensor:
+    """The flattened dense batch's adjacency (parent-child edges both ways) as a sparse CSR matrix, the form in
+    which GraphConv aggregates fastest (about 1.6x faster than an edge-index list, forward and backward).
+
+    >>> import symdesign as sd
+    >>> s = design_states([sd.DesignGraph(1, 3, 3)], SKELETON, torch.zeros(1), max_nodes=2, global_dim=1)
+    >>> adjacency(s).to_dense().tolist()
+    [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
+    """
+    B, P = states.mask.shape
+    N = B * P
+    e = states.edges
+    valid = e[:, 0] >= 0
+    offset = (torch.arange(B) * P).unsqueeze(1)
+    src, dst = (e[:, 0] + offset)[valid], (e[:, 1] + offset)[valid]
+    row, col = torch.cat([src, dst]), torch.cat([dst, src])
+    order = torch.argsort(row * N + col)
+    crow = torch.zeros(N + 1, dtype=torch.int64)
+    crow[1:] = torch.cumsum(torch.bincount(row, minlength=N), 0)
+    with warnings.catch_warnings():  # "sparse CSR support is in beta"
+        warnings.simplefilter("ignore")
+        return torch.sparse_csr_tensor(crow, col[order], torch.ones(len(row)), size=(N, N), check_invariants=False)
+
+
+class _DesignHeads:
+    """The design towers and heads as a plain per-node policy for the adapter (a callable, not a submodule, so the
+    agent's module tree has no cycle)."""
+
+    def __init__(self, agent: Agent) -> None:
+        self.agent = agent
+
+    def __call__(self, states: States, skeleton_mask: torch.Tensor | None = None) -> dict[str, Categorical | Normal]:
+        a = self.agent
+        rows = states.limb_rows()
+        stage = int(states.stage[0])
+        if stage == SKELETON:
+            h = a.skeleton_tower(a.inputs(states), adjacency(states))[rows]
+            logits = a.skeleton_head(h)
+            if skeleton_mask is not None:
+                logits = logits.masked_fill(~skeleton_mask, -1e9)
+            return {"skeleton": Categorical(logits=logits)}
+        h = a.attribute_tower(a.inputs(states), adjacency(states))[rows]
+        return {"attributes": Normal(a.attribute_head(h), a.attribute_log_std.exp().expand(h.shape[0], -1))}
+
+
+class Agent(nn.Module):
+    """The four towers (skeleton, attribute, control, value) and their heads.
+
+    Parameters
+    ----------
+    node_dim, global_dim, point_dim : int
+        Input widths: :data:`NODE_INPUT_DIM`, the task's global observation, :func:`point_features`.
+    max_nodes : int
+        The largest design (``P = max_nodes + 1`` node indices for the joint-specialised MLPs).
+    gnn, jsmlp : sequence of int
+        Tower widths (Table 5: ``(64, 64, 64)`` and ``(128, 128)``).
+    control_log_std, attribute_log_std : float
+        Initial log standard deviations.
+    """
+
+    def __init__(self, node_dim: int, global_dim: int, point_dim: int, max_nodes: int,
+                 gnn: Sequence[int] = (64, 64, 64), jsmlp: Sequence[int] = (128, 128), control_log_std: float = -0.5,
+                 attribute_log_std: float = -0.5) -> None:
+        super().__init__()
+        self.max_nodes, self.global_dim = max_nodes, global_dim
+        in_dim = node_dim + global_dim + 3 + point_dim
+        P = max_nodes + 1
+
+        def tower() -> Tower:
+            return Tower(in_dim, gnn, jsmlp, P)
+
+        self.skeleton_tower, self.attribute_tower, self.control_tower, self.value_tower = (tower() for _ in range(4))
+        out = self.value_tower.out_dim
+        self.skeleton_head = nn.Linear(out, 3)
+        self.attribute_head = nn.Linear(out, LAYOUT.width)
+        self.attribute_log_std = nn.Parameter(torch.full((LAYOUT.width,), float(attribute_log_std)))
+        self.control_head = nn.Linear(out, 1)
+        self.control_log_std = nn.Parameter(torch.tensor(float(control_log_std)))
+        self.value_head = nn.Linear(out, 1)
+        self.design = SymmetricDesignPolicy(_DesignHeads(self), LAYOUT, vector_mode="raw")
+
+    def policy_parameters(self) -> list[nn.Parameter]:
+        """Every parameter but the value network's."""
+        value = {id(p) for m in (self.value_tower, self.value_head) for p in m.parameters()}
+        return [p for p in self.parameters() if id(p) not in value]
+
+    def value_parameters(self) -> list[nn.Parameter]:
+        """The value network's parameters."""
+        return [*self.value_tower.parameters(), *self.value_head.parameters()]
+
+    def inputs(self, states: States) -> torch.Tensor:
+        """The tower input ``(B, P, in)``: node columns, then global, stage one-hot and point, broadcast."""
+        B, P, _ = states.nodes.shape
+        per_graph = torch.cat([states.glob, nn.functional.one_hot(states.stage, 3).to(states.glob.dtype),
+                               states.point], dim=1)
+        return torch.cat([states.nodes, per_graph.unsqueeze(1).expand(B, P, -1)], dim=2)
+
+    def value(self, states: States) -> torch.Tensor:
+        """``(B,)``: the mean over each graph's real rows of the per-node value."""
+        h = self.value_head(self.value_tower(self.inputs(states), adjacency(states))).squeeze(-1)
+        m = states.mask.to(h.dtype)
+        return (h * m).sum(1) / m.sum(1)
+
+    def control(self, states: States) -> Normal:
+        """The control distribution, ``(B, max_nodes)`` (padding columns are to be masked by the caller)."""
+        h = self.control_tower(self.inputs(states), adjacency(states))[:, 1:]
+        mean = self.control_head(h).squeeze(-1)
+        return Normal(mean, self.control_log_std.exp().expand_as(mean))
+
+    def design_distributions(self, states: States, designs: Sequence[sd.DesignGraph] | sd.DesignBatch,
+                             point: sd.Point | None, skeleton_mask: torch.Tensor | None = None,
+                             ) -> DesignDistributions:
+        """The symmetric design distributions of a batch of one design stage (``states.stage`` all equal).
+
+        ``designs`` is a list (then ``point`` is required) or a ready :class:`~symdesign.DesignBatch`.
+        """
+        if isinstance(designs, sd.DesignBatch):
+            return self.design(states, skeleton_mask, designs=designs)
+        return self.design(states, skeleton_mask, designs=designs, points=point)

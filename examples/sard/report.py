@@ -1,0 +1,498 @@
+"""The report over one or many run directories: curves, symmetry trajectories, a Table-4-like table, best robots.
+
+:func:`write_report` finds every run under the given paths (a folder with ``metrics.jsonl``, ``config.toml``) and
+writes into one output folder:
+
+* ``curves-<task>.png`` / ``.svg``: mean episode return against steps, one line per method, the mean across seeds
+  with a 95% interval (Student's t over the seeds; each seed's curve interpolated onto a common step grid that ends
+  at the shortest run's last step);
+* ``lattice-<task>.png`` / ``.svg``: the symmetry points each run visited, drawn on the Hasse diagram of
+  ``Dih_n``'s subgroup lattice (a midpoint ``(G, G', t)`` at ``(1 - t) G + t G'``), one panel per method;
+* ``symmetry-<task>.png`` / ``.svg``: the point over iterations as its effective order ``(1 - t)|G| + t|G'|``;
+* ``table.md``: mean +- std (sample std, ``ddof = 1``; 0 for one seed) of the *final return* per method and task,
+  where a run's final return is the ``mean_return`` of its last iteration in ``metrics.jsonl`` (the mean return of
+  the episodes that finished in the last batch);
+* ``best-<task>-<method>.png`` / ``.gif`` / ``.xml``: the best design of each method and task (the best finished
+  episode over its seeds, from ``best_design.json``), a still and a rollout of the run's trained controller (the
+  mean action), and its MJCF. Where no OpenGL backend works, the page says so with the reason instead;
+* ``overview.png``: one picture of it all, one row per task: the curves, the symmetry search on the lattice, the
+  best robot;
+* ``index.md``: one page linking and showing all of it.
+
+Command line::
+
+    python -m sard.report runs/grid [more run dirs...] --out runs/grid/report
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import shutil
+import sys
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .config import TrainConfig, load_toml
+from .experiments import METHODS, method_of, slug
+
+__all__ = ["Run", "TableCell", "final_return", "load_runs", "plot_curves", "plot_overview", "plot_symmetry",
+           "render_best", "summary_table", "table_markdown", "write_report"]
+
+# Student's t 0.975 quantiles for 1..30 degrees of freedom (beyond: the normal 1.96).
+_T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
+         2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042)
+
+
+@dataclass(frozen=True)
+class Run:
+    """One run directory, read: its method, task, seed, configuration, metrics and best design (or ``None``)."""
+
+    path: Path
+    method: str
+    task: str
+    seed: int
+    config: TrainConfig
+    metrics: tuple[dict[str, Any], ...]
+    best: dict[str, Any] | None
+
+
+@dataclass(frozen=True)
+class TableCell:
+    """The final returns of one method on one task across seeds, and their mean and std."""
+
+    returns: tuple[float, ...]
+
+    @property
+    def mean(self) -> float:
+        return float(np.mean(self.returns))
+
+    @property
+    def std(self) -> float:
+        return float(np.std(self.returns, ddof=1)) if len(self.returns) > 1 else 0.0
+
+
+def _read_run(path: Path) -> Run | None:
+    lines = [ln for ln in (path / "metrics.jsonl").read_text().splitlines() if ln.strip()]
+    if not lines:
+        return None
+    cfg = load_toml(path / "config.toml")
+    exp_file = path / "experiment.json"
+    method = json.loads(exp_file.read_text())["method"] if exp_file.exists() else method_of(cfg)
+    best_file = path / "best_design.json"
+    best = json.loads(best_file.read_text()) if best_file.exists() else None
+    return Run(path, method, cfg.task, cfg.seed, cfg, tuple(json.loads(ln) for ln in lines), best)
+
+
+def load_runs(paths: Iterable[str | os.PathLike]) -> list[Run]:
+    """Every run (a folder holding ``metrics.jsonl`` and ``config.toml``) at or under ``paths``, sorted by task,
+    method and seed; runs with no finished iteration yet are left out.
+
+    Raises
+    ------
+    FileNotFoundError
+        If a path does not exist.
+    """
+    found: dict[Path, None] = {}
+    for p in paths:
+        p = Path(p)
+        if not p.exists():
+            raise FileNotFoundError(f"run path {os.fspath(p)!r} does not exist")
+        candidates = [p] if (p / "metrics.jsonl").exists() else [m.parent for m in sorted(p.rglob("metrics.jsonl"))]
+        for c in candidates:
+            if (c / "config.toml").exists():
+                found[c.resolve()] = None
+    runs = [r for r in (_read_run(c) for c in found) if r is not None]
+    return sorted(runs, key=lambda r: (r.task, r.method, r.seed, os.fspath(r.path)))
+
+
+def final_return(run: Run) -> float:
+    """The ``mean_return`` of the run's last iteration (see the module docstring)."""
+    return float(run.metrics[-1]["mean_return"])
+
+
+def summary_table(runs: Sequence[Run]) -> dict[tuple[str, str], TableCell]:
+    """``{(method, task): TableCell}`` of the final returns.
+
+    >>> cell = TableCell((1.0, 3.0)); cell.mean, round(cell.std, 4)
+    (2.0, 1.4142)
+    """
+    groups: dict[tuple[str, str], list[float]] = {}
+    for r in runs:
+        groups.setdefault((r.method, r.task), []).append(final_return(r))
+    return {k: TableCell(tuple(v)) for k, v in groups.items()}
+
+
+def _methods_tasks(runs: Sequence[Run]) -> tuple[list[str], list[str]]:
+    """The methods (SARD and its variants first, in :data:`~sard.experiments.METHODS` order, then the rest
+    alphabetically) and the tasks (alphabetically) of ``runs``."""
+    order = list(METHODS)
+    methods = sorted({r.method for r in runs}, key=lambda m: (order.index(m) if m in order else len(order), m))
+    return methods, sorted({r.task for r in runs})
+
+
+def table_markdown(runs: Sequence[Run]) -> str:
+    """The table as Markdown, laid out like the paper's tables: one row per task, one column per method,
+    ``mean ± std`` over the seeds (their number in the header); the best mean of each row in bold."""
+    table = summary_table(runs)
+    methods, tasks = _methods_tasks(runs)
+    seeds = {m: sorted({len(c.returns) for (mm, _), c in table.items() if mm == m}) for m in methods}
+    header = [f"{m} (n = {'/'.join(str(k) for k in seeds[m])})" for m in methods]
+    lines = ["| Task | " + " | ".join(header) + " |", "|---|" + "---|" * len(methods)]
+    for t in tasks:
+        best = max(table[m, t].mean for m in methods if (m, t) in table)
+        cells = []
+        for m in methods:
+            if (m, t) not in table:
+                cells.append("–")
+                continue
+            c = table[m, t]
+            text = f"{c.mean:.2f} ± {c.std:.2f}"
+            cells.append(f"**{text}**" if c.mean == best else text)
+        lines.append(f"| {t} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _figure(ncols: int = 1, nrows: int = 1, size: tuple[float, float] = (7.0, 4.5)) -> tuple[Any, Any]:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(size[0] * ncols, size[1] * nrows), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig, fig.subplots(nrows, ncols, squeeze=False)
+
+
+def _save(fig: Any, stem: Path) -> list[Path]:
+    paths = [stem.with_suffix(".png"), stem.with_suffix(".svg")]
+    for p in paths:
+        fig.savefig(p, dpi=110)
+    return paths
+
+
+def _draw_curves(ax: Any, runs: Sequence[Run], points: int = 60) -> None:
+    """One line per method (the mean across seeds) with its 95% interval band."""
+    for method in _methods_tasks(runs)[0]:
+        group = [r for r in runs if r.method == method]
+        end = min(r.metrics[-1]["total_steps"] for r in group)
+        start = max(r.metrics[0]["total_steps"] for r in group)
+        grid = np.linspace(min(start, end), end, points)
+        ys = np.array([np.interp(grid, [m["total_steps"] for m in r.metrics], [m["mean_return"] for m in r.metrics])
+                       for r in group])
+        mean = ys.mean(0)
+        (line,) = ax.plot(grid, mean, label=f"{method} (n = {len(group)})")
+        if len(group) > 1:
+            t = _T975[len(group) - 2] if len(group) - 1 <= len(_T975) else 1.96
+            half = t * ys.std(0, ddof=1) / math.sqrt(len(group))
+            ax.fill_between(grid, mean - half, mean + half, color=line.get_color(), alpha=0.2, linewidth=0)
+    ax.set_xlabel("steps (control + design)")
+    ax.set_ylabel("mean episode return")
+    ax.legend(fontsize=8)
+
+
+def _task_runs(runs: Sequence[Run], task: str) -> list[Run]:
+    chosen = [r for r in runs if r.task == task]
+    if not chosen:
+        raise ValueError(f"no runs of task {task!r}")
+    return chosen
+
+
+def plot_curves(runs: Sequence[Run], task: str, stem: str | os.PathLike, points: int = 60) -> list[Path]:
+    """Learning curves of ``task`` (module docstring) to ``<stem>.png`` and ``<stem>.svg``."""
+    fig, axes = _figure()
+    _draw_curves(axes[0, 0], _task_runs(runs, task), points)
+    axes[0, 0].set_title(f"{task}: mean across seeds, 95% interval")
+    return _save(fig, Path(stem))
+
+
+def _lattice_layout(cfg: TrainConfig) -> dict[Any, tuple[float, float]]:
+    """The Hasse diagram's node positions: height log2 |H|, subgroups of one order side by side."""
+    levels: dict[int, list[Any]] = {}
+    for H in cfg.space().group.lattice().graph.nodes:
+        levels.setdefault(H.order, []).append(H)
+    pos = {}
+    for order, hs in levels.items():
+        hs.sort(key=lambda H: H.name)
+        for i, H in enumerate(hs):
+            pos[H] = (i - (len(hs) - 1) / 2, math.log2(order))
+    return pos
+
+
+def _point_xy(point: Any, pos: dict[Any, tuple[float, float]]) -> tuple[float, float]:
+    import symdesign as sd
+
+    lo, hi, t = sd.point_endpoints(point)
+    t = float(t)
+    return ((1 - t) * pos[lo][0] + t * pos[hi][0], (1 - t) * pos[lo][1] + t * pos[hi][1])
+
+
+def _effective_order(point: Any) -> float:
+    import symdesign as sd
+
+    lo, hi, t = sd.point_endpoints(point)
+    return (1 - float(t)) * lo.order + float(t) * hi.order
+
+
+def _points(run: Run) -> list[Any]:
+    space = run.config.space()
+    return [space.point(m["point"]) for m in run.metrics]
+
+
+def _draw_lattice(ax: Any, group: Sequence[Run]) -> None:
+    """The subgroup lattice and each run's visited points (coloured by iteration, a star at the last)."""
+    pos = _lattice_layout(group[0].config)
+    for lo, hi in group[0].config.space().group.lattice().edges:
+        ax.plot([pos[lo][0], pos[hi][0]], [pos[lo][1], pos[hi][1]], color="0.8", zorder=0)
+    for H, (x, y) in pos.items():
+        ax.scatter([x], [y], s=30, color="0.5", zorder=1)
+        ax.annotate(H.name, (x, y), xytext=(0, 7), textcoords="offset points", ha="center", va="bottom",
+                    fontsize=8, bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.8), zorder=1)
+    for k, r in enumerate(group):
+        xy = np.array([_point_xy(p, pos) for p in _points(r)]) + 0.06 * (k - (len(group) - 1) / 2)
+        (line,) = ax.plot(xy[:, 0], xy[:, 1], alpha=0.6, zorder=2, label=f"seed {r.seed}")
+        ax.scatter(xy[:, 0], xy[:, 1], c=np.arange(len(xy)), cmap="viridis", s=14, zorder=3)
+        ax.scatter(*xy[-1], marker="*", s=140, color=line.get_color(), edgecolor="k", zorder=4)
+    ax.set_ylabel("log2 |G|")
+    ax.margins(y=0.12)
+    ax.set_xticks([])
+    ax.legend(fontsize=7, loc="lower right")
+
+
+def _draw_orders(ax: Any, group: Sequence[Run]) -> None:
+    """Each run's effective order per iteration."""
+    for r in group:
+        ax.step([m["iteration"] for m in r.metrics], [_effective_order(p) for p in _points(r)], where="post",
+                label=f"seed {r.seed}")
+    ax.set_yscale("log", base=2)
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("effective |G| = (1-t)|G| + t|G'|")
+    ax.legend(fontsize=7)
+
+
+def plot_symmetry(runs: Sequence[Run], task: str, lattice_stem: str | os.PathLike,
+                  trajectory_stem: str | os.PathLike) -> list[Path]:
+    """The symmetry trajectories of ``task``'s runs, on the lattice and over iterations (module docstring)."""
+    runs = _task_runs(runs, task)
+    methods = _methods_tasks(runs)[0]
+    figl, axl = _figure(ncols=len(methods), size=(4.5, 4.5))
+    figt, axt = _figure(ncols=len(methods), size=(4.5, 3.5))
+    for j, method in enumerate(methods):
+        group = [r for r in runs if r.method == method]
+        _draw_lattice(axl[0, j], group)
+        axl[0, j].set_title(f"{method}: points visited (star: last)", fontsize=9)
+        _draw_orders(axt[0, j], group)
+        axt[0, j].set_title(method, fontsize=9)
+    figl.suptitle(f"{task}: symmetry search on the subgroup lattice")
+    figt.suptitle(f"{task}: symmetry over iterations")
+    return _save(figl, Path(lattice_stem)) + _save(figt, Path(trajectory_stem))
+
+
+def plot_overview(runs: Sequence[Run], path: str | os.PathLike, stills: dict[str, Path] | None = None) -> Path:
+    """One PNG summing the report up, one row per task: the learning curves, the lattice with the symmetry
+    trajectories of the first searching method (SARD where present), and the still of that task's best robot
+    (``stills[task]``, where given)."""
+    import matplotlib.image
+
+    stills = {} if stills is None else stills
+    methods, tasks = _methods_tasks(runs)
+    fig, axes = _figure(ncols=3, nrows=len(tasks), size=(4.8, 4.0))
+    for i, task in enumerate(tasks):
+        task_runs = _task_runs(runs, task)
+        _draw_curves(axes[i, 0], task_runs)
+        axes[i, 0].set_title(f"{task}: return (mean, 95% interval)", fontsize=9)
+        searching = [m for m in methods if any(r.method == m and len({x["point"] for x in r.metrics}) > 1
+                                               for r in task_runs)]
+        shown = searching[0] if searching else methods[0]
+        _draw_lattice(axes[i, 1], [r for r in task_runs if r.method == shown])
+        axes[i, 1].set_title(f"{shown}: symmetry points visited", fontsize=9)
+        axes[i, 2].axis("off")
+        if task in stills:
+            axes[i, 2].imshow(matplotlib.image.imread(stills[task]))
+            axes[i, 2].set_title(f"best robot ({stills[task].stem.split('-', 2)[-1]})", fontsize=9)
+        else:
+            axes[i, 2].text(0.5, 0.5, "no render", ha="center", va="center")
+    fig.savefig(path, dpi=100)
+    return Path(path)
+
+
+def _controller(run: Run, design: Any, point_name: str) -> Callable[[dict[str, np.ndarray]], np.ndarray] | None:
+    """The run's trained control policy (mean action) for ``design`` at ``point_name``; ``None`` without a
+    checkpoint."""
+    if not (run.path / "checkpoint.pt").exists():
+        return None
+    import torch
+
+    from .policies import CONTROL, NODE_INPUT_DIM, States, point_features, slot_directions
+    from .tasks import NODE_DIM
+    from .train import load_checkpoint, make_agent
+
+    cfg = run.config
+    agent = make_agent(cfg)
+    agent.load_state_dict(load_checkpoint(run.path / "checkpoint.pt")["agent"])
+    agent.eval()
+    space = cfg.space()
+    point_vec = point_features(space.point(point_name), space.group).unsqueeze(0)
+    slots = slot_directions(design)
+    P = cfg.max_nodes + 1
+
+    def policy(obs: dict[str, np.ndarray]) -> np.ndarray:
+        n1 = obs["nodes"].shape[0]
+        nodes = np.zeros((1, P, NODE_INPUT_DIM), dtype=np.float32)
+        nodes[0, :n1, :NODE_DIM] = obs["nodes"]
+        nodes[0, :n1, NODE_DIM:] = slots
+        mask = np.zeros((1, P), dtype=bool)
+        mask[0, :n1] = True
+        edges = np.full((1, 2, P - 1), -1, dtype=np.int64)
+        edges[0, :, :n1 - 1] = obs["edge_index"]
+        states = States(torch.from_numpy(nodes), torch.from_numpy(obs["global"][None].astype(np.float32)),
+                        torch.from_numpy(mask), torch.from_numpy(edges), torch.full((1,), CONTROL),
+                        point_vec.clone())
+        with torch.no_grad():
+            return agent.control(states).mean[0, :n1 - 1].clamp(-1.0, 1.0).numpy()
+
+    return policy
+
+
+def render_best(run: Run, png: str | os.PathLike, gif: str | os.PathLike, steps: int = 80) -> int:
+    """Render ``run``'s best design: a still to ``png`` and a rollout of the run's controller to ``gif``; returns
+    the number of GIF frames. Raises :class:`sard.render.RenderUnavailable` where no GL backend works."""
+    import symdesign as sd
+
+    from .render import save_png, save_rollout
+    from .tasks import make_task
+
+    if run.best is None:
+        raise ValueError(f"run {os.fspath(run.path)!r} has no best_design.json")
+    design = sd.DesignGraph.from_dict(run.best["design"])
+    env = make_task(run.task, design, render_mode="rgb_array", max_episode_steps=steps)
+    try:
+        save_png(env, png, seed=run.seed)
+        return save_rollout(env, gif, steps=steps, seed=run.seed, policy=_controller(run, design, run.best["point"]))
+    finally:
+        env.close()
+
+
+def _rel(path: Path, root: Path) -> str:
+    return os.path.relpath(path, root).replace(os.sep, "/")
+
+
+def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, render: bool = True,
+                 gif_steps: int = 80) -> Path:
+    """Write the report of every run under ``paths`` into ``out`` (module docstring); returns ``out/index.md``.
+
+    Parameters
+    ----------
+    paths : iterable of path
+        Run directories or folders holding them.
+    out : path
+        The report folder (created).
+    render : bool
+        Render the best robots (a PNG and a GIF each); without GL the page says why instead.
+    gif_steps : int
+        Control steps in each GIF.
+
+    Raises
+    ------
+    ValueError
+        If no run with at least one finished iteration is found.
+    """
+    paths = [Path(p) for p in paths]
+    runs = load_runs(paths)
+    if not runs:
+        raise ValueError(f"no runs (folders with metrics.jsonl, config.toml and at least one iteration) under "
+                         f"{[os.fspath(p) for p in paths]}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    methods, tasks = _methods_tasks(runs)
+    page = ["# SARD report", "",
+            f"{len(runs)} run{'s' * (len(runs) != 1)}: methods {', '.join(methods)}; tasks {', '.join(tasks)}; seeds "
+            f"{', '.join(str(s) for s in sorted({r.seed for r in runs}))}.", "",
+            "## Final return (mean ± std across seeds)", "",
+            "A run's final return is the mean return of the episodes finished in its last iteration "
+            "(`mean_return` of the last line of `metrics.jsonl`); std is the sample std across seeds.", ""]
+    table = table_markdown(runs)
+    (out / "table.md").write_text(table)
+    page += [table, "[table.md](table.md)", ""]
+    gl_message = None
+    stills: dict[str, Path] = {}
+    if render:
+        from .render import gl_status
+
+        ok, message = gl_status()
+        gl_message = None if ok else message
+    for task in tasks:
+        page += [f"## {task}", ""]
+        curves = plot_curves(runs, task, out / f"curves-{task}")
+        page += [f"![learning curves]({_rel(curves[0], out)})", "",
+                 f"Learning curves: [PNG]({_rel(curves[0], out)}), [SVG]({_rel(curves[1], out)})", ""]
+        sym = plot_symmetry(runs, task, out / f"lattice-{task}", out / f"symmetry-{task}")
+        page += [f"![symmetry on the lattice]({_rel(sym[0], out)})", "",
+                 f"![symmetry over iterations]({_rel(sym[2], out)})", "",
+                 f"Symmetry trajectory: lattice [PNG]({_rel(sym[0], out)}) / [SVG]({_rel(sym[1], out)}), over "
+                 f"iterations [PNG]({_rel(sym[2], out)}) / [SVG]({_rel(sym[3], out)})", ""]
+        page += ["### Best robots", "", "| Method | Return | Point | Iteration | Run | Files |",
+                 "|---|---|---|---|---|---|"]
+        renders = []
+        top: tuple[float, Path] | None = None  # the task's best robot over the methods, for the overview
+        for method in methods:
+            group = [r for r in runs if r.task == task and r.method == method and r.best is not None]
+            if not group:
+                continue
+            best = max(group, key=lambda r: r.best["return"])
+            stem = out / f"best-{task}-{slug(method)}"
+            shutil.copyfile(best.path / "best_design.xml", stem.with_suffix(".xml"))
+            png, gif = _rel(stem.with_suffix(".png"), out), _rel(stem.with_suffix(".gif"), out)
+            files = [f"[MJCF]({_rel(stem.with_suffix('.xml'), out)})"]
+            if render and gl_message is None:
+                render_best(best, stem.with_suffix(".png"), stem.with_suffix(".gif"), steps=gif_steps)
+                files += [f"[PNG]({png})", f"[GIF]({gif})"]
+                renders.append(f"![{method}]({png}) ![{method} rollout]({gif})")
+                if top is None or best.best["return"] > top[0]:
+                    top = (best.best["return"], stem.with_suffix(".png"))
+            page.append(f"| {method} | {best.best['return']:.2f} | `{best.best['point']}` | {best.best['iteration']} | "
+                        f"`{_rel(best.path, out)}` | {' '.join(files)} |")
+        page.append("")
+        if not render:
+            page += ["Rendering was switched off for this report.", ""]
+        elif gl_message is not None:
+            page += [f"**Rendering unavailable:** {gl_message}", ""]
+        page += [x for r in renders for x in (r, "")]
+        if top is not None:
+            stills[task] = top[1]
+    overview = plot_overview(runs, out / "overview.png", stills)
+    page[2:2] = [f"![overview]({_rel(overview, out)})", ""]
+    page += ["## Runs", "", "| Task | Method | Seed | Iterations | Steps | Final return | Best return | Run |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        last = r.metrics[-1]
+        best_ret = "–" if r.best is None else f"{r.best['return']:.2f}"
+        page.append(f"| {r.task} | {r.method} | {r.seed} | {last['iteration']} | {last['total_steps']} | "
+                    f"{final_return(r):.2f} | {best_ret} | `{_rel(r.path, out)}` |")
+    index = out / "index.md"
+    index.write_text("\n".join(page) + "\n")
+    return index
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """The command line (module docstring); returns the exit status (2 on bad input)."""
+    p = argparse.ArgumentParser(prog="python -m sard.report", description=__doc__.split("\n")[0])
+    p.add_argument("runs", nargs="+", type=Path, help="run directories or folders holding them")
+    p.add_argument("--out", type=Path, required=True, help="the report folder")
+    p.add_argument("--no-render", action="store_true", help="skip the robot renders")
+    args = p.parse_args(argv)
+    try:
+        index = write_report(args.runs, args.out, render=not args.no_render)
+    except (ValueError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(f"report: {os.fspath(index)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

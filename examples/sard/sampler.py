@@ -1,0 +1,342 @@
+"""Collect one PPO batch of the design MDP: many environments stepped together, one batched forward per step.
+
+Every episode (the paper's Algorithm 2): from the initial design (torso + ``n`` root slots, zero attributes),
+``skeleton_steps`` skeleton steps and one attribute step, sampled from the symmetric design distributions at the
+batch's symmetry point and applied with :func:`~symdesign.adapters.transform2act.apply_symmetric_skeleton` and
+:func:`~sard.policies.squash_attributes`; then control steps in a :class:`~sard.vec_env.SardVectorEnv` until the
+episode terminates or is truncated. Design steps give reward 0 and cost no physics. Control actions are sampled
+from the Gaussian head and clipped to the action box ``[-1, 1]`` before the env step; PPO stores and scores the
+unclipped sample (the clipping is part of the environment).
+
+The sampler keeps ``num_envs`` episodes running. Each tick is one batched control forward over all environments'
+nodes and one vectorised env step; the environments whose episodes ended get their next design right away and are
+reset with it, so no env step is spent on gymnasium's autoreset. Designs depend only on the policy and the point
+(both fixed during a batch), so they are made ``num_envs`` at a time, one batched forward per design step, and
+handed out as episodes start; a design's transitions are stored when an episode gets it, and designs left over at
+the batch's end are dropped (unused samples, no bias). A batch is complete once it holds ``batch_size``
+transitions (control and design alike); the episodes still running are then cut and bootstrapped like a time
+limit, and the next batch starts fresh episodes, designed under the next symmetry point. Only episodes that
+finished inside the batch enter its episode statistics; make ``batch_size / num_envs`` exceed
+``max_episode_steps`` so that every environment's first episode can finish.
+
+Each transition records the index of the next transition of its episode (``next_index``, ``-1`` at the end) and how
+it ended: terminated (no bootstrap) or truncated / cut (bootstrapped from the value of the stored next state); see
+:func:`sard.ppo.gae`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+import symdesign as sd
+from symdesign.adapters.transform2act import apply_symmetric_skeleton
+
+from .config import TrainConfig
+from .policies import (
+    ATTRIBUTE,
+    CONTROL,
+    SKELETON,
+    Agent,
+    States,
+    design_states,
+    point_features,
+    segment_sum,
+    slot_directions,
+    squash_attributes,
+)
+from .vec_env import SardVectorEnv
+
+__all__ = ["Episode", "Rollout", "Sampler", "initial_design"]
+
+
+def initial_design(n: int) -> sd.DesignGraph:
+    """The design every episode starts from: ``n`` root slots, every attribute 0 (the middle of its range).
+
+    >>> initial_design(4).nodes
+    ((0,), (1,), (2,), (3,))
+    """
+    return sd.DesignGraph(n, scalar_dim=3, vector_dim=3)
+
+
+@dataclass
+class Episode:
+    """A finished episode: its return (the sum of control rewards), control steps, design and how it ended."""
+
+    ret: float
+    length: int
+    design: sd.DesignGraph
+    terminated: bool
+
+
+@dataclass
+class Rollout:
+    """One PPO batch, transitions in creation order (a transition's successor always comes after it).
+
+    Attributes
+    ----------
+    states : States
+        ``N`` states; ``states.stage`` tells the kind of each transition.
+    actions : Tensor ``(N, max_nodes)``
+        Control actions as sampled (before clipping to ``[-1, 1]``); zero rows for design transitions.
+    design_actions : dict of int to Tensor
+        Per-node design actions of design transitions (skeleton ``(N_i,)``, attributes: the raw sample
+        ``(N_i, 6)``).
+    designs : dict of int to DesignGraph
+        The design a design transition acted on.
+    log_prob : Tensor ``(N,)``
+        Log-probability of what was sampled, per transition (summed over the design's nodes).
+    rewards : ndarray ``(N,)``
+    next_index : ndarray ``(N,)``
+        The episode's next transition, ``-1`` at the episode's (or the batch's) end.
+    terminated : ndarray bool ``(N,)``
+        Ended by termination: no bootstrap.
+    bootstrap_index : ndarray ``(M,)`` and bootstrap_states : States
+        Transitions ended by truncation or by the batch's end, and the states to bootstrap them from.
+    episodes : list of Episode
+        The episodes that finished inside the batch.
+    cut_returns : list of float
+        Returns so far of the episodes cut at the batch's end.
+    built : list of DesignGraph
+        Every design built in the batch (one per episode, finished or cut).
+    point : Point
+    env_steps, design_steps : int
+    """
+
+    states: States
+    actions: torch.Tensor
+    design_actions: dict[int, torch.Tensor]
+    designs: dict[int, sd.DesignGraph]
+    log_prob: torch.Tensor
+    rewards: np.ndarray
+    next_index: np.ndarray
+    terminated: np.ndarray
+    bootstrap_index: np.ndarray
+    bootstrap_states: States
+    episodes: list[Episode]
+    cut_returns: list[float]
+    built: list[sd.DesignGraph]
+    point: sd.Point
+    env_steps: int
+    design_steps: int
+
+    def __len__(self) -> int:
+        return len(self.rewards)
+
+
+@dataclass
+class _Buffer:
+    states: list[States] = field(default_factory=list)
+    actions: list[torch.Tensor] = field(default_factory=list)
+    log_prob: list[torch.Tensor] = field(default_factory=list)
+    rewards: list[np.ndarray] = field(default_factory=list)
+    design_actions: dict[int, torch.Tensor] = field(default_factory=dict)
+    designs: dict[int, sd.DesignGraph] = field(default_factory=dict)
+    links: list[np.ndarray] = field(default_factory=list)  # (k, 2) pairs (transition, its successor)
+    terminated: list[int] = field(default_factory=list)
+    bootstrap_index: list[int] = field(default_factory=list)
+    bootstrap_states: list[States] = field(default_factory=list)
+    built: list[sd.DesignGraph] = field(default_factory=list)
+    count: int = 0
+
+    def add(self, states: States, actions: torch.Tensor, log_prob: torch.Tensor, rewards: np.ndarray) -> np.ndarray:
+        index = np.arange(self.count, self.count + len(states))
+        self.states.append(states)
+        self.actions.append(actions)
+        self.log_prob.append(log_prob)
+        self.rewards.append(rewards)
+        self.count += len(states)
+        return index
+
+
+@dataclass
+class _Pool:
+    """Designs made together: per design step, the states, log-probs, designs acted on and actions of all of them
+    (step-major: row ``t * size + i`` is design ``i``'s step ``t``), and the finished designs."""
+
+    size: int
+    states: list[States] = field(default_factory=list)
+    log_prob: list[torch.Tensor] = field(default_factory=list)
+    before: list[sd.DesignGraph] = field(default_factory=list)
+    actions: list[torch.Tensor] = field(default_factory=list)
+    final: list[sd.DesignGraph] = field(default_factory=list)
+    all_states: States | None = None
+    all_log_prob: torch.Tensor | None = None
+    next: int = 0
+
+
+class Sampler:
+    """Runs the design MDP of ``cfg.task`` with ``agent`` on ``cfg.num_envs`` environments (module docstring).
+
+    Parameters
+    ----------
+    cfg : TrainConfig
+    agent : Agent
+    """
+
+    def __init__(self, cfg: TrainConfig, agent: Agent) -> None:
+        self.cfg, self.agent = cfg, agent
+        self.group = sd.Dihedral(cfg.n)
+        self.venv: SardVectorEnv | None = None
+        self._slots = np.zeros((cfg.num_envs, cfg.max_nodes + 1, 2), dtype=np.float32)
+        self._designs: list[sd.DesignGraph] = []
+        self._pool: _Pool | None = None
+
+    def _design_pool(self, point: sd.Point, point_vec: torch.Tensor) -> _Pool:
+        """Design ``num_envs`` robots at once (one batched forward per design step), to be handed out to episodes."""
+        cfg, agent = self.cfg, self.agent
+        k = cfg.num_envs
+        designs = [initial_design(cfg.n) for _ in range(k)]
+        pool = _Pool(size=k)
+        for t in range(cfg.skeleton_steps + 1):
+            stage = SKELETON if t < cfg.skeleton_steps else ATTRIBUTE
+            st = design_states(designs, stage, point_vec, cfg.max_nodes, agent.global_dim)
+            rows = st.limb_rows()
+            if stage == SKELETON:
+                mask = torch.from_numpy(np.concatenate(
+                    [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))
+                dd = agent.design_distributions(st, designs, point, mask)
+                action = dd.skeleton.sample()
+                log_prob = segment_sum(dd.skeleton.log_prob(action), rows)
+                applied = [apply_symmetric_skeleton(D, a, point, cfg.max_depth, cfg.max_children)
+                           for D, a in zip(designs, dd.split(action))]
+            else:
+                dd = agent.design_distributions(st, designs, point)
+                action = dd.attributes.sample()
+                log_prob = segment_sum(dd.attributes.log_prob(action).sum(-1), rows)
+                applied = []
+                for D, attrs in zip(designs, dd.split(squash_attributes(dd.attributes.apply(action)))):
+                    E = D.copy()
+                    E.set_attributes(scalars=attrs[:, :3].double().numpy(), vectors=attrs[:, 3:].double().numpy())
+                    applied.append(E)
+            pool.states.append(st)
+            pool.log_prob.append(log_prob)
+            pool.before.extend(designs)
+            pool.actions.extend(dd.split(action))
+            designs = applied
+        pool.final = designs
+        pool.all_states = States.cat(pool.states)
+        pool.all_log_prob = torch.cat(pool.log_prob)
+        return pool
+
+    def _assign(self, envs: Sequence[int], point: sd.Point, point_vec: torch.Tensor, buf: _Buffer,
+                last: np.ndarray) -> list[sd.DesignGraph]:
+        """Give each of ``envs`` the next design of the pool (designing a new pool when it runs out) and store
+        that design's transitions; returns the designs."""
+        out = []
+        steps = self.cfg.skeleton_steps + 1
+        for b in envs:
+            if self._pool is None or self._pool.next == self._pool.size:
+                self._pool = self._design_pool(point, point_vec)
+            pool, i = self._pool, self._pool.next
+            pool.next += 1
+            rows = torch.arange(steps) * pool.size + i
+            index = buf.add(pool.all_states[rows], torch.zeros(steps, self.cfg.max_nodes), pool.all_log_prob[rows],
+                            np.zeros(steps))
+            for j, r in zip(index.tolist(), rows.tolist()):
+                buf.designs[j], buf.design_actions[j] = pool.before[r], pool.actions[r]
+            buf.links.append(np.stack([index[:-1], index[1:]], axis=1))
+            last[b] = index[-1]
+            D = pool.final[i]
+            buf.built.append(D)
+            self._slots[b] = 0.0
+            self._slots[b, : len(D) + 1] = slot_directions(D)
+            out.append(D)
+        return out
+
+    def _control_states(self, obs: dict[str, np.ndarray], point_vec: torch.Tensor) -> States:
+        nodes = np.concatenate([obs["nodes"], self._slots], axis=2)
+        B = nodes.shape[0]
+        return States(torch.from_numpy(nodes), torch.from_numpy(obs["global"]),
+                      torch.from_numpy(obs["node_mask"].astype(bool)), torch.from_numpy(obs["edge_index"]),
+                      torch.full((B,), CONTROL, dtype=torch.int64), point_vec.expand(B, -1).clone())
+
+    def collect(self, point: sd.Point, seed: int | Sequence[int]) -> Rollout:
+        """Collect one batch under symmetry ``point``; ``seed`` seeds the environments' resets (with torch's global
+        generator, seeded by the caller, it makes the batch reproducible).
+
+        Returns
+        -------
+        Rollout
+        """
+        cfg = self.cfg
+        B = cfg.num_envs
+        point_vec = point_features(point, self.group)
+        seeds = [int(s) for s in np.random.SeedSequence(seed).generate_state(B)]
+        buf = _Buffer()
+        last = np.full(B, -1, dtype=np.int64)  # each env's latest transition, whose successor comes next
+        episodes: list[Episode] = []
+        ep_ret, ep_len = np.zeros(B), np.zeros(B, dtype=np.int64)
+        env_steps = 0
+        with torch.no_grad():
+            self._pool = None  # designs come from the current policy and point only
+            self._designs = self._assign(range(B), point, point_vec, buf, last)
+            if self.venv is None:
+                self.venv = SardVectorEnv(cfg.task, self._designs, max_nodes=cfg.max_nodes,
+                                          max_episode_steps=cfg.max_episode_steps)
+                obs, _ = self.venv.reset(seed=seeds)
+            else:
+                obs, _ = self.venv.reset(seed=seeds, options={"designs": self._designs})
+            while buf.count < cfg.batch_size:
+                st = self._control_states(obs, point_vec)
+                dist = self.agent.control(st)
+                action = dist.sample()
+                log_prob = (dist.log_prob(action) * st.mask[:, 1:]).sum(1)
+                obs, reward, terminated, truncated, _ = self.venv.step(action.clamp(-1.0, 1.0).numpy())
+                index = buf.add(st, action, log_prob, reward.astype(np.float64))
+                buf.links.append(np.stack([last, index], axis=1))
+                last[:] = index
+                env_steps += B
+                ep_ret += reward
+                ep_len += 1
+                done = terminated | truncated
+                if not done.any():
+                    continue
+                ended = np.flatnonzero(done)
+                buf.terminated.extend(index[terminated].tolist())
+                cut = truncated & ~terminated
+                if cut.any():
+                    buf.bootstrap_index.extend(index[cut].tolist())
+                    buf.bootstrap_states.append(self._control_states(obs, point_vec)[torch.from_numpy(cut)])
+                for b in ended:
+                    episodes.append(Episode(float(ep_ret[b]), int(ep_len[b]), self._designs[b],
+                                            bool(terminated[b])))
+                ep_ret[ended], ep_len[ended] = 0.0, 0
+                last[ended] = -1
+                new = self._assign(ended.tolist(), point, point_vec, buf, last)
+                replace: list[sd.DesignGraph | None] = [None] * B
+                for b, D in zip(ended, new):
+                    self._designs[b] = replace[b] = D
+                obs, _ = self.venv.reset(options={"designs": replace, "reset_mask": done})
+            # the batch ends: every running episode is cut and bootstrapped from its current state
+            running = np.flatnonzero(last >= 0)
+            buf.bootstrap_index.extend(last[running].tolist())
+            buf.bootstrap_states.append(self._control_states(obs, point_vec)[torch.from_numpy(running)])
+        return self._finish(buf, episodes, ep_ret[running].tolist(), point, env_steps)
+
+    def _finish(self, buf: _Buffer, episodes: list[Episode], cut_returns: list[float], point: sd.Point,
+                env_steps: int) -> Rollout:
+        N = buf.count
+        next_index = np.full(N, -1, dtype=np.int64)
+        links = np.concatenate(buf.links)
+        links = links[links[:, 0] >= 0]
+        next_index[links[:, 0]] = links[:, 1]
+        terminated = np.zeros(N, dtype=bool)
+        terminated[buf.terminated] = True
+        return Rollout(
+            states=States.cat(buf.states), actions=torch.cat(buf.actions), design_actions=buf.design_actions,
+            designs=buf.designs, log_prob=torch.cat(buf.log_prob), rewards=np.concatenate(buf.rewards),
+            next_index=next_index, terminated=terminated, bootstrap_index=np.array(buf.bootstrap_index, dtype=np.int64),
+            bootstrap_states=States.cat(buf.bootstrap_states), episodes=episodes, cut_returns=cut_returns,
+            built=buf.built, point=point, env_steps=env_steps,
+            design_steps=N - env_steps,
+        )
+
+    def close(self) -> None:
+        """Close the environments."""
+        if self.venv is not None:
+            self.venv.close()
+            self.venv = None

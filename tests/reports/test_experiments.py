@@ -1,0 +1,114 @@
+"""The experiment runner: a grid of tiny real training runs, skipped when finished, resumed when not."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from sard.config import TrainConfig
+from sard.experiments import METHODS, UNAVAILABLE, Grid, load_grid, method_of, method_overrides, run_grid, slug
+from sard.report import write_report
+
+TINY = {"timesteps": 600, "batch_size": 300, "minibatch_size": 100, "num_envs": 4, "max_episode_steps": 50,
+        "gnn": [16], "jsmlp": [16]}
+
+
+def _grid_file(folder: Path, timesteps: int = 600, workers: int = 1) -> Path:
+    config = "\n".join(f"{k} = {json.dumps(v)}" for k, v in {**TINY, "timesteps": timesteps}.items())
+    path = folder / "grid.toml"
+    path.write_text(f'out = "runs"\nmethods = ["sard", "transform2act"]\ntasks = ["LocomotionFlat"]\n'
+                    f"seeds = [0]\nworkers = {workers}\n\n[config]\n{config}\n")
+    return path
+
+
+@pytest.fixture(scope="module")
+def grid_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Grid, list[dict], Path]:
+    folder = tmp_path_factory.mktemp("grid")
+    grid = load_grid(_grid_file(folder, workers=2))
+    results = run_grid(grid, progress=False)  # two spawned worker processes
+    index = write_report([grid.out], grid.out / "report", gif_steps=10)
+    return grid, results, index
+
+
+def test_the_grid_trains_both_runs_in_parallel_processes(grid_run):
+    grid, results, _ = grid_run
+    assert [(r["method"], r["action"]) for r in results] == [("sard", "trained"), ("transform2act", "trained")]
+    for spec in grid.runs():
+        lines = (spec.out / "metrics.jsonl").read_text().splitlines()
+        assert json.loads(lines[-1])["total_steps"] >= 600
+        for name in ("config.toml", "checkpoint.pt", "best_design.json", "best_design.xml", "experiment.json"):
+            assert (spec.out / name).is_file(), name
+    points = {json.loads(ln)["point"] for ln in (grid.runs()[1].out / "metrics.jsonl").read_text().splitlines()}
+    assert points == {"H_4"}  # transform2act: the trivial group throughout
+
+
+def test_the_report_has_every_file_and_the_page_links_them(grid_run):
+    _, _, index = grid_run
+    out = index.parent
+    expected = {"index.md", "table.md", "overview.png"}
+    for kind in ("curves", "lattice", "symmetry"):
+        expected |= {f"{kind}-LocomotionFlat.png", f"{kind}-LocomotionFlat.svg"}
+    for method in ("sard", "transform2act"):
+        expected |= {f"best-LocomotionFlat-{method}.{ext}" for ext in ("png", "gif", "xml")}
+    assert {p.name for p in out.iterdir()} == expected
+    page = index.read_text()
+    for name in expected - {"index.md"}:
+        assert f"]({name})" in page, name
+
+
+def test_a_second_invocation_skips_the_finished_runs(grid_run):
+    grid, _, _ = grid_run
+    before = {s.out: (s.out / "metrics.jsonl").read_text() for s in grid.runs()}
+    again = run_grid(grid, workers=1, progress=False)
+    assert [r["action"] for r in again] == ["skipped", "skipped"]
+    assert {s.out: (s.out / "metrics.jsonl").read_text() for s in grid.runs()} == before
+
+
+def test_an_unfinished_run_resumes_to_the_larger_budget(tmp_path):
+    small = load_grid(_grid_file(tmp_path, timesteps=300))
+    grid = Grid(("sard",), small.tasks, small.seeds, small.out, small.config, workers=1)
+    assert [r["action"] for r in run_grid(grid, progress=False)] == ["trained"]
+    out = grid.runs()[0].out
+    first = (out / "metrics.jsonl").read_text().splitlines()
+    longer = Grid(("sard",), grid.tasks, grid.seeds, grid.out, {**grid.config, "timesteps": 900})
+    assert [r["action"] for r in run_grid(longer, progress=False)] == ["resumed"]
+    lines = (out / "metrics.jsonl").read_text().splitlines()
+    assert lines[:len(first)] == first and len(lines) > len(first)
+    assert json.loads(lines[-1])["total_steps"] >= 900
+    other = Grid(("sard",), grid.tasks, grid.seeds, grid.out, {**grid.config, "timesteps": 900, "epochs": 3})
+    with pytest.raises(ValueError, match="another configuration.*epochs"):
+        run_grid(other, progress=False)
+
+
+def test_every_method_maps_to_a_valid_config_and_back():
+    for name in [*METHODS, "fixed:H_{2,0}", "fixed:H_{1,0}", "fixed:K_0"]:
+        cfg = TrainConfig(**method_overrides(name))
+        assert method_of(cfg) == name
+    assert TrainConfig(**method_overrides("sard-unstructured")).unstructured
+    assert slug("fixed:H_{1,0}") == "fixed-H_1_0"
+
+
+def test_bad_methods_and_grids_are_named():
+    with pytest.raises(ValueError, match="unknown method 'sardd'"):
+        method_overrides("sardd")
+    for name in UNAVAILABLE:
+        with pytest.raises(ValueError, match=f"method '{name}' is not available"):
+            method_overrides(name)
+    with pytest.raises(ValueError, match="unknown symmetry point 'H_9'"):
+        Grid(("fixed:H_9",), ("LocomotionFlat",), (0,), Path("x"))
+    with pytest.raises(ValueError, match=r"Grid.config must not set \['seed'\]"):
+        Grid(("sard",), ("LocomotionFlat",), (0,), Path("x"), {"seed": 3})
+    with pytest.raises(ValueError, match="unknown task 'Walk'"):
+        Grid(("sard",), ("Walk",), (0,), Path("x"))
+
+
+def test_load_grid_names_bad_keys(tmp_path):
+    path = tmp_path / "g.toml"
+    path.write_text('out = "r"\nmethods = ["sard"]\ntasks = ["PointNav"]\nseeds = [0]\nworker = 2\n')
+    with pytest.raises(ValueError, match=r"unknown keys \['worker'\]"):
+        load_grid(path)
+    path.write_text('methods = ["sard"]\n')
+    with pytest.raises(ValueError, match=r"missing keys \['out', 'seeds', 'tasks'\]"):
+        load_grid(path)

@@ -1,0 +1,123 @@
+"""The report: its table is computed from the run files, its plots are valid PNGs, its renders degrade clearly."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib.image
+import numpy as np
+import pytest
+from PIL import Image
+
+from sard import render
+from sard.config import TrainConfig
+from sard.report import final_return, load_runs, summary_table, write_report
+from sard.train import train
+
+EXAMPLES = str(Path(__file__).resolve().parents[2] / "examples")
+TINY = dict(timesteps=600, batch_size=300, minibatch_size=100, num_envs=4, max_episode_steps=50, gnn=(16,),
+            jsmlp=(16,))
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.fixture(scope="module")
+def runs_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Four real tiny runs made with sard.train directly (no grid): two methods x two seeds."""
+    root = tmp_path_factory.mktemp("runs")
+    for symmetry in ("search", "fixed:H_{2,0}"):
+        for seed in (0, 1):
+            out = root / f"{symmetry.split(':')[0]}-{seed}"
+            train(TrainConfig(symmetry=symmetry, seed=seed, **TINY), out, progress=False)
+    return root
+
+
+@pytest.fixture(scope="module")
+def report(runs_dir: Path) -> Path:
+    return write_report([runs_dir], runs_dir / "report", gif_steps=5)
+
+
+def _final_returns_from_files(runs_dir: Path) -> dict[str, list[float]]:
+    out: dict[str, list[float]] = {}
+    for metrics in sorted(runs_dir.glob("*/metrics.jsonl")):
+        symmetry = next(ln for ln in (metrics.parent / "config.toml").read_text().splitlines()
+                        if ln.startswith("symmetry"))
+        method = "sard" if '"search"' in symmetry else "fixed:H_{2,0}"
+        last = json.loads(metrics.read_text().splitlines()[-1])
+        out.setdefault(method, []).append(last["mean_return"])
+    return out
+
+
+def test_the_table_numbers_equal_the_metrics_in_the_run_files(runs_dir, report):
+    expected = _final_returns_from_files(runs_dir)
+    assert sorted(expected) == ["fixed:H_{2,0}", "sard"] and all(len(v) == 2 for v in expected.values())
+    table = summary_table(load_runs([runs_dir]))
+    header, _, row = (line.strip("|").split("|") for line in (report.parent / "table.md").read_text().splitlines())
+    assert [h.strip() for h in header] == ["Task", "sard (n = 2)", "fixed:H_{2,0} (n = 2)"]
+    assert row[0].strip() == "LocomotionFlat"
+    cells = {h.strip().split(" (n")[0]: c.strip().strip("*") for h, c in zip(header[1:], row[1:])}
+    for method, returns in expected.items():
+        cell = table[method, "LocomotionFlat"]
+        assert cell.returns == pytest.approx(returns)
+        assert cell.mean == pytest.approx(np.mean(returns)) and cell.std == pytest.approx(np.std(returns, ddof=1))
+        assert cells[method] == f"{np.mean(returns):.2f} ± {np.std(returns, ddof=1):.2f}"
+    assert (report.parent / "table.md").read_text() in report.read_text()
+
+
+def test_final_return_is_the_last_iterations_mean_return(runs_dir):
+    for run in load_runs([runs_dir]):
+        last = json.loads((run.path / "metrics.jsonl").read_text().splitlines()[-1])
+        assert final_return(run) == last["mean_return"]
+
+
+def test_plots_are_valid_png_and_svg(report):
+    pngs = sorted(report.parent.glob("*.png"))
+    assert {p.stem.split("-")[0] for p in pngs} == {"curves", "lattice", "symmetry", "best", "overview"}
+    for png in pngs:
+        assert png.read_bytes()[:8] == PNG_SIGNATURE, png.name
+        image = matplotlib.image.imread(png)
+        assert image.ndim == 3 and image.shape[0] > 100 and image.shape[1] > 100 and np.ptp(image) > 0, png.name
+    for svg in report.parent.glob("*.svg"):
+        assert "<svg" in svg.read_text()[:2000], svg.name
+    for gif in report.parent.glob("*.gif"):
+        with Image.open(gif) as im:
+            assert im.format == "GIF" and im.n_frames > 1, gif.name
+
+
+def test_the_best_robot_files_come_from_the_best_run(runs_dir, report):
+    best = max((json.loads(p.read_text()) for p in runs_dir.glob("search-*/best_design.json")),
+               key=lambda b: b["return"])
+    page = report.read_text()
+    assert f"| sard | {best['return']:.2f} | `{best['point']}` |" in page
+    xml = (report.parent / "best-LocomotionFlat-sard.xml").read_text()
+    assert xml in {(p.parent / "best_design.xml").read_text() for p in runs_dir.glob("search-*/best_design.json")}
+
+
+def test_render_degrades_to_a_clear_message_without_gl(runs_dir, tmp_path, monkeypatch):
+    monkeypatch.setattr(render, "gl_status", lambda: (False, "no OpenGL backend here (forced by the test)"))
+    index = write_report([runs_dir], tmp_path / "report")
+    page = index.read_text()
+    assert "**Rendering unavailable:** no OpenGL backend here (forced by the test)" in page
+    assert not list(index.parent.glob("best-*.png")) and not list(index.parent.glob("best-*.gif"))
+    assert (index.parent / "best-LocomotionFlat-sard.xml").is_file()
+    assert (index.parent / "curves-LocomotionFlat.png").read_bytes()[:8] == PNG_SIGNATURE
+
+
+def test_the_command_line_without_gl_says_why(runs_dir, tmp_path):
+    env = {**os.environ, "MUJOCO_GL": "disable", "PYTHONPATH": EXAMPLES + os.pathsep + os.environ.get("PYTHONPATH", "")}
+    run = subprocess.run([sys.executable, "-m", "sard.report", str(runs_dir), "--out", str(tmp_path / "r")],
+                         capture_output=True, text=True, env=env, timeout=120)
+    assert run.returncode == 0, run.stderr
+    page = (tmp_path / "r" / "index.md").read_text()
+    assert "**Rendering unavailable:**" in page and "MUJOCO_GL" in page
+    assert run.stdout.strip().endswith("index.md")
+
+
+def test_a_missing_path_and_an_empty_folder_are_named(tmp_path):
+    with pytest.raises(FileNotFoundError, match="does not exist"):
+        load_runs([tmp_path / "nope"])
+    with pytest.raises(ValueError, match="no runs"):
+        write_report([tmp_path], tmp_path / "report")

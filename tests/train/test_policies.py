@@ -1,0 +1,101 @@
+"""The GNN towers, the joint-specialised MLP and the symmetric design heads of :mod:`sard.policies`."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+import symdesign as sd
+from sard.policies import (
+    ATTRIBUTE,
+    NODE_INPUT_DIM,
+    SKELETON,
+    Agent,
+    JointMLP,
+    adjacency,
+    design_states,
+    point_features,
+    segment_sum,
+    squash_attributes,
+)
+from sard.sampler import initial_design
+
+G = sd.Dihedral(4)
+SPACE = sd.SymmetrySpace(G, K=3)
+
+
+def make_agent(max_nodes: int = 12) -> Agent:
+    torch.manual_seed(0)
+    return Agent(NODE_INPUT_DIM, 16, len(point_features(G.trivial, G)), max_nodes)
+
+
+def test_joint_mlp_is_one_mlp_per_node_index() -> None:
+    torch.manual_seed(0)
+    mlp = JointMLP(5, (7, 3), num_index=4)
+    x = torch.randn(6, 4, 5)
+    out = mlp(x)
+    for p in range(4):
+        h = x[:, p]
+        for w, b in zip(mlp.weights, mlp.biases):
+            h = torch.tanh(h @ w[p] + b[p])
+        torch.testing.assert_close(out[:, p], h)
+
+
+def test_padding_rows_do_not_change_real_outputs() -> None:
+    agent = make_agent()
+    D = initial_design(4)
+    D = sd.apply_skeleton_actions(D, [1, 0, 0, 0])
+    point = point_features(G.trivial, G)
+    small = design_states([D], SKELETON, point, max_nodes=12, global_dim=16)
+    other = initial_design(4)
+    both = design_states([D, sd.apply_skeleton_actions(other, [1, 1, 1, 1])], SKELETON, point, 12, 16)
+    torch.testing.assert_close(agent.value(small), agent.value(both)[:1])
+
+
+@pytest.mark.parametrize("name", ["H_4", "K_0", "H_{2,0}", "H_1", "H_4->K_0@1/3", "K_0->H_{2,0}@2/3"])
+def test_design_heads_build_symmetric_in_range_designs(name: str) -> None:
+    agent = make_agent()
+    point = SPACE.point(name)
+    vec = point_features(point, G)
+    torch.manual_seed(1)
+    designs = [initial_design(4) for _ in range(6)]
+    with torch.no_grad():
+        for _ in range(3):
+            st = design_states(designs, SKELETON, vec, 12, 16)
+            mask = torch.from_numpy(np.concatenate([sd.skeleton_action_mask(D, 3, 1) for D in designs]))
+            dd = agent.design_distributions(st, designs, point, mask)
+            a = dd.skeleton.sample()
+            assert bool(mask[torch.arange(len(a)), a].all())
+            designs = [sd.apply_skeleton_actions(D, x, 3, 1) for D, x in zip(designs, dd.split(a))]
+        st = design_states(designs, ATTRIBUTE, vec, 12, 16)
+        dd = agent.design_distributions(st, designs, point)
+        attrs = squash_attributes(dd.attributes.apply(dd.attributes.sample()))
+    lower = sd.point_endpoints(point)[0]
+    for D, x in zip(designs, dd.split(attrs)):
+        assert x.abs().max() <= 1 and bool((x[:, 3:5].norm(dim=1) < 1).all())
+        D.set_attributes(scalars=x[:, :3].double().numpy(), vectors=x[:, 3:].double().numpy())
+        assert sd.is_symmetric(D, lower, atol=1e-6)
+
+
+def test_design_log_prob_counts_each_orbit_once() -> None:
+    agent = make_agent()
+    point = G.whole  # one orbit of root slots: one categorical term per design
+    designs = [initial_design(4)]
+    st = design_states(designs, SKELETON, point_features(point, G), 12, 16)
+    dd = agent.design_distributions(st, designs, point)
+    a = dd.skeleton.sample()
+    total = segment_sum(dd.skeleton.log_prob(a), st.limb_rows())
+    h = agent.skeleton_tower(agent.inputs(st), adjacency(st))[st.limb_rows()]
+    base = torch.distributions.Categorical(logits=agent.skeleton_head(h))
+    torch.testing.assert_close(total, base.log_prob(a)[:1])
+
+
+def test_squash_commutes_with_the_group() -> None:
+    rng = np.random.default_rng(0)
+    z = torch.as_tensor(rng.normal(size=(50, 6)) * 3, dtype=torch.float64)
+    for g in G.elements:
+        M = torch.tensor(np.array(g.matrix), dtype=torch.float64)
+        Q = torch.eye(6, dtype=torch.float64)
+        Q[3:5, 3:5] = M
+        torch.testing.assert_close(squash_attributes(z @ Q.T), squash_attributes(z) @ Q.T)
