@@ -6,27 +6,15 @@ the same run (sample + log_prob); CPU time of this process, one torch thread.
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import torch
+from _timing import timeit
 from torch.distributions import Categorical, Normal
 
 import symdesign as sd
 from symdesign.distributions import SymmetricCategorical, SymmetricNormal
 
 torch.set_num_threads(1)
-
-
-def timeit(fn, repeat: int = 5, number: int = 3) -> float:
-    fn()
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.process_time()
-        for _ in range(number):
-            fn()
-        best = min(best, (time.process_time() - t0) / number)
-    return best
 
 
 def ragged_batch(num: int, rng: np.random.Generator, midpoints: bool) -> sd.DesignBatch:
@@ -65,8 +53,7 @@ def bench(batch: sd.DesignBatch) -> dict[str, float]:
         d = SymmetricNormal(Normal(loc, scale), batch, validate_args=validate)
         d.log_prob(d.sample())
 
-    setup = timeit(wrapped_v, repeat=1, number=1)  # the first call builds the blocks
-    return {"setup": setup, "plain_c": timeit(plain_c), "wrapped_c": timeit(wrapped_c), "plain_v": timeit(plain_v),
+    return {"plain_c": timeit(plain_c), "wrapped_c": timeit(wrapped_c), "plain_v": timeit(plain_v),
             "wrapped_v": timeit(wrapped_v), "wrapped_v_fast": timeit(lambda: wrapped_v(False))}
 
 
@@ -76,7 +63,7 @@ def main() -> None:
         batch = ragged_batch(2048, rng, midpoints)
         t = bench(batch)
         label = "subgroups and midpoints" if midpoints else "subgroups only"
-        print(f"2048 designs, {batch.num_nodes} nodes, {label} (first call, with set-up: {t['setup'] * 1e3:.0f} ms):")
+        print(f"2048 designs, {batch.num_nodes} nodes, {label} (per call, after the first):")
         print(f"  skeleton Categorical: plain {t['plain_c'] * 1e3:6.2f} ms, symmetric {t['wrapped_c'] * 1e3:6.2f} ms"
               f" -> {t['wrapped_c'] / t['plain_c']:4.1f}x")
         print(f"  vector Normal (3-D) : plain {t['plain_v'] * 1e3:6.2f} ms, symmetric {t['wrapped_v'] * 1e3:6.2f} ms"

@@ -7,28 +7,15 @@ barely moves the numbers.
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import torch
+from _timing import timeit
 
 import symdesign as sd
 from symdesign import testing
 from symdesign.maps import _orbits_cached
 
 torch.set_num_threads(1)
-
-
-def timeit(fn, repeat: int = 7, number: int = 3) -> float:
-    """Best-of-``repeat`` mean seconds per call."""
-    fn()
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.process_time()
-        for _ in range(number):
-            fn()
-        best = min(best, (time.process_time() - t0) / number)
-    return best
 
 
 def design_64() -> sd.DesignGraph:
