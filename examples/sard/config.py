@@ -24,6 +24,7 @@ ValueError: TrainConfig.batch_size must be an int >= 1, got -1
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import os
 import tomllib
@@ -32,7 +33,7 @@ from typing import Any
 
 import symdesign as sd
 
-from . import tasks
+from . import robots, tasks
 
 __all__ = ["TrainConfig", "load_toml", "save_toml"]
 
@@ -77,6 +78,14 @@ class TrainConfig:
         Initial log standard deviations of the Gaussian heads (learned, state-independent).
     threads : int
         ``torch.set_num_threads`` for the run (1 is fastest for these small networks on a laptop).
+    design : str
+        ``""`` (default): the design policy designs every episode's robot. Otherwise control only on one given
+        design (:meth:`fixed_robot`): ``"ant"`` for gymnasium's Ant (:func:`sard.robots.import_ant`, built in its
+        ``"cross"`` layout with its torso and struts), or the path of a design JSON (a
+        :meth:`symdesign.DesignGraph.to_dict`, or a ``best_design.json`` holding one under ``"design"``), built
+        with the default bounds and layout. Every episode then uses that design, no design steps are taken, the
+        design heads stay unused, and ``symmetry`` must be ``"none"``; the design must have ``n`` root slots and at
+        most :attr:`max_nodes` nodes.
     """
 
     task: str = "LocomotionFlat"
@@ -107,6 +116,7 @@ class TrainConfig:
     control_log_std: float = -0.5
     attribute_log_std: float = -0.5
     threads: int = 1
+    design: str = ""
 
     def __post_init__(self) -> None:
         if self.task not in tasks.TASKS:
@@ -135,6 +145,45 @@ class TrainConfig:
             if not v or any(isinstance(w, bool) or not isinstance(w, int) or w < 1 for w in v):
                 raise ValueError(f"TrainConfig.{name} must be a non-empty tuple of ints >= 1, got {v!r}")
         self.symmetry_point()  # validates symmetry, K and n
+        if not isinstance(self.design, str):
+            raise ValueError(f"TrainConfig.design must be a str ('', 'ant' or a design JSON path), got {self.design!r}")
+        if self.design:
+            if self.symmetry != "none":
+                raise ValueError(f"TrainConfig.design = {self.design!r} trains control only on a given design, which "
+                                 f"needs symmetry = 'none', got {self.symmetry!r}")
+            D = self.fixed_robot().design
+            if D.n != self.n or len(D) > self.max_nodes:
+                raise ValueError(f"TrainConfig.design {self.design!r} has n = {D.n} and {len(D)} nodes; it must fit "
+                                 f"the design space (n = {self.n}, at most max_nodes = {self.max_nodes} nodes)")
+
+    def fixed_robot(self) -> robots.ImportedRobot | None:
+        """The given design of a control-only run with its bounds and build config, ``None`` if ``design`` is empty.
+
+        >>> r = TrainConfig(design="ant", symmetry="none").fixed_robot(); len(r.design), r.config.layout
+        (8, 'cross')
+        """
+        if not self.design:
+            return None
+        if self.design == "ant":
+            return robots.import_ant()
+        try:
+            with open(self.design) as f:
+                data = json.load(f)
+        except FileNotFoundError:
+            raise ValueError(f"TrainConfig.design must be '', 'ant' or the path of a design JSON file; "
+                             f"{self.design!r} does not exist") from None
+        except (OSError, json.JSONDecodeError) as exc:
+            raise ValueError(f"TrainConfig.design: cannot read {self.design!r} as JSON ({exc})") from None
+        if isinstance(data, dict) and isinstance(data.get("design"), dict):
+            data = data["design"]
+        try:
+            design = sd.DesignGraph.from_dict(data)
+        except (KeyError, TypeError, ValueError) as exc:
+            raise ValueError(f"TrainConfig.design: {self.design!r} holds no design graph ({type(exc).__name__}: "
+                             f"{exc})") from None
+        bounds, build = robots.AttributeBounds(), robots.BuildConfig()
+        robots.limb_geometry(design, bounds, build)  # bounds check with named errors
+        return robots.ImportedRobot(design=design, bounds=bounds, config=build)
 
     def space(self) -> sd.SymmetrySpace:
         """The symmetry space ``(Dih_n, K)``.

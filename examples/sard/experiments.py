@@ -9,13 +9,12 @@ A *method* is a name that maps to :class:`~sard.config.TrainConfig` fields (:dat
 ``sard-k5``            SARD with ``K = 5``
 ``sard-unstructured``  SARD searching every point at once (no lattice neighbourhoods)
 ``transform2act``      Transform2Act-like: the trivial group throughout (``symmetry = "none"``)
+``handcrafted-ant``    the Handcrafted Ant: gymnasium's Ant imported (:func:`sard.robots.import_ant`), control
+                       training only on that one design (``design = "ant"``, ``symmetry = "none"``)
 ``fixed:<name>``       one fixed point, e.g. ``fixed:H_{2,0}``, ``fixed:H_{1,0}``, ``fixed:K_0``
 =====================  ===========================================================================
 
-Not available: ``handcrafted-ant`` (the imported Ant with control training only) and ``sard-nge``. Both need control
-training on a *given* design, which :func:`sard.train.train` does not offer (every episode's design comes from the
-design policy; :class:`~sard.config.TrainConfig` has no field for a fixed design), and ``sard-nge`` also needs a
-MuJoCo fitness for :class:`symdesign.adapters.nge.Evolution` built on that.
+Not available: ``sard-nge`` (see :data:`UNAVAILABLE` for why).
 
 **The grid file** (TOML)::
 
@@ -76,14 +75,16 @@ METHODS: dict[str, dict[str, Any]] = {
     "sard-k5": {"symmetry": "search", "K": 5},
     "sard-unstructured": {"symmetry": "search", "K": 3, "unstructured": True},
     "transform2act": {"symmetry": "none"},
+    "handcrafted-ant": {"symmetry": "none", "design": "ant"},
 }
 
 #: Methods of the paper this runner cannot express with the current training API, and why.
 UNAVAILABLE: dict[str, str] = {
-    "handcrafted-ant": "needs control-only training on a given design (the imported Ant); sard.train.train always "
-                       "designs each episode's robot with the design policy",
-    "sard-nge": "needs a MuJoCo fitness for symdesign.adapters.nge.Evolution, i.e. control training on a given "
-                "design, which sard.train does not offer",
+    "sard-nge": "an NGE run (symdesign.adapters.nge.Evolution with examples/nge_mujoco.py's open-loop sine-gait "
+                "fitness) is not a PPO run, and this runner and sard.report read every run as one: run_state needs "
+                "a PPO checkpoint.pt to tell finished from unfinished runs, the report loads config.toml as a "
+                "TrainConfig (which has no NGE fields) and renders the best robot with the checkpoint's control "
+                "policy; run it with examples/nge_mujoco.py instead",
 }
 
 
@@ -111,7 +112,13 @@ def method_of(cfg: TrainConfig) -> str:
 
     >>> method_of(TrainConfig(symmetry="none")), method_of(TrainConfig(K=5))
     ('transform2act', 'sard-k5')
+    >>> method_of(TrainConfig(symmetry="none", design="ant"))
+    'handcrafted-ant'
     """
+    if cfg.design == "ant":
+        return "handcrafted-ant"
+    if cfg.design:
+        return "fixed-design"
     if cfg.symmetry.startswith("fixed:"):
         return cfg.symmetry
     if cfg.symmetry == "none":
@@ -183,7 +190,7 @@ class Grid:
         for s in self.seeds:
             if isinstance(s, bool) or not isinstance(s, int) or s < 0:
                 raise ValueError(f"Grid.seeds must hold ints >= 0, got {s!r}")
-        bad = sorted(set(self.config) & {"task", "seed", "symmetry", "K", "unstructured"})
+        bad = sorted(set(self.config) & {"task", "seed", "symmetry", "K", "unstructured", "design"})
         if bad:
             raise ValueError(f"Grid.config must not set {bad}: the grid's methods, tasks and seeds set them")
         if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 1:

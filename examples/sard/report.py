@@ -364,12 +364,14 @@ def render_best(run: Run, png: str | os.PathLike, gif: str | os.PathLike, steps:
     import symdesign as sd
 
     from .render import save_png, save_rollout
-    from .tasks import make_task
+    from .tasks import TaskConfig, make_task
 
     if run.best is None:
         raise ValueError(f"run {os.fspath(run.path)!r} has no best_design.json")
     design = sd.DesignGraph.from_dict(run.best["design"])
-    env = make_task(run.task, design, render_mode="rgb_array", max_episode_steps=steps)
+    fixed = run.config.fixed_robot()  # a control-only run (e.g. the Ant) is built with its own settings
+    extra = {} if fixed is None else {"config": TaskConfig(bounds=fixed.bounds, build=fixed.config)}
+    env = make_task(run.task, design, render_mode="rgb_array", max_episode_steps=steps, **extra)
     try:
         save_png(env, png, seed=run.seed)
         return save_rollout(env, gif, steps=steps, seed=run.seed, policy=_controller(run, design, run.best["point"]))

@@ -19,6 +19,12 @@ limit, and the next batch starts fresh episodes, designed under the next symmetr
 finished inside the batch enter its episode statistics; make ``batch_size / num_envs`` exceed
 ``max_episode_steps`` so that every environment's first episode can finish.
 
+**Control only.** With ``cfg.design`` set (:meth:`~sard.config.TrainConfig.fixed_robot`), there are no design
+steps: every episode gets that one design (built with its own bounds and build config, e.g. the Ant's cross
+layout), only control transitions are stored, and the design heads are never used. The slot-direction node features
+stay :func:`~sard.policies.slot_directions`' (slot ``j`` at ``2 pi j / n``, whatever the layout), as the report's
+controller computes them.
+
 Each transition records the index of the next transition of its episode (``next_index``, ``-1`` at the end) and how
 it ended: terminated (no bootstrap) or truncated / cut (bootstrapped from the value of the stored next state); see
 :func:`sard.ppo.gae`.
@@ -35,6 +41,7 @@ import torch
 import symdesign as sd
 from symdesign.adapters.transform2act import apply_symmetric_skeleton
 
+from . import tasks
 from .config import TrainConfig
 from .policies import (
     ATTRIBUTE,
@@ -184,6 +191,7 @@ class Sampler:
         self._slots = np.zeros((cfg.num_envs, cfg.max_nodes + 1, 2), dtype=np.float32)
         self._designs: list[sd.DesignGraph] = []
         self._pool: _Pool | None = None
+        self.fixed = cfg.fixed_robot()
 
     def _design_pool(self, point: sd.Point, point_vec: torch.Tensor) -> _Pool:
         """Design ``num_envs`` robots at once (one batched forward per design step), to be handed out to episodes."""
@@ -229,6 +237,14 @@ class Sampler:
         out = []
         steps = self.cfg.skeleton_steps + 1
         for b in envs:
+            if self.fixed is not None:  # control only: the given design, no design transitions
+                D = self.fixed.design
+                last[b] = -1
+                buf.built.append(D)
+                self._slots[b] = 0.0
+                self._slots[b, : len(D) + 1] = slot_directions(D)
+                out.append(D)
+                continue
             if self._pool is None or self._pool.next == self._pool.size:
                 self._pool = self._design_pool(point, point_vec)
             pool, i = self._pool, self._pool.next
@@ -275,8 +291,10 @@ class Sampler:
             self._pool = None  # designs come from the current policy and point only
             self._designs = self._assign(range(B), point, point_vec, buf, last)
             if self.venv is None:
+                extra = {} if self.fixed is None else {
+                    "config": tasks.TaskConfig(bounds=self.fixed.bounds, build=self.fixed.config)}
                 self.venv = SardVectorEnv(cfg.task, self._designs, max_nodes=cfg.max_nodes,
-                                          max_episode_steps=cfg.max_episode_steps)
+                                          max_episode_steps=cfg.max_episode_steps, **extra)
                 obs, _ = self.venv.reset(seed=seeds)
             else:
                 obs, _ = self.venv.reset(seed=seeds, options={"designs": self._designs})

@@ -23,11 +23,16 @@ shorter than an episode), the mean partial return of the cut episodes.
 ``best_design.json`` and ``best_design.xml`` (the best finished episode's design and its MJCF), and ``tensorboard/``
 when TensorBoard is installed.
 
+**Control only** (``design = "ant"`` or a design JSON path, with ``symmetry = "none"``): every episode uses that
+design, there are no design steps (``design_steps`` stays 0), and PPO trains the control policy and the value
+network only; ``best_design.xml`` is built with the design's own bounds and build config (the Ant's cross layout).
+
 Command line::
 
     python -m sard.train --task LocomotionFlat --timesteps 600000 --seed 0 --symmetry search --out runs/demo
     python -m sard.train --out runs/demo --resume --timesteps 1000000
     python -m sard.train --preset paper --task PointNav --symmetry fixed:H_{2,0} --out runs/paper
+    python -m sard.train --design ant --symmetry none --out runs/ant
 """
 
 from __future__ import annotations
@@ -251,6 +256,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
     agent = make_agent(cfg)
     optimiser = make_optimiser(agent, cfg)
     search = make_search(cfg)
+    fixed = cfg.fixed_robot()
     iteration, env_steps, design_steps, best = 0, 0, 0, None
     if state is not None:
         agent.load_state_dict(state["agent"])
@@ -313,7 +319,8 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
             })
             if best is not None and best.iteration == iteration:
                 _write_text(out / "best_design.json", json.dumps(best.to_dict(), indent=1))
-                _write_text(out / "best_design.xml", robots.to_mjcf(best.design))
+                _write_text(out / "best_design.xml", robots.to_mjcf(best.design) if fixed is None else
+                            robots.to_mjcf(best.design, fixed.bounds, fixed.config))
             if writer is not None:
                 for key, value in record.items():
                     if isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value):
@@ -336,6 +343,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--symmetry", help="search | fixed:<point name> | none")
     p.add_argument("--K", type=int, help="midpoints per lattice edge (1, 3, 5)")
     p.add_argument("--unstructured", action="store_true", default=None, help="search over every point")
+    p.add_argument("--design", help="control only on a given design: ant | <design JSON path> (needs --symmetry "
+                                    "none)")
     p.add_argument("--config", type=Path, help="a TOML file with any TrainConfig fields (and preset)")
     p.add_argument("--preset", choices=("cpu", "paper"), help="base settings when --config gives none")
     p.add_argument("--out", type=Path, help="run directory (default runs/<task>-<symmetry>-s<seed>)")
@@ -345,7 +354,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _config_from_args(args: argparse.Namespace) -> TrainConfig:
-    overrides = {k: getattr(args, k) for k in ("task", "timesteps", "seed", "symmetry", "K", "unstructured")
+    overrides = {k: getattr(args, k) for k in ("task", "timesteps", "seed", "symmetry", "K", "unstructured", "design")
                  if getattr(args, k) is not None}
     if args.resume:
         if args.out is None:

@@ -112,3 +112,22 @@ def test_load_grid_names_bad_keys(tmp_path):
     path.write_text('methods = ["sard"]\n')
     with pytest.raises(ValueError, match=r"missing keys \['out', 'seeds', 'tasks'\]"):
         load_grid(path)
+
+
+def test_the_handcrafted_ant_runs_in_a_grid_and_reports(tmp_path):
+    assert method_overrides("handcrafted-ant") == {"symmetry": "none", "design": "ant"}
+    assert "sard-nge" in UNAVAILABLE and "handcrafted-ant" not in UNAVAILABLE
+    with pytest.raises(ValueError, match=r"Grid.config must not set \['design'\]"):
+        Grid(("sard",), ("LocomotionFlat",), (0,), Path("x"), {"design": "ant"})
+    grid = Grid(("handcrafted-ant",), ("LocomotionFlat",), (0,), tmp_path / "runs",
+                {k: tuple(v) if isinstance(v, list) else v for k, v in TINY.items()})
+    results = run_grid(grid, progress=False)
+    assert [(r["method"], r["action"]) for r in results] == [("handcrafted-ant", "trained")]
+    out = grid.runs()[0].out
+    lines = [json.loads(ln) for ln in (out / "metrics.jsonl").read_text().splitlines()]
+    assert lines[-1]["total_steps"] >= 600 and {m["design_steps"] for m in lines} == {0}
+    assert json.loads((out / "experiment.json").read_text())["method"] == "handcrafted-ant"
+    assert [r["action"] for r in run_grid(grid, progress=False)] == ["skipped"]
+    index = write_report([grid.out], grid.out / "report", gif_steps=5)
+    assert "handcrafted-ant" in (grid.out / "report" / "table.md").read_text()
+    assert (index.parent / "best-LocomotionFlat-handcrafted-ant.xml").is_file()

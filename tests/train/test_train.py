@@ -160,3 +160,51 @@ def test_a_diverged_simulation_earns_no_task_reward() -> None:
     env.data.qvel[:] = 10 * tasks.DIVERGED_QVEL  # a blown-up state
     _, reward, terminated, _, info = env.step(np.full(4, 0.5))
     assert info["unstable"] and terminated and reward == info["reward_ctrl"] == -1e-3 * 4 * 0.25
+
+
+def test_control_only_on_the_ant_keeps_its_design(tmp_path: Path) -> None:
+    from sard import robots
+    from sard.policies import CONTROL
+    from sard.sampler import Sampler
+    from sard.train import make_agent
+
+    ant = robots.import_ant()
+    cfg = tiny(design="ant", symmetry="none")
+    records = train(cfg, tmp_path, progress=False)
+    assert [r["iteration"] for r in records] == [1, 2]
+    assert read_metrics(tmp_path) == json.loads(json.dumps(records))
+    for r in records:
+        assert r["design_steps"] == 0 and r["total_steps"] == r["env_steps"] and r["point"] == "H_4"
+        assert r["mean_design_nodes"] == len(ant.design) == 8
+        assert math.isfinite(r["mean_return"]) and r["first_ratio_error"] < 1e-5
+    best = json.loads((tmp_path / "best_design.json").read_text())
+    assert best["design"] == ant.design.to_dict()
+    assert (tmp_path / "best_design.xml").read_text() == robots.to_mjcf(ant.design, ant.bounds, ant.config)
+    assert load_toml(tmp_path / "config.toml") == cfg
+    sampler = Sampler(cfg, make_agent(cfg))
+    try:
+        rollout = sampler.collect(sd.Dihedral(4).trivial, seed=0)
+    finally:
+        sampler.close()
+    assert rollout.design_steps == 0 and bool((rollout.states.stage == CONTROL).all())
+    assert rollout.episodes and all(D.to_dict() == ant.design.to_dict() for D in rollout.built)
+    assert all(e.design.to_dict() == ant.design.to_dict() for e in rollout.episodes)
+    # a design JSON (here the run's best_design.json) works the same way
+    path = tmp_path / "best_design.json"
+    assert TrainConfig(design=str(path), symmetry="none").fixed_robot().design.to_dict() == best["design"]
+
+
+def test_control_only_needs_no_symmetry_and_a_fitting_design(tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="needs symmetry = 'none', got 'search'"):
+        TrainConfig(design="ant")
+    with pytest.raises(ValueError, match=r"needs symmetry = 'none', got 'fixed:H_\{2,0\}'"):
+        TrainConfig(design="ant", symmetry="fixed:H_{2,0}")
+    with pytest.raises(ValueError, match="does not exist"):
+        TrainConfig(design=str(tmp_path / "nothing.json"), symmetry="none")
+    with pytest.raises(ValueError, match="n = 4 and 8 nodes"):
+        TrainConfig(design="ant", symmetry="none", n=3)
+    with pytest.raises(ValueError, match="n = 4 and 8 nodes"):
+        TrainConfig(design="ant", symmetry="none", max_depth=1)
+    (tmp_path / "bad.json").write_text("{not json")
+    with pytest.raises(ValueError, match="cannot read"):
+        TrainConfig(design=str(tmp_path / "bad.json"), symmetry="none")
