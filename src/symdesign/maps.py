@@ -442,6 +442,16 @@ def _float_dtype(x: Any) -> Any:
     return x.dtype if x.is_floating_point() else torch.float64
 
 
+def _matvec_inplace(v: np.ndarray, a00: np.ndarray, a01: np.ndarray, a10: np.ndarray, a11: np.ndarray) -> None:
+    """``(x, y) <- A_n (x, y)`` per node ``n`` for the first two columns of ``v``, in place."""
+    x, y = v[..., 0], v[..., 1]
+    tmp = x * a10
+    x *= a00
+    x += a01 * y
+    y *= a11
+    y += tmp
+
+
 def _project_side(side: _Side, z: Any) -> Any:
     """``Pi_G`` of one side: ``out_v = C_v sum_{u in orbit(v)} B_u z_u`` (the z-coordinate: the orbit mean)."""
     if _numel(z) == 0:
@@ -449,21 +459,11 @@ def _project_side(side: _Side, z: Any) -> Any:
     if _kind(z) == "numpy":
         b00, b01, b10, b11, inv, c00, c01, c10, c11 = side.numpy(z.dtype)
         w = np.take(z, side.sort, axis=-2)  # an orbit-contiguous copy, transformed in place (few temporaries)
-        x, y = w[..., 0], w[..., 1]
-        tmp = x * b10
-        x *= b00
-        x += b01 * y
-        y *= b11
-        y += tmp
+        _matvec_inplace(w, b00, b01, b10, b11)
         if w.shape[-1] == 3:
             w[..., 2] *= inv
         out = np.take(np.add.reduceat(w, side.starts, axis=-2), side.orbit_id, axis=-2)
-        x, y = out[..., 0], out[..., 1]
-        tmp = x * c10
-        x *= c00
-        x += c01 * y
-        y *= c11
-        y += tmp
+        _matvec_inplace(out, c00, c01, c10, c11)
         return out
     import torch
 
