@@ -8,6 +8,7 @@ nav:
   - Symmetric designs: symmetric-designs.md
   - Adapters and search: adapters.md
   - MuJoCo pipeline: mujoco.md
+  - Training and experiments: training.md
   - API reference: api.md
   - Errata: errata.md
 plugins:
