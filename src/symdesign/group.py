@@ -249,9 +249,6 @@ class Dihedral:
             _GROUPS[key] = self
         return _GROUPS[key]
 
-    def __getnewargs__(self) -> tuple[int, str]:
-        return (self.n, self.layout)
-
     def __reduce__(self) -> tuple[type, tuple[int, str]]:
         return (Dihedral, (self.n, self.layout))
 
