@@ -280,3 +280,18 @@ def test_lattice_errors():
         sd.Dihedral(4).lattice().neighbors("K_0")
     with pytest.raises(ValueError, match="not of Dihedral\\(4\\)"):
         sd.Dihedral(4).lattice().neighbors(sd.Dihedral(3).trivial)
+
+
+def test_pickle_round_trips_keep_identity():
+    """Groups, elements, subgroups and midpoints travel to worker processes (process pools, Dask) intact."""
+    import pickle
+    from fractions import Fraction
+
+    G = sd.Dihedral(6, layout="cross")
+    H = G.subgroup("H_{3,1}")
+    m = sd.Midpoint(G.subgroup("K_1"), H, Fraction(1, 3))
+    assert pickle.loads(pickle.dumps(G)) is G
+    assert pickle.loads(pickle.dumps(H)) is H
+    g = pickle.loads(pickle.dumps(G.reflection(4)))
+    assert g == G.reflection(4) and g.group is G and hash(g) == hash(G.reflection(4))
+    assert pickle.loads(pickle.dumps(m)) == m
