@@ -728,6 +728,9 @@ class Evolution:
         A JSON checkpoint written atomically after every generation (see :meth:`resume`).
     history : path, optional
         A JSON-lines file, one record per generation, started afresh (emptied) here.
+    annotate : callable, optional
+        Called after each generation; the JSON-safe fields it returns are added to that generation's record (in
+        the history and the checkpoint), e.g. ``lambda: {"env_steps": counter[0]}`` for a step budget.
 
     Attributes
     ----------
@@ -749,13 +752,16 @@ class Evolution:
                  config: EvolutionConfig | None = None, mutation: MutationConfig | None = None,
                  search: SymmetrySearch | None = None, point: Point | None = None,
                  executor: Any = None, checkpoint: str | os.PathLike | None = None,
-                 history: str | os.PathLike | None = None) -> None:
+                 history: str | os.PathLike | None = None,
+                 annotate: Callable[[], dict[str, Any]] | None = None) -> None:
         if not callable(evaluate):
             raise TypeError(f"evaluate must be callable, got {type(evaluate).__name__}")
         if search is not None and not isinstance(search, SymmetrySearch):
             raise TypeError(f"search must be a SymmetrySearch or None, got {type(search).__name__}")
         if search is not None and point is not None:
             raise ValueError("give either search (SARD + NGE) or a fixed point, not both")
+        if annotate is not None and not callable(annotate):
+            raise TypeError(f"annotate must be callable or None, got {type(annotate).__name__}")
         if executor is not None and not callable(getattr(executor, "submit", None)):
             raise TypeError(f"executor must have a submit(fn, *args) method, got {type(executor).__name__}")
         for name, value, cls in (("config", config, EvolutionConfig), ("mutation", mutation, MutationConfig)):
@@ -773,6 +779,7 @@ class Evolution:
         if self.config.selection == "tournament" and self.config.elite >= len(pop):
             raise ValueError(f"elite = {self.config.elite} must be smaller than the population ({len(pop)})")
         self.evaluate = evaluate
+        self.annotate = annotate
         self.executor = SerialExecutor() if executor is None else executor
         self.checkpoint = None if checkpoint is None else Path(checkpoint)
         self.history_path = None if history is None else Path(history)
@@ -929,6 +936,8 @@ class Evolution:
             self.search.step()
         s.generation += 1
         record = self._record(point, kept, parents, records, errors)
+        if self.annotate is not None:
+            record.update(self.annotate())
         s.history.append(record)
         self._write(record)
         return dict(record)
@@ -1036,7 +1045,8 @@ class Evolution:
 
     @classmethod
     def resume(cls, checkpoint: str | os.PathLike, evaluate: Callable[[sd.DesignGraph, Any], Any],
-               executor: Any = None, history: str | os.PathLike | None = None) -> Evolution:
+               executor: Any = None, history: str | os.PathLike | None = None,
+               annotate: Callable[[], dict[str, Any]] | None = None) -> Evolution:
         """Rebuild a loop from its checkpoint file (it keeps writing there); ``history``, if given, is rewritten
         from the checkpoint's records so that it matches the resumed run.
 
@@ -1059,7 +1069,7 @@ class Evolution:
         population = [sd.DesignGraph.from_dict(d) for d in state["population"]]
         point = None if search is not None else _point_from_json(state["point"])
         evo = cls(evaluate, population, EvolutionConfig(**state["config"]), MutationConfig(**state["mutation"]),
-                  search=search, point=point, executor=executor, checkpoint=checkpoint)
+                  search=search, point=point, executor=executor, checkpoint=checkpoint, annotate=annotate)
         evo.load_state_dict(state)
         if history is not None:
             evo.history_path = Path(history)

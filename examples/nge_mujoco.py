@@ -31,6 +31,33 @@ from symdesign.adapters.nge import Evolution, EvolutionConfig, plot_history, ran
 from symdesign.search import SymmetrySearch
 
 
+class SineGait:
+    """The open-loop controller: node ``i``'s motor follows ``amplitude_i * sin(2 pi f t + phase_i)``.
+
+    ``params`` holds one ``(amplitude, phase)`` row per node (amplitudes clipped to ``[-1, 1]``); ``dt`` is the
+    env's control step. :meth:`action` gives the action of control step ``k``; calling the object as
+    ``policy(obs)`` (as :func:`sard.render.save_rollout` does) returns the actions of steps 0, 1, 2, ... in turn,
+    ignoring the observation.
+
+    >>> gait = SineGait(np.array([[0.5, 0.0], [2.0, np.pi / 2]]), frequency=1.0, dt=0.25)
+    >>> gait.action(0).round(3).tolist(), gait(None).round(3).tolist(), gait(None).round(3).tolist()
+    ([0.0, 1.0], [0.0, 1.0], [0.5, 0.0])
+    """
+
+    def __init__(self, params: np.ndarray, frequency: float, dt: float) -> None:
+        params = np.asarray(params, dtype=np.float64)
+        self.amplitude, self.phase = np.clip(params[:, 0], -1.0, 1.0), params[:, 1]
+        self.frequency, self.dt, self.k = float(frequency), float(dt), 0
+
+    def action(self, k: int) -> np.ndarray:
+        return self.amplitude * np.sin(2 * np.pi * self.frequency * k * self.dt + self.phase)
+
+    def __call__(self, obs: Any = None) -> np.ndarray:
+        action = self.action(self.k)
+        self.k += 1
+        return action
+
+
 @dataclass(frozen=True)
 class GaitFitness:
     """Episode return of a design after a short hill climb over an open-loop sine gait (picklable, deterministic).
@@ -67,18 +94,22 @@ class GaitFitness:
     sigma: float = 0.3
     seed: int = 0
 
-    def episode(self, env: Any, params: np.ndarray, seed: int) -> float:
-        """The return of one episode with the gait ``params`` (rows ``(amplitude, phase)``)."""
+    def rollout(self, env: Any, params: np.ndarray, seed: int) -> tuple[float, int]:
+        """The return of one episode with the gait ``params`` (rows ``(amplitude, phase)``) and its env steps."""
         env.reset(seed=seed)
-        amplitude, phase = np.clip(params[:, 0], -1.0, 1.0), params[:, 1]
-        total = 0.0
-        for k in range(self.steps):
-            action = amplitude * np.sin(2 * np.pi * self.frequency * k * env.dt + phase)
-            reward, terminated, truncated, _ = env.advance(action)
+        gait = SineGait(params, self.frequency, env.dt)
+        total, k = 0.0, 0
+        while k < self.steps:
+            reward, terminated, truncated, _ = env.advance(gait.action(k))
             total += reward
+            k += 1
             if terminated or truncated:
                 break
-        return total
+        return total, k
+
+    def episode(self, env: Any, params: np.ndarray, seed: int) -> float:
+        """The return of one episode with the gait ``params`` (rows ``(amplitude, phase)``)."""
+        return self.rollout(env, params, seed)[0]
 
     def __call__(self, design: sd.DesignGraph, inherited: np.ndarray | None) -> tuple[float, np.ndarray]:
         seed = zlib.crc32(design.to_json().encode()) ^ self.seed

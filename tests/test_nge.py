@@ -395,3 +395,20 @@ def test_bad_input_gives_clear_errors():
         Evolution(FIT, random_population(G4, 2), config={"generations": 3})
     with pytest.raises(TypeError, match="executor"):
         Evolution(FIT, random_population(G4, 2), executor=object())
+
+
+def test_annotate_adds_fields_to_every_record(tmp_path):
+    counter = [0]
+
+    def fitness(design, inherited):
+        counter[0] += 1
+        return FIT(design, inherited)
+
+    evo = Evolution(fitness, random_population(G4, 4, seed=0), EvolutionConfig(generations=2, seed=0),
+                    checkpoint=tmp_path / "ck.json", annotate=lambda: {"calls": counter[0]})
+    records = evo.run()
+    assert [r["calls"] for r in records] == [r["evaluations"] for r in records]
+    resumed = Evolution.resume(tmp_path / "ck.json", fitness, annotate=lambda: {"calls": -1})
+    assert resumed.history[-1]["calls"] == records[-1]["calls"]
+    with pytest.raises(TypeError, match="annotate must be callable"):
+        Evolution(fitness, random_population(G4, 4, seed=0), annotate=3)

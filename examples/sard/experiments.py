@@ -12,9 +12,24 @@ A *method* is a name that maps to :class:`~sard.config.TrainConfig` fields (:dat
 ``handcrafted-ant``    the Handcrafted Ant: gymnasium's Ant imported (:func:`sard.robots.import_ant`), control
                        training only on that one design (``design = "ant"``, ``symmetry = "none"``)
 ``fixed:<name>``       one fixed point, e.g. ``fixed:H_{2,0}``, ``fixed:H_{1,0}``, ``fixed:K_0``
+``sard-nge``           SARD + NGE (:data:`NGE_METHODS`): no PPO; the NGE adapter's evolutionary loop
+                       (:class:`symdesign.adapters.nge.Evolution`) with SARD's symmetry search over the same
+                       space (``K = 3``), each evaluation hill-climbing an open-loop sine gait
+                       (``examples/nge_mujoco.py``'s :class:`GaitFitness`)
 =====================  ===========================================================================
 
-Not available: ``sard-nge`` (see :data:`UNAVAILABLE` for why).
+**SARD + NGE runs** (``sard-nge``). The step budget ``timesteps`` counts the env steps the fitness evaluations
+spend (every hill-climbing episode, to its termination or ``max_episode_steps``); generations run until that count
+reaches the budget, and each generation's ``metrics.jsonl`` line reports it as ``total_steps`` (``design_steps``
+is 0). A line's ``mean_return`` is the *best fitness of the population*: the best evolved open-loop gait's
+episode return (``population_mean`` is the population's mean), a different quantity from a PPO run's mean
+episode return of its stochastic policy's batch. The design space is the config's (``n``, ``max_depth``,
+``max_children``), the search is :func:`sard.train.make_search`'s, episodes last ``max_episode_steps``; the
+population and the climb come from the grid's optional ``[nge]`` table (:class:`NGESettings`). The run directory
+holds NGE's ``checkpoint.json`` (atomic; it tells done from unfinished and resumes the run) and ``history.jsonl``,
+with ``config.toml``, ``metrics.jsonl`` (rewritten from the checkpoint after each generation),
+``best_design.json`` (its ``"gait"`` entry: the best individual's per-node ``(amplitude, phase)`` rows and the
+frequency, which :mod:`sard.report` rolls out), ``best_design.xml`` and ``experiment.json``.
 
 **The grid file** (TOML)::
 
@@ -28,8 +43,12 @@ Not available: ``sard-nge`` (see :data:`UNAVAILABLE` for why).
     [config]                        # optional: TrainConfig fields shared by every run
     timesteps = 20000
 
+    [nge]                           # optional: NGESettings fields of sard-nge runs
+    population = 8
+
 A relative ``out`` is taken relative to the grid file. A run whose ``metrics.jsonl`` already reaches its budget is
-skipped; one with a checkpoint short of it resumes (``resume=True``); the rest start fresh. Each run directory also
+skipped (a ``sard-nge`` run: whose NGE checkpoint does); one with a checkpoint short of it resumes
+(``resume=True``); the rest start fresh. Each run directory also
 holds ``experiment.json`` (method, task, seed), which :mod:`sard.report` reads to group runs.
 
 Command line::
@@ -58,15 +77,15 @@ import time
 import tomllib
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 from .config import TrainConfig
 from .tasks import TASKS
 
-__all__ = ["METHODS", "UNAVAILABLE", "Grid", "RunSpec", "load_grid", "method_of", "method_overrides", "run_grid",
-           "run_one", "run_state", "slug"]
+__all__ = ["METHODS", "NGE_METHODS", "UNAVAILABLE", "Grid", "NGESettings", "RunSpec", "load_grid", "method_of",
+           "method_overrides", "run_grid", "run_one", "run_state", "slug"]
 
 #: The named methods and the TrainConfig fields each sets (``fixed:<name>`` is accepted on top of these).
 METHODS: dict[str, dict[str, Any]] = {
@@ -78,14 +97,44 @@ METHODS: dict[str, dict[str, Any]] = {
     "handcrafted-ant": {"symmetry": "none", "design": "ant"},
 }
 
-#: Methods of the paper this runner cannot express with the current training API, and why.
-UNAVAILABLE: dict[str, str] = {
-    "sard-nge": "an NGE run (symdesign.adapters.nge.Evolution with examples/nge_mujoco.py's open-loop sine-gait "
-                "fitness) is not a PPO run, and this runner and sard.report read every run as one: run_state needs "
-                "a PPO checkpoint.pt to tell finished from unfinished runs, the report loads config.toml as a "
-                "TrainConfig (which has no NGE fields) and renders the best robot with the checkpoint's control "
-                "policy; run it with examples/nge_mujoco.py instead",
+#: The methods run by the NGE adapter's evolutionary loop instead of PPO (module docstring), and the TrainConfig
+#: fields each sets (saved in its ``config.toml``: the symmetry space the search runs over).
+NGE_METHODS: dict[str, dict[str, Any]] = {
+    "sard-nge": {"symmetry": "search", "K": 3},
 }
+
+#: Methods of the paper this runner cannot express, and why (none at present).
+UNAVAILABLE: dict[str, str] = {}
+
+
+@dataclass(frozen=True)
+class NGESettings:
+    """The evolution and gait-climb settings of a ``sard-nge`` run (the grid's ``[nge]`` table).
+
+    Attributes
+    ----------
+    population : int
+        Designs in the population (cull-and-refill replaces half of them each generation).
+    iterations : int
+        Hill-climbing episodes per evaluation after the one of the starting (inherited) gait.
+    frequency, sigma : float
+        The gait frequency (Hz) and the climb's step size (:class:`nge_mujoco.GaitFitness`).
+    """
+
+    population: int = 8
+    iterations: int = 4
+    frequency: float = 2.0
+    sigma: float = 0.3
+
+    def __post_init__(self) -> None:
+        for name, low in (("population", 2), ("iterations", 0)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < low:
+                raise ValueError(f"NGESettings.{name} must be an int >= {low}, got {v!r}")
+        for name in ("frequency", "sigma"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0 or v == float("inf"):
+                raise ValueError(f"NGESettings.{name} must be a finite number > 0, got {v!r}")
 
 
 def method_overrides(method: str) -> dict[str, Any]:
@@ -100,11 +149,14 @@ def method_overrides(method: str) -> dict[str, Any]:
         raise TypeError(f"method must be a str, got {type(method).__name__}")
     if method in METHODS:
         return dict(METHODS[method])
+    if method in NGE_METHODS:
+        return dict(NGE_METHODS[method])
     if method.startswith("fixed:") and len(method) > len("fixed:"):
         return {"symmetry": method}
     if method in UNAVAILABLE:
         raise ValueError(f"method {method!r} is not available: {UNAVAILABLE[method]}")
-    raise ValueError(f"unknown method {method!r}; the methods are {sorted(METHODS)} and 'fixed:<point name>'")
+    raise ValueError(f"unknown method {method!r}; the methods are {sorted([*METHODS, *NGE_METHODS])} and "
+                     f"'fixed:<point name>'")
 
 
 def method_of(cfg: TrainConfig) -> str:
@@ -140,13 +192,15 @@ def slug(method: str) -> str:
 
 @dataclass(frozen=True)
 class RunSpec:
-    """One run of a grid: its method, task, seed, full configuration and directory."""
+    """One run of a grid: its method, task, seed, full configuration and directory (and, for a ``sard-nge`` run,
+    its :class:`NGESettings`)."""
 
     method: str
     task: str
     seed: int
     config: TrainConfig
     out: Path
+    nge: NGESettings = field(default_factory=NGESettings)
 
 
 @dataclass(frozen=True)
@@ -165,6 +219,8 @@ class Grid:
         ``"cpu"`` or ``"paper"``.
     workers : int
         Parallel processes (1 runs in sequence in this process).
+    nge : NGESettings
+        The settings of the ``sard-nge`` runs (a dict of its fields is accepted).
     """
 
     methods: tuple[str, ...]
@@ -174,8 +230,16 @@ class Grid:
     config: dict[str, Any] = field(default_factory=dict)
     preset: str = "cpu"
     workers: int = 1
+    nge: NGESettings = field(default_factory=NGESettings)
 
     def __post_init__(self) -> None:
+        if isinstance(self.nge, dict):
+            try:
+                object.__setattr__(self, "nge", NGESettings(**self.nge))
+            except TypeError as exc:
+                raise ValueError(f"Grid.nge: {exc}; the fields are {sorted(asdict(NGESettings()))}") from None
+        if not isinstance(self.nge, NGESettings):
+            raise ValueError(f"Grid.nge must be NGESettings or a dict, got {self.nge!r}")
         for name in ("methods", "tasks", "seeds"):
             value = getattr(self, name)
             if not isinstance(value, tuple) or not value:
@@ -208,7 +272,8 @@ class Grid:
                         cfg = TrainConfig.from_dict(fields, preset=self.preset)
                     except ValueError as exc:
                         raise ValueError(f"grid run (method {method!r}, task {task!r}, seed {seed}): {exc}") from None
-                    specs.append(RunSpec(method, task, seed, cfg, self.out / task / slug(method) / f"seed{seed}"))
+                    specs.append(RunSpec(method, task, seed, cfg, self.out / task / slug(method) / f"seed{seed}",
+                                         self.nge))
         return specs
 
 
@@ -221,7 +286,7 @@ def load_grid(path: str | os.PathLike) -> Grid:
         raise FileNotFoundError(f"grid file {os.fspath(path)!r} does not exist") from None
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"grid file {os.fspath(path)!r} is not valid TOML: {exc}") from None
-    known = {"out", "methods", "tasks", "seeds", "workers", "preset", "config"}
+    known = {"out", "methods", "tasks", "seeds", "workers", "preset", "config", "nge"}
     unknown = sorted(set(data) - known)
     if unknown:
         raise ValueError(f"grid file {os.fspath(path)!r}: unknown keys {unknown}; the keys are {sorted(known)}")
@@ -233,16 +298,24 @@ def load_grid(path: str | os.PathLike) -> Grid:
         out = (path.parent / out).resolve()
     return Grid(tuple(data["methods"]), tuple(data["tasks"]), tuple(data["seeds"]), out,
                 config=dict(data.get("config", {})), preset=data.get("preset", "cpu"),
-                workers=data.get("workers", 1))
+                workers=data.get("workers", 1), nge=dict(data.get("nge", {})))
 
 
-def run_state(out: str | os.PathLike, timesteps: int) -> str:
+def run_state(out: str | os.PathLike, timesteps: int, method: str = "") -> str:
     """``"done"`` (``metrics.jsonl`` reaches ``timesteps``), ``"partial"`` (a checkpoint short of it) or ``"new"``.
 
-    >>> import tempfile; run_state(tempfile.mkdtemp(), 100)
-    'new'
+    For a method of :data:`NGE_METHODS` the NGE checkpoint ``checkpoint.json`` decides: its last generation's
+    counted env steps against ``timesteps``.
+
+    >>> import tempfile; run_state(tempfile.mkdtemp(), 100), run_state(tempfile.mkdtemp(), 100, "sard-nge")
+    ('new', 'new')
     """
     out = Path(out)
+    if method in NGE_METHODS:
+        if not (out / "checkpoint.json").exists():
+            return "new"
+        history = json.loads((out / "checkpoint.json").read_text())["history"]
+        return "done" if history and history[-1]["env_steps"] >= timesteps else "partial"
     if not (out / "checkpoint.pt").exists():
         return "new"
     lines = [ln for ln in (out / "metrics.jsonl").read_text().splitlines() if ln.strip()] \
@@ -261,6 +334,8 @@ def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
         ``method``, ``task``, ``seed``, ``out`` (str), ``action`` (``"skipped"``, ``"resumed"`` or ``"trained"``)
         and ``seconds``.
     """
+    if spec.method in NGE_METHODS:
+        return _run_nge(spec, progress)
     from .train import load_checkpoint, train
 
     state = run_state(spec.out, spec.config.timesteps)
@@ -278,6 +353,131 @@ def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
         train(spec.config, spec.out, resume=state == "partial", progress=progress)
     action = {"done": "skipped", "partial": "resumed", "new": "trained"}[state]
     return {"method": spec.method, "task": spec.task, "seed": spec.seed, "out": os.fspath(spec.out), "action": action,
+            "seconds": time.perf_counter() - t0}
+
+
+def _nge_mujoco() -> Any:
+    """``examples/nge_mujoco.py`` as a module (it sits beside the ``sard`` package)."""
+    try:
+        import nge_mujoco
+    except ImportError:
+        sys.path.append(os.fspath(Path(__file__).resolve().parents[1]))
+        import nge_mujoco
+    return nge_mujoco
+
+
+def _nge_fitness(spec: RunSpec) -> Any:
+    """The step-counting gait fitness of a ``sard-nge`` run."""
+    from dataclasses import field as dc_field
+
+    ng = _nge_mujoco()
+
+    @dataclass(frozen=True)
+    class CountingGait(ng.GaitFitness):
+        """:class:`GaitFitness` that adds every episode's env steps to ``counter[0]`` (serial evaluation)."""
+
+        counter: list = dc_field(default_factory=lambda: [0], compare=False)
+
+        def episode(self, env: Any, params: Any, seed: int) -> float:
+            ret, steps = self.rollout(env, params, seed)
+            self.counter[0] += steps
+            return ret
+
+    cfg, s = spec.config, spec.nge
+    fitness = CountingGait(cfg.task, steps=cfg.max_episode_steps, iterations=s.iterations, frequency=s.frequency,
+                           sigma=s.sigma, seed=cfg.seed)
+    return fitness
+
+
+def _nge_files(out: Path, evo: Any, cfg: TrainConfig, s: NGESettings) -> None:
+    """Rewrite ``metrics.jsonl`` from the loop's history and export the best individual if it is new."""
+    import numpy as np
+
+    from . import robots
+    from .train import _write_text
+
+    lines = []
+    for r in evo.history:
+        best = float("nan") if r["best"] is None else r["best"]
+        lines.append(json.dumps({
+            "iteration": r["generation"], "point": r["point"], "total_steps": r["env_steps"],
+            "env_steps": r["env_steps"], "design_steps": 0, "mean_return": best, "best_return": best,
+            "population_mean": r["mean"], "evaluations": r["evaluations"], "errors": len(r["errors"]),
+            "mutations": r["mutations"]}) + "\n")
+    _write_text(out / "metrics.jsonl", "".join(lines))
+    fitness = np.array([-np.inf if f is None else f for f in evo.fitness])
+    if not np.isfinite(fitness).any():
+        return
+    i = int(np.argmax(fitness))
+    best_file = out / "best_design.json"
+    old = json.loads(best_file.read_text())["return"] if best_file.exists() else -np.inf
+    if fitness[i] > old:
+        design, params, last = evo.population[i], evo.params[i], evo.history[-1]
+        _write_text(best_file, json.dumps({
+            "return": float(fitness[i]), "point": last["point"], "iteration": last["generation"],
+            "design": design.to_dict(),
+            "gait": {"params": np.asarray(params).tolist(), "frequency": s.frequency,
+                     "steps": cfg.max_episode_steps}}, indent=1))
+        _write_text(out / "best_design.xml", robots.to_mjcf(design))
+
+
+def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
+    """:func:`run_one` for a ``sard-nge`` run (module docstring)."""
+    import math
+
+    import symdesign as sd
+    from symdesign.adapters.nge import Evolution, EvolutionConfig, MutationConfig, random_population
+
+    from .config import load_toml, save_toml
+    from .train import make_search
+
+    cfg, s, out = spec.config, spec.nge, spec.out
+    state = run_state(out, cfg.timesteps, spec.method)
+    experiment = {"method": spec.method, "task": spec.task, "seed": spec.seed, "nge": asdict(s)}
+    if state != "new":
+        saved = load_toml(out / "config.toml").to_dict()
+        diff = sorted(k for k, v in cfg.to_dict().items() if k != "timesteps" and saved[k] != v)
+        old = json.loads((out / "experiment.json").read_text()).get("nge")
+        diff += [] if old == asdict(s) else ["nge"]
+        if diff:
+            raise ValueError(f"run directory {os.fspath(out)!r} holds a run with another configuration (fields "
+                             f"{diff} differ); remove it or change the grid's out")
+    t0 = time.perf_counter()
+    if state != "done":
+        fitness = _nge_fitness(spec)
+
+        def annotate() -> dict[str, Any]:  # every generation's record holds the cumulative env steps
+            return {"env_steps": int(fitness.counter[0])}
+
+        checkpoint, history = out / "checkpoint.json", out / "history.jsonl"
+        if state == "partial":
+            evo = Evolution.resume(checkpoint, fitness, history=history, annotate=annotate)
+            fitness.counter[0] = evo.history[-1]["env_steps"]
+        else:
+            out.mkdir(parents=True, exist_ok=True)
+            for name in ("metrics.jsonl", "best_design.json", "best_design.xml"):
+                (out / name).unlink(missing_ok=True)
+            save_toml(cfg, out / "config.toml")
+            # planned generations: the budget spent with every episode at full length (a lower bound)
+            per_eval = (s.iterations + 1) * cfg.max_episode_steps
+            children = s.population - min(max(round(0.5 * s.population), 1), s.population - 1)
+            planned = 1 + max(0, math.ceil((cfg.timesteps - s.population * per_eval) / (children * per_eval)))
+            experiment["planned_generations"] = planned
+            (out / "experiment.json").write_text(json.dumps(experiment, indent=1) + "\n")
+            mutation = MutationConfig(max_depth=cfg.max_depth, max_children=cfg.max_children)
+            population = random_population(sd.Dihedral(cfg.n), s.population, seed=cfg.seed, config=mutation,
+                                           scalar_dim=3)
+            evo = Evolution(fitness, population, EvolutionConfig(generations=planned, seed=cfg.seed), mutation,
+                            search=make_search(cfg), checkpoint=checkpoint, history=history, annotate=annotate)
+        _nge_files(out, evo, cfg, s)
+        while fitness.counter[0] < cfg.timesteps:
+            record = evo.step()
+            _nge_files(out, evo, cfg, s)
+            if progress:
+                print(f"{record['env_steps']} steps | generation {record['generation']} | point {record['point']} "
+                      f"| best {record['best']}", flush=True)
+    action = {"done": "skipped", "partial": "resumed", "new": "trained"}[state]
+    return {"method": spec.method, "task": spec.task, "seed": spec.seed, "out": os.fspath(out), "action": action,
             "seconds": time.perf_counter() - t0}
 
 

@@ -11,10 +11,15 @@ writes into one output folder:
 * ``symmetry-<task>.png`` / ``.svg``: the point over iterations as its effective order ``(1 - t)|G| + t|G'|``;
 * ``table.md``: mean +- std (sample std, ``ddof = 1``; 0 for one seed) of the *final return* per method and task,
   where a run's final return is the ``mean_return`` of its last iteration in ``metrics.jsonl`` (the mean return of
-  the episodes that finished in the last batch);
+  the episodes that finished in the last batch). **A sard-nge run's number is a different quantity:** its
+  ``mean_return`` is the best fitness of its last population, the episode return of the best evolved open-loop
+  sine gait (after the hill climb), not the mean return of a stochastic policy's batch (:mod:`sard.experiments`);
+  the curves and the table show it on the same axis all the same, and the page says so;
 * ``best-<task>-<method>.png`` / ``.gif`` / ``.xml``: the best design of each method and task (the best finished
   episode over its seeds, from ``best_design.json``), a still and a rollout of the run's trained controller (the
-  mean action), and its MJCF. Where no OpenGL backend works, the page says so with the reason instead;
+  mean action; for a sard-nge run, the best individual's inherited sine gait, ``best_design.json``'s ``"gait"``,
+  played by :class:`nge_mujoco.SineGait`), and its MJCF. Where no OpenGL backend works, the page says so with the
+  reason instead;
 * ``overview.png``: one picture of it all, one row per task: the curves, the symmetry search on the lattice, the
   best robot;
 * ``index.md``: one page linking and showing all of it.
@@ -40,7 +45,7 @@ from typing import Any
 import numpy as np
 
 from .config import TrainConfig, load_toml
-from .experiments import METHODS, method_of, slug
+from .experiments import METHODS, NGE_METHODS, method_of, slug
 
 __all__ = ["Run", "TableCell", "final_return", "load_runs", "plot_curves", "plot_overview", "plot_symmetry",
            "render_best", "summary_table", "table_markdown", "write_report"]
@@ -132,21 +137,25 @@ def summary_table(runs: Sequence[Run]) -> dict[tuple[str, str], TableCell]:
 def _methods_tasks(runs: Sequence[Run]) -> tuple[list[str], list[str]]:
     """The methods (SARD and its variants first, in :data:`~sard.experiments.METHODS` order, then the rest
     alphabetically) and the tasks (alphabetically) of ``runs``."""
-    order = list(METHODS)
+    order = [*METHODS, *NGE_METHODS]
     methods = sorted({r.method for r in runs}, key=lambda m: (order.index(m) if m in order else len(order), m))
     return methods, sorted({r.task for r in runs})
 
 
 def table_markdown(runs: Sequence[Run]) -> str:
     """The table as Markdown, laid out like the paper's tables: one row per task, one column per method,
-    ``mean ± std`` over the seeds (their number in the header); the best mean of each row in bold."""
+    ``mean ± std`` over the seeds (their number in the header); the best mean of each row in bold. A sard-nge
+    column is marked ``†`` and a footnote says that its number is the best evolved open-loop gait return."""
     table = summary_table(runs)
     methods, tasks = _methods_tasks(runs)
     seeds = {m: sorted({len(c.returns) for (mm, _), c in table.items() if mm == m}) for m in methods}
-    header = [f"{m} (n = {'/'.join(str(k) for k in seeds[m])})" for m in methods]
+    header = [f"{m}{'†' * (m in NGE_METHODS)} (n = {'/'.join(str(k) for k in seeds[m])})" for m in methods]
     lines = ["| Task | " + " | ".join(header) + " |", "|---|" + "---|" * len(methods)]
     for t in tasks:
-        best = max(table[m, t].mean for m in methods if (m, t) in table)
+        # the bold best compares like with like: the PPO methods' mean returns (NGE's gait returns only alone)
+        alike = [m for m in methods if (m, t) in table and m not in NGE_METHODS] or \
+            [m for m in methods if (m, t) in table]
+        best = max(table[m, t].mean for m in alike)
         cells = []
         for m in methods:
             if (m, t) not in table:
@@ -154,8 +163,11 @@ def table_markdown(runs: Sequence[Run]) -> str:
                 continue
             c = table[m, t]
             text = f"{c.mean:.2f} ± {c.std:.2f}"
-            cells.append(f"**{text}**" if c.mean == best else text)
+            cells.append(f"**{text}**" if c.mean == best and m in alike else text)
         lines.append(f"| {t} | " + " | ".join(cells) + " |")
+    if any(m in NGE_METHODS for m in methods):
+        lines += ["", "† SARD + NGE: the best evolved open-loop sine gait's episode return (the best fitness of the "
+                  "last population), a different quantity from the PPO methods' mean episode return."]
     return "\n".join(lines) + "\n"
 
 
@@ -358,9 +370,21 @@ def _controller(run: Run, design: Any, point_name: str) -> Callable[[dict[str, n
     return policy
 
 
+def _gait(run: Run, env: Any) -> Callable[[Any], np.ndarray] | None:
+    """The best individual's open-loop sine gait of a sard-nge run (``best_design.json``'s ``"gait"``), else
+    ``None``."""
+    gait = (run.best or {}).get("gait")
+    if gait is None:
+        return None
+    from .experiments import _nge_mujoco
+
+    return _nge_mujoco().SineGait(np.array(gait["params"], dtype=np.float64), gait["frequency"], env.dt)
+
+
 def render_best(run: Run, png: str | os.PathLike, gif: str | os.PathLike, steps: int = 80) -> int:
-    """Render ``run``'s best design: a still to ``png`` and a rollout of the run's controller to ``gif``; returns
-    the number of GIF frames. Raises :class:`sard.render.RenderUnavailable` where no GL backend works."""
+    """Render ``run``'s best design: a still to ``png`` and a rollout of the run's controller to ``gif`` (of a
+    sard-nge run: its best evolved sine gait); returns the number of GIF frames. Raises
+    :class:`sard.render.RenderUnavailable` where no GL backend works."""
     import symdesign as sd
 
     from .render import save_png, save_rollout
@@ -374,7 +398,10 @@ def render_best(run: Run, png: str | os.PathLike, gif: str | os.PathLike, steps:
     env = make_task(run.task, design, render_mode="rgb_array", max_episode_steps=steps, **extra)
     try:
         save_png(env, png, seed=run.seed)
-        return save_rollout(env, gif, steps=steps, seed=run.seed, policy=_controller(run, design, run.best["point"]))
+        policy = _gait(run, env)
+        if policy is None:
+            policy = _controller(run, design, run.best["point"])
+        return save_rollout(env, gif, steps=steps, seed=run.seed, policy=policy)
     finally:
         env.close()
 
@@ -417,6 +444,13 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
             "## Final return (mean ± std across seeds)", "",
             "A run's final return is the mean return of the episodes finished in its last iteration "
             "(`mean_return` of the last line of `metrics.jsonl`); std is the sample std across seeds.", ""]
+    nge = [m for m in methods if m in NGE_METHODS]
+    if nge:
+        page += [f"**{', '.join(nge)}: a different quantity.** These runs evolve designs with NGE instead of "
+                 "training a policy with PPO: their number is the best fitness of the last population, the "
+                 "episode return of the best evolved open-loop sine gait, not a mean return of a policy's batch; "
+                 "their steps are the env steps the fitness evaluations spent, and their robots' rollouts play "
+                 "that gait.", ""]
     table = table_markdown(runs)
     (out / "table.md").write_text(table)
     page += [table, "[table.md](table.md)", ""]

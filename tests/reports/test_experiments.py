@@ -116,7 +116,7 @@ def test_load_grid_names_bad_keys(tmp_path):
 
 def test_the_handcrafted_ant_runs_in_a_grid_and_reports(tmp_path):
     assert method_overrides("handcrafted-ant") == {"symmetry": "none", "design": "ant"}
-    assert "sard-nge" in UNAVAILABLE and "handcrafted-ant" not in UNAVAILABLE
+    assert "sard-nge" not in UNAVAILABLE and "handcrafted-ant" not in UNAVAILABLE
     with pytest.raises(ValueError, match=r"Grid.config must not set \['design'\]"):
         Grid(("sard",), ("LocomotionFlat",), (0,), Path("x"), {"design": "ant"})
     grid = Grid(("handcrafted-ant",), ("LocomotionFlat",), (0,), tmp_path / "runs",
@@ -131,3 +131,67 @@ def test_the_handcrafted_ant_runs_in_a_grid_and_reports(tmp_path):
     index = write_report([grid.out], grid.out / "report", gif_steps=5)
     assert "handcrafted-ant" in (grid.out / "report" / "table.md").read_text()
     assert (index.parent / "best-LocomotionFlat-handcrafted-ant.xml").is_file()
+
+
+def _nge_grid(folder: Path, timesteps: int) -> Path:
+    config = "\n".join(f"{k} = {json.dumps(v)}" for k, v in {**TINY, "timesteps": timesteps}.items())
+    path = folder / "grid.toml"
+    path.write_text(f'out = "runs"\nmethods = ["sard", "sard-nge"]\ntasks = ["LocomotionFlat"]\nseeds = [0]\n\n'
+                    f"[config]\n{config}\n\n[nge]\npopulation = 4\niterations = 1\n")
+    return path
+
+
+def test_sard_nge_runs_in_a_grid_reports_and_is_skipped_then_resumed(tmp_path):
+    from sard.experiments import NGE_METHODS, run_state
+    from sard.report import load_runs, table_markdown
+
+    assert method_overrides("sard-nge") == NGE_METHODS["sard-nge"] == {"symmetry": "search", "K": 3}
+    grid = load_grid(_nge_grid(tmp_path, 600))
+    assert grid.nge.population == 4 and grid.nge.iterations == 1
+    results = run_grid(grid, progress=False)
+    assert [(r["method"], r["action"]) for r in results] == [("sard", "trained"), ("sard-nge", "trained")]
+    out = grid.runs()[1].out
+    for name in ("config.toml", "checkpoint.json", "history.jsonl", "metrics.jsonl", "best_design.json",
+                 "best_design.xml", "experiment.json"):
+        assert (out / name).is_file(), name
+    assert not (out / "checkpoint.pt").exists()
+    lines = [json.loads(ln) for ln in (out / "metrics.jsonl").read_text().splitlines()]
+    history = [json.loads(ln) for ln in (out / "history.jsonl").read_text().splitlines()]
+    assert [m["iteration"] for m in lines] == [r["generation"] for r in history] == list(range(len(lines)))
+    # the budget counts the fitness evaluations' env steps: generation 0 alone spends at most 4 x 2 x 50
+    assert lines[-1]["total_steps"] >= 600 > lines[-2]["total_steps"] and len(lines) >= 2
+    assert lines[0]["total_steps"] <= 4 * 2 * 50 and {m["design_steps"] for m in lines} == {0}
+    assert [m["mean_return"] for m in lines] == [r["best"] for r in history]
+    best = json.loads((out / "best_design.json").read_text())
+    assert best["return"] == max(m["mean_return"] for m in lines)
+    assert len(best["gait"]["params"]) == len(best["design"]["nodes"])
+    assert json.loads((out / "experiment.json").read_text())["method"] == "sard-nge"
+    assert run_state(out, 600, "sard-nge") == "done" and run_state(out, 10**6, "sard-nge") == "partial"
+
+    before = (out / "metrics.jsonl").read_text()
+    assert [r["action"] for r in run_grid(grid, progress=False)] == ["skipped", "skipped"]
+    assert (out / "metrics.jsonl").read_text() == before
+
+    index = write_report([grid.out], grid.out / "report", gif_steps=5)
+    report = index.parent
+    for ext in ("png", "gif", "xml"):
+        assert (report / f"best-LocomotionFlat-sard-nge.{ext}").is_file(), ext
+    page, table = index.read_text(), (report / "table.md").read_text()
+    assert "sard-nge† (n = 1)" in table and "open-loop" in table and "different quantity" in page
+    runs = load_runs([grid.out])
+    assert [r.method for r in runs] == ["sard", "sard-nge"]
+    assert f"{lines[-1]['mean_return']:.2f} ± 0.00" in table_markdown(runs)
+
+    # a larger budget resumes from NGE's checkpoint, exactly as an uninterrupted run
+    longer = Grid(("sard-nge",), grid.tasks, grid.seeds, grid.out, {**grid.config, "timesteps": 900}, nge=grid.nge)
+    assert [r["action"] for r in run_grid(longer, progress=False)] == ["resumed"]
+    resumed = (out / "metrics.jsonl").read_text()
+    assert resumed.startswith(before) and json.loads(resumed.splitlines()[-1])["total_steps"] >= 900
+    fresh = Grid(longer.methods, longer.tasks, longer.seeds, tmp_path / "fresh", longer.config, nge=grid.nge)
+    run_grid(fresh, progress=False)
+    assert (fresh.runs()[0].out / "metrics.jsonl").read_text() == resumed
+    other = Grid(longer.methods, longer.tasks, longer.seeds, grid.out, longer.config, nge={"population": 6})
+    with pytest.raises(ValueError, match="another configuration.*nge"):
+        run_grid(other, progress=False)
+    with pytest.raises(ValueError, match="NGESettings.population must be an int >= 2"):
+        Grid(("sard-nge",), ("LocomotionFlat",), (0,), Path("x"), nge={"population": 1})
