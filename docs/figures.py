@@ -89,6 +89,6 @@ def draw_projection(path: Path) -> None:
 
 if __name__ == "__main__":
     OUT.mkdir(exist_ok=True)
-    draw_lattice(OUT / "dih4-lattice.png")
-    draw_projection(OUT / "projected-design.png")
-    print("wrote", *sorted(p.name for p in OUT.glob("*.png")))
+    for name, draw in (("dih4-lattice.png", draw_lattice), ("projected-design.png", draw_projection)):
+        draw(OUT / name)
+        print("wrote", OUT / name)
