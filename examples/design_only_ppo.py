@@ -98,13 +98,6 @@ class Step:
     stage: int
 
 
-def per_design(batch: sd.DesignBatch, per_entry: torch.Tensor) -> torch.Tensor:
-    """Sum a per-node (or per-node-and-column) tensor per design."""
-    flat = per_entry.reshape(per_entry.shape[0], -1).sum(-1) if per_entry.ndim > 1 else per_entry
-    owner = torch.as_tensor(np.repeat(np.arange(len(batch)), np.diff(batch.offsets)))
-    return torch.zeros(len(batch), dtype=flat.dtype).index_add(0, owner, flat)
-
-
 def rollout(cfg: Config, policy: SymmetricDesignPolicy, group: sd.Dihedral, point: sd.Point,
             ) -> tuple[list[Step], torch.Tensor, list[sd.DesignGraph]]:
     """Design ``cfg.episodes`` robots; return the steps, the rewards and the designs."""
@@ -119,12 +112,12 @@ def rollout(cfg: Config, policy: SymmetricDesignPolicy, group: sd.Dihedral, poin
             dists = policy(feats, mask, designs=designs, points=point)
             if stage == 0:
                 action = dists.skeleton.sample()
-                lp = per_design(dists.batch, dists.skeleton.log_prob(action))
+                lp = dists.batch.sum_per_design(dists.skeleton.log_prob(action))
                 designs = [apply_symmetric_skeleton(D, a, point, cfg.max_depth, cfg.max_children)
                            for D, a in zip(designs, dists.split(action))]
             else:
                 action = dists.attributes.sample()
-                lp = per_design(dists.batch, dists.attributes.log_prob(action))
+                lp = dists.batch.sum_per_design(dists.attributes.log_prob(action))
                 for D, attrs in zip(designs, dists.split(action)):
                     D.set_attributes(scalars=attrs[:, list(cfg.layout.scalars)],
                                      vectors=attrs[:, list(cfg.layout.vector)])
@@ -143,7 +136,7 @@ def ppo_update(cfg: Config, policy: SymmetricDesignPolicy, optimiser: torch.opti
         for st in steps:
             dists = policy(st.feats, st.mask, designs=st.batch)
             dist = dists.skeleton if st.stage == 0 else dists.attributes
-            lp = per_design(st.batch, dist.log_prob(st.action))
+            lp = st.batch.sum_per_design(dist.log_prob(st.action))
             ratio = torch.exp(lp - st.log_prob)
             loss = loss - torch.min(ratio * adv, ratio.clamp(1 - cfg.clip, 1 + cfg.clip) * adv).mean()
         optimiser.zero_grad()

@@ -268,3 +268,23 @@ def test_map_errors():
         sd.DesignBatch([D, D], [G.trivial])
     with pytest.raises(ValueError, match="designs\\[1\\] has n = 3"):
         sd.DesignBatch([D, sd.DesignGraph(3)], G.trivial)
+
+
+def test_sum_per_design():
+    G = sd.Dihedral(2)
+    empty = sd.DesignGraph(2)
+    empty.remove((0,))
+    empty.remove((1,))
+    designs = [sd.DesignGraph(2), empty, sd.apply_skeleton_actions(sd.DesignGraph(2), [1, 0])]
+    batch = sd.DesignBatch(designs, G.trivial)
+    x = np.arange(batch.num_nodes * 2, dtype=np.float32).reshape(-1, 2)
+    expected = [x[0:2].sum(), 0.0, x[2:5].sum()]
+    np.testing.assert_allclose(batch.sum_per_design(x), expected)
+    assert batch.sum_per_design(x).dtype == np.float32
+    xt = torch.tensor(x, requires_grad=True)
+    out = batch.sum_per_design(xt)
+    np.testing.assert_allclose(out.detach().numpy(), expected)
+    out.sum().backward()
+    assert (xt.grad == 1).all()
+    with pytest.raises(ValueError, match="one row per node"):
+        batch.sum_per_design(np.zeros(3))

@@ -56,7 +56,7 @@ with warnings.catch_warnings():  # torch_geometric's import triggers torch.jit d
     from torch_geometric.nn import GraphConv
 
 __all__ = ["ATTRIBUTE", "CONTROL", "LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "SKELETON", "Agent", "JointMLP", "States",
-           "Tower", "adjacency", "design_states", "point_features", "segment_sum", "slot_directions",
+           "Tower", "adjacency", "design_states", "point_features", "slot_directions",
            "squash_attributes"]
 
 SKELETON, ATTRIBUTE, CONTROL = 0, 1, 2
@@ -167,16 +167,6 @@ def design_states(designs: Sequence[sd.DesignGraph], stage: int, point: torch.Te
         edges[b, :, :N] = tasks.edge_index(D)
     return States(torch.from_numpy(nodes), torch.zeros(B, global_dim), torch.from_numpy(mask),
                   torch.from_numpy(edges), torch.full((B,), stage, dtype=torch.int64), point.expand(B, -1).clone())
-
-
-def segment_sum(values: torch.Tensor, rows: torch.Tensor) -> torch.Tensor:
-    """Sum packed per-node values (``values[k]`` belongs to the ``k``-th true entry of ``rows``) per graph.
-
-    >>> segment_sum(torch.tensor([1.0, 2.0, 3.0]), torch.tensor([[True, True], [False, True]]))
-    tensor([3., 3.])
-    """
-    owner = torch.arange(rows.shape[0]).unsqueeze(1).expand_as(rows)[rows]
-    return torch.zeros(rows.shape[0], dtype=values.dtype).index_add(0, owner, values)
 
 
 def squash_attributes(applied: torch.Tensor) -> torch.Tensor:

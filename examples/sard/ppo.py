@@ -22,7 +22,7 @@ import torch
 import symdesign as sd
 
 from .config import TrainConfig
-from .policies import ATTRIBUTE, CONTROL, SKELETON, Agent, States, segment_sum
+from .policies import ATTRIBUTE, CONTROL, SKELETON, Agent, States
 from .sampler import Rollout
 
 __all__ = ["UpdateStats", "gae", "make_optimiser", "minibatch_log_prob", "ppo_update", "rollout_values"]
@@ -121,14 +121,13 @@ def minibatch_log_prob(agent: Agent, rollout: Rollout, index: torch.Tensor, cfg:
         designs = [rollout.designs[i] for i in ids]
         action = torch.cat([rollout.design_actions[i] for i in ids])
         batch = sd.DesignBatch(designs, rollout.point)
-        rows = st.limb_rows()
         if stage == SKELETON:
             mask = torch.from_numpy(np.concatenate(
                 [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))
-            out[pos] = segment_sum(agent.design_distributions(st, batch, None, mask).skeleton.log_prob(action), rows)
+            out[pos] = batch.sum_per_design(agent.design_distributions(st, batch, None, mask).skeleton.log_prob(action))
         else:
             dist = agent.design_distributions(st, batch, None).attributes
-            out[pos] = segment_sum(dist.log_prob(action).sum(-1), rows)
+            out[pos] = batch.sum_per_design(dist.log_prob(action))
     return out
 
 

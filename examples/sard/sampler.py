@@ -51,7 +51,6 @@ from .policies import (
     States,
     design_states,
     point_features,
-    segment_sum,
     slot_directions,
     squash_attributes,
 )
@@ -202,19 +201,18 @@ class Sampler:
         for t in range(cfg.skeleton_steps + 1):
             stage = SKELETON if t < cfg.skeleton_steps else ATTRIBUTE
             st = design_states(designs, stage, point_vec, cfg.max_nodes, agent.global_dim)
-            rows = st.limb_rows()
             if stage == SKELETON:
                 mask = torch.from_numpy(np.concatenate(
                     [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))
                 dd = agent.design_distributions(st, designs, point, mask)
                 action = dd.skeleton.sample()
-                log_prob = segment_sum(dd.skeleton.log_prob(action), rows)
+                log_prob = dd.batch.sum_per_design(dd.skeleton.log_prob(action))
                 applied = [apply_symmetric_skeleton(D, a, point, cfg.max_depth, cfg.max_children)
                            for D, a in zip(designs, dd.split(action))]
             else:
                 dd = agent.design_distributions(st, designs, point)
                 action = dd.attributes.sample()
-                log_prob = segment_sum(dd.attributes.log_prob(action).sum(-1), rows)
+                log_prob = dd.batch.sum_per_design(dd.attributes.log_prob(action))
                 applied = []
                 for D, attrs in zip(designs, dd.split(squash_attributes(dd.attributes.apply(action)))):
                     E = D.copy()

@@ -17,9 +17,9 @@ A design policy outputs per-node distributions over a packed batch of designs (n
   environment, which is exact).
 
 **Per-node convention.** ``log_prob(value)`` and ``entropy()`` have the base distribution's shape. Summed over a
-design's nodes (and action dimensions) they give the design's log-probability and entropy: the whole of an orbit's
-(or push-forward block's) term sits at its representative node (column 0 for vectors), every other entry is 0. So
-PPO code that sums per-node log-probs per design works unchanged.
+design's nodes (and action dimensions; :meth:`DesignBatch.sum_per_design`) they give the design's log-probability
+and entropy: the whole of an orbit's (or push-forward block's) term sits at its representative node (column 0 for
+vectors), every other entry is 0. So PPO code that sums per-node log-probs per design works unchanged.
 
 Examples
 --------

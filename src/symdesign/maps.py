@@ -317,6 +317,30 @@ class DesignBatch:
                 self._t_cache[key] = self.t.astype(z.dtype)
         return self._t_cache[key]
 
+    def sum_per_design(self, x: Any) -> Any:
+        """Sum a packed per-node array (nodes on axis 0, any trailing axes) per design: shape ``(len(batch),)``.
+
+        This is how per-node log-probabilities and entropies (see :mod:`symdesign.distributions`) become each
+        design's; numpy in, numpy out; torch in, torch out (differentiable, same device).
+
+        >>> import numpy as np, symdesign as sd
+        >>> b = DesignBatch([sd.DesignGraph(2), sd.DesignGraph(2)], sd.Dihedral(2).trivial)
+        >>> b.sum_per_design(np.arange(8.0).reshape(4, 2))
+        array([ 6., 22.])
+        """
+        if x.shape[0] != self.num_nodes:
+            raise ValueError(f"x must have one row per node on axis 0 ({self.num_nodes}), got shape {tuple(x.shape)}")
+        flat = x.reshape(self.num_nodes, -1).sum(-1)
+        owner = np.repeat(np.arange(len(self)), np.diff(self.offsets))  # the design of every node
+        if _kind(x) == "numpy":
+            return np.bincount(owner, weights=flat, minlength=len(self)).astype(flat.dtype, copy=False)
+        import torch
+
+        key = ("owner", str(x.device))
+        if key not in self._t_cache:
+            self._t_cache[key] = torch.as_tensor(owner, device=x.device)
+        return flat.new_zeros(len(self)).index_add(0, self._t_cache[key], flat)
+
     # ------------------------------------------------------------------------------------------ maps
     def project_vectors(self, z: Any, check_finite: bool = True) -> Any:
         """``Pi`` of every design on packed vectors ``z`` of shape ``(..., num_nodes, 2 or 3)``; same kind back.

@@ -16,7 +16,6 @@ from sard.policies import (
     adjacency,
     design_states,
     point_features,
-    segment_sum,
     squash_attributes,
 )
 from sard.sampler import initial_design
@@ -85,7 +84,7 @@ def test_design_log_prob_counts_each_orbit_once() -> None:
     st = design_states(designs, SKELETON, point_features(point, G), 12, 16)
     dd = agent.design_distributions(st, designs, point)
     a = dd.skeleton.sample()
-    total = segment_sum(dd.skeleton.log_prob(a), st.limb_rows())
+    total = dd.batch.sum_per_design(dd.skeleton.log_prob(a))
     h = agent.skeleton_tower(agent.inputs(st), adjacency(st))[st.limb_rows()]
     base = torch.distributions.Categorical(logits=agent.skeleton_head(h))
     torch.testing.assert_close(total, base.log_prob(a)[:1])
