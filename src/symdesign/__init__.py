@@ -15,7 +15,16 @@ from __future__ import annotations
 from .design import DesignGraph, SkeletonAction, apply_skeleton_actions, skeleton_action_mask
 from .detect import is_symmetric, stabilizer, symmetric_elements, symmetrize
 from .group import Dihedral, GroupElement, Subgroup, divisors, prime_factors
-from .lattice import Lattice, Midpoint, Point, SymmetrySpace, point_endpoints
+from .lattice import (
+    Lattice,
+    Midpoint,
+    Point,
+    SymmetrySpace,
+    effective_order,
+    point_endpoints,
+    point_from_dict,
+    point_to_dict,
+)
 from .maps import (
     DesignBatch,
     Orbits,
@@ -46,9 +55,12 @@ __all__ = [
     "SymmetrySpace",
     "apply_skeleton_actions",
     "divisors",
+    "effective_order",
     "is_symmetric",
     "orbits",
     "point_endpoints",
+    "point_from_dict",
+    "point_to_dict",
     "prime_factors",
     "project_vectors",
     "skeleton_action_mask",

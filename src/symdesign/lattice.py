@@ -16,7 +16,16 @@ import networkx as nx
 
 from .group import Dihedral, Subgroup, prime_factors
 
-__all__ = ["Lattice", "Midpoint", "Point", "SymmetrySpace", "point_endpoints"]
+__all__ = [
+    "Lattice",
+    "Midpoint",
+    "Point",
+    "SymmetrySpace",
+    "effective_order",
+    "point_endpoints",
+    "point_from_dict",
+    "point_to_dict",
+]
 
 
 class Lattice:
@@ -261,6 +270,71 @@ def point_endpoints(point: Point) -> tuple[Subgroup, Subgroup, Fraction]:
     raise TypeError(f"point must be a Subgroup or a Midpoint, got {type(point).__name__}")
 
 
+def effective_order(point: Point) -> float:
+    """``(1 - t) |G| + t |G'|``: a point's place between its endpoints' orders (a subgroup's own order), for plots
+    and reports.
+
+    Examples
+    --------
+    >>> from fractions import Fraction
+    >>> G = Dihedral(4)
+    >>> effective_order(G.subgroup("K_0")), effective_order(Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 2)))
+    (2.0, 1.5)
+    """
+    lo, hi, t = point_endpoints(point)
+    return float((1 - t) * lo.order + t * hi.order)
+
+
+def point_to_dict(point: Point) -> dict[str, object]:
+    """The one serialisation of a point outside its space: its group (``n``, ``layout``) and its name.
+
+    :func:`point_from_dict` inverts it. Inside a :class:`SymmetrySpace`, the name alone identifies a point
+    (:meth:`SymmetrySpace.point`).
+
+    Examples
+    --------
+    >>> point_to_dict(Dihedral(4).subgroup("K_0"))
+    {'n': 4, 'layout': 'plus', 'name': 'K_0'}
+    """
+    lo, _, _ = point_endpoints(point)
+    return {"n": lo.group.n, "layout": lo.group.layout, "name": point.name}
+
+
+def point_from_dict(data: object, name: str = "point") -> Point:
+    """The point that :func:`point_to_dict` wrote.
+
+    Examples
+    --------
+    >>> G = Dihedral(4, "cross")
+    >>> m = Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 3))
+    >>> point_from_dict(point_to_dict(m)) == m
+    True
+    >>> point_from_dict({"n": 4, "name": "K_0"})
+    Traceback (most recent call last):
+    ...
+    ValueError: point must be a dict with keys ['layout', 'n', 'name'], got ['n', 'name']
+    """
+    keys = ["layout", "n", "name"]
+    if not isinstance(data, dict) or sorted(data) != keys:
+        got = sorted(data) if isinstance(data, dict) else type(data).__name__
+        raise ValueError(f"{name} must be a dict with keys {keys}, got {got}")
+    group = Dihedral(data["n"], data["layout"])
+    text = data["name"]
+    if not isinstance(text, str):
+        raise TypeError(f"{name}['name'] must be a str, got {type(text).__name__}")
+    return _parse_point(group, text, f"{name}['name']")
+
+
+def _parse_point(group: Dihedral, text: str, name: str) -> Point:
+    """The point of ``group`` named ``text``: a subgroup's paper name or ``"lower->upper@t"``."""
+    m = re.fullmatch(r"\s*(.+?)\s*->\s*(.+?)\s*@\s*(\d+)\s*/\s*(\d+)\s*", text)
+    if not m:
+        return group.subgroup(text)
+    if int(m[4]) == 0:
+        raise ValueError(f"{name} {text!r} has a zero denominator in its t")
+    return Midpoint(group.subgroup(m[1]), group.subgroup(m[2]), Fraction(int(m[3]), int(m[4])))
+
+
 class SymmetrySpace:
     """The K-midpoint symmetry space: every covering pair of the lattice cut into ``K`` equal steps.
 
@@ -376,11 +450,8 @@ class SymmetrySpace:
         """
         if not isinstance(name, str):
             raise TypeError(f"name must be a str, got {type(name).__name__}")
-        m = re.fullmatch(r"\s*(.+?)\s*->\s*(.+?)\s*@\s*(\d+)\s*/\s*(\d+)\s*", name)
-        if not m:
-            return self.group.subgroup(name)
-        lo, hi = self.group.subgroup(m[1]), self.group.subgroup(m[2])
-        return self.check_point(Midpoint(lo, hi, Fraction(int(m[3]), int(m[4]))), "name")
+        point = _parse_point(self.group, name, "name")
+        return point if isinstance(point, Subgroup) else self.check_point(point, "name")
 
     def to_text(self) -> str:
         """A plain-text rendering: one line per covering pair, with its midpoints and beta values.
