@@ -46,6 +46,7 @@ from typing import Any
 
 import numpy as np
 
+from .group import Dihedral
 from .lattice import Point, SymmetrySpace
 
 __all__ = ["ESTIMATORS", "SearchRecord", "SymmetrySearch", "ema_update", "ema_value", "epsilon_greedy", "greedy_pool"]
@@ -571,6 +572,30 @@ class SymmetrySearch:
             },
             "history": [[rec.iteration, rec.point.name, rec.value] for rec in self._history],
         }
+
+    @classmethod
+    def from_state_dict(cls, state: dict[str, Any]) -> SymmetrySearch:
+        """A search rebuilt from a :meth:`state_dict` alone: its space (``n``, layout, ``K``) is read from the state.
+
+        Examples
+        --------
+        >>> from symdesign.group import Dihedral
+        >>> from symdesign.lattice import SymmetrySpace
+        >>> a = SymmetrySearch(SymmetrySpace(Dihedral(4, "cross"), K=3), epsilon=0.5, seed=1); _ = a.step()
+        >>> b = SymmetrySearch.from_state_dict(a.state_dict())
+        >>> b.space.group, [a.step() for _ in range(5)] == [b.step() for _ in range(5)]
+        (Dihedral(4, layout='cross'), True)
+        """
+        if not isinstance(state, dict) or not isinstance(state.get("space"), dict):
+            raise ValueError("state must be a dict from state_dict() with a 'space' entry")
+        space = state["space"]
+        try:
+            group = Dihedral(space["n"], space["layout"])
+            search = cls(SymmetrySpace(group, space["K"]))
+        except KeyError as err:
+            raise ValueError(f"state_dict['space'] is missing the key {err.args[0]!r}") from err
+        search.load_state_dict(state)
+        return search
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         """Restore a :meth:`state_dict` exactly (settings included): the search then continues as if uninterrupted.
