@@ -36,7 +36,7 @@ wheel-check: install
 	$(PY) -m build --wheel -q -o dist .
 	$(PYTHON) -m venv build/wheel-venv
 	build/wheel-venv/bin/python -m pip --disable-pip-version-check -q install dist/symdesign-*.whl
-	cd build && wheel-venv/bin/python -c "import symdesign, symdesign.adapters, symdesign.testing, sys; \
+	cd build && wheel-venv/bin/python -c "import symdesign, symdesign.adapters, symdesign.adapters.nge, symdesign.testing, sys; \
 		assert 'torch' not in sys.modules and 'mujoco' not in sys.modules; \
 		print('wheel ok:', symdesign.__version__, symdesign.__file__)"
 

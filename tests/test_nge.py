@@ -344,6 +344,24 @@ def test_kill_and_resume_equals_the_uninterrupted_run(tmp_path, sard):
     assert sorted(p.name for p in (tmp_path / "b").iterdir()) == ["ck.json", "history.jsonl"]  # no temp files left
 
 
+def test_a_checkpoint_is_refused_unless_its_format_and_bit_generator_are_known(tmp_path):
+    path = tmp_path / "ck.json"
+    m = sd.Midpoint(G4.trivial, G4.subgroup("K_0"), Fraction(1, 3))
+    Evolution(FIT, random_population(G4, 4, point=m), point=m, checkpoint=path).step()
+    state = json.loads(path.read_text())
+    assert state["format"].endswith("/2") and sd.point_from_dict(state["point"]) == m
+    assert Evolution.resume(path, FIT).point == m
+    state["rng"]["bit_generator"] = "seed"  # not a numpy bit generator: never looked up by name
+    path.write_text(json.dumps(state))
+    with pytest.raises(ValueError, match=r"state\['rng'\] names the bit generator 'seed'; expected one of"):
+        Evolution.resume(path, FIT)
+    with pytest.raises(ValueError, match="names the bit generator 'seed'"):
+        Evolution(FIT, random_population(G4, 4, point=m), point=m).load_state_dict(state)
+    path.write_text(json.dumps({**state, "format": "symdesign.adapters.nge.Evolution/1"}))
+    with pytest.raises(ValueError, match="is not an Evolution checkpoint"):
+        Evolution.resume(path, FIT)
+
+
 def test_children_inherit_controllers_node_by_node():
     evo = Evolution(WithController(), random_population(G4, 6, seed=0), EvolutionConfig(generations=3))
     evo.run()
@@ -395,6 +413,16 @@ def test_bad_input_gives_clear_errors():
         Evolution(FIT, random_population(G4, 2), config={"generations": 3})
     with pytest.raises(TypeError, match="executor"):
         Evolution(FIT, random_population(G4, 2), executor=object())
+    with pytest.raises(ValueError, match=r"sigma must lie in \[0.0, .*got -1.0"):
+        MutationConfig(sigma=-1.0)
+    with pytest.raises(TypeError, match="probabilities\\[1\\] must be a real number"):
+        MutationConfig(probabilities=(0.5, "0.5", 0.0))
+    with pytest.raises(TypeError, match="generations must be an int, got True"):
+        EvolutionConfig(generations=True)
+    with pytest.raises(ValueError, match=r"cull_fraction must lie in \(0.0, 1.0\), got 1.0"):
+        EvolutionConfig(cull_fraction=1.0)
+    with pytest.raises(ValueError, match="until must be an int >= 0"):
+        Evolution(FIT, random_population(G4, 2)).run(until=-1)
 
 
 def test_annotate_adds_fields_to_every_record(tmp_path):
