@@ -78,6 +78,10 @@ def check_real(x: object, name: str, *, low: float | None = None, high: float | 
     Traceback (most recent call last):
     ...
     ValueError: ema_decay must lie in (0.0, 1.0), got 1.0
+    >>> check_real(-1, "atol", low=0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: atol must lie in [0.0, inf), got -1.0
     """
     if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
         raise TypeError(f"{name} must be a real number, got {x!r} of type {type(x).__name__}")
@@ -87,8 +91,8 @@ def check_real(x: object, name: str, *, low: float | None = None, high: float | 
     too_low = low is not None and (value <= low if low_open else value < low)
     too_high = high is not None and (value >= high if high_open else value > high)
     if too_low or too_high:
-        left = "(" if low_open else "["
-        right = ")" if high_open else "]"
+        left = "(" if low_open or low is None else "["
+        right = ")" if high_open or high is None else "]"
         lo = "-inf" if low is None else low
         hi = "inf" if high is None else high
         raise ValueError(f"{name} must lie in {left}{lo}, {hi}{right}, got {value}")
