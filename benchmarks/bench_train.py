@@ -26,9 +26,9 @@ import numpy as np
 import torch
 
 from sard.config import TrainConfig
-from sard.policies import ATTRIBUTE, CONTROL, SKELETON, adjacency
+from sard.policies import Stage, adjacency
 from sard.ppo import gae, make_optimiser, ppo_update, rollout_values
-from sard.sampler import Rollout, Sampler
+from sard.sampler import RolloutBatch, Sampler
 from sard.train import make_agent, make_search, train
 
 
@@ -44,7 +44,7 @@ def bare_env(sampler: Sampler, ticks: int) -> float:
     return ticks * venv.num_envs / (time.perf_counter() - t)
 
 
-def sampling(cfg: TrainConfig) -> tuple[Sampler, Rollout, float, float]:
+def sampling(cfg: TrainConfig) -> tuple[Sampler, RolloutBatch, float, float]:
     """Collect two batches (the first warms the compile cache up); env steps/s and transitions/s of the second."""
     agent = make_agent(cfg)
     sampler = Sampler(cfg, agent)
@@ -56,10 +56,11 @@ def sampling(cfg: TrainConfig) -> tuple[Sampler, Rollout, float, float]:
     return sampler, rollout, rollout.env_steps / dt, len(rollout) / dt
 
 
-def bare_forward_backward(sampler: Sampler, rollout: Rollout, perm: torch.Tensor, size: int) -> float:
+def bare_forward_backward(sampler: Sampler, rollout: RolloutBatch, perm: torch.Tensor, size: int) -> float:
     """Seconds for the towers' forward + backward over the minibatches of ``perm`` (no PPO, no symmetry maps)."""
     agent = sampler.agent
-    towers = {CONTROL: agent.control_tower, SKELETON: agent.skeleton_tower, ATTRIBUTE: agent.attribute_tower}
+    towers = {Stage.CONTROL: agent.control_tower, Stage.SKELETON: agent.skeleton_tower,
+              Stage.ATTRIBUTE: agent.attribute_tower}
     t = time.perf_counter()
     for k in range(0, len(perm), size):
         states = rollout.states[perm[k:k + size]]
@@ -73,7 +74,7 @@ def bare_forward_backward(sampler: Sampler, rollout: Rollout, perm: torch.Tensor
     return time.perf_counter() - t
 
 
-def update_vs_bare(cfg: TrainConfig, sampler: Sampler, rollout: Rollout) -> tuple[float, float]:
+def update_vs_bare(cfg: TrainConfig, sampler: Sampler, rollout: RolloutBatch) -> tuple[float, float]:
     """One PPO epoch and the bare passes on the same minibatches (the same permutation)."""
     agent = sampler.agent
     values, boot = rollout_values(agent, rollout)

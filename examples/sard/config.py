@@ -32,8 +32,10 @@ from dataclasses import dataclass
 from typing import Any
 
 import symdesign as sd
+from symdesign.io import write_text_atomic
 
 from . import robots, tasks
+from .mjcf_import import ImportedRobot, import_ant
 
 __all__ = ["TrainConfig", "load_toml", "save_toml"]
 
@@ -80,7 +82,7 @@ class TrainConfig:
         ``torch.set_num_threads`` for the run (1 is fastest for these small networks on a laptop).
     design : str
         ``""`` (default): the design policy designs every episode's robot. Otherwise control only on one given
-        design (:meth:`fixed_robot`): ``"ant"`` for gymnasium's Ant (:func:`sard.robots.import_ant`, built in its
+        design (:meth:`fixed_robot`): ``"ant"`` for gymnasium's Ant (:func:`sard.import_ant`, built in its
         ``"cross"`` layout with its torso and struts), or the path of a design JSON (a
         :meth:`symdesign.DesignGraph.to_dict`, or a ``best_design.json`` holding one under ``"design"``), built
         with the default bounds and layout. Every episode then uses that design, no design steps are taken, the
@@ -156,7 +158,7 @@ class TrainConfig:
                 raise ValueError(f"TrainConfig.design {self.design!r} has n = {D.n} and {len(D)} nodes; it must fit "
                                  f"the design space (n = {self.n}, at most max_nodes = {self.max_nodes} nodes)")
 
-    def fixed_robot(self) -> robots.ImportedRobot | None:
+    def fixed_robot(self) -> ImportedRobot | None:
         """The given design of a control-only run with its bounds and build config, ``None`` if ``design`` is empty.
 
         >>> r = TrainConfig(design="ant", symmetry="none").fixed_robot(); len(r.design), r.config.layout
@@ -165,7 +167,7 @@ class TrainConfig:
         if not self.design:
             return None
         if self.design == "ant":
-            return robots.import_ant()
+            return import_ant()
         try:
             with open(self.design) as f:
                 data = json.load(f)
@@ -183,7 +185,7 @@ class TrainConfig:
                              f"{exc})") from None
         bounds, build = robots.AttributeBounds(), robots.BuildConfig()
         robots.limb_geometry(design, bounds, build)  # bounds check with named errors
-        return robots.ImportedRobot(design=design, bounds=bounds, config=build)
+        return ImportedRobot(design=design, bounds=bounds, config=build)
 
     def space(self) -> sd.SymmetrySpace:
         """The symmetry space ``(Dih_n, K)``.
@@ -294,8 +296,7 @@ def save_toml(cfg: TrainConfig, path: str | os.PathLike) -> None:
     'fixed:H_{2,0}'
     """
     lines = [f"{k} = {_toml_value(v)}" for k, v in cfg.to_dict().items()]
-    with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_text_atomic(path, "\n".join(lines) + "\n")
 
 
 def load_toml(path: str | os.PathLike) -> TrainConfig:

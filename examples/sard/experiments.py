@@ -1,22 +1,5 @@
-"""Experiment grids: every comparison of the paper as one method name, run over tasks x seeds from one TOML file.
-
-A *method* is a name that maps to :class:`~sard.config.TrainConfig` fields (:data:`METHODS`, plus
-``"fixed:<point name>"`` for any point of the symmetry space):
-
-=====================  ===========================================================================
-``sard``               SARD: the symmetry search over the space with ``K = 3`` midpoints per edge
-``sard-k1``            SARD with ``K = 1`` (subgroups only)
-``sard-k5``            SARD with ``K = 5``
-``sard-unstructured``  SARD searching every point at once (no lattice neighbourhoods)
-``transform2act``      Transform2Act-like: the trivial group throughout (``symmetry = "none"``)
-``handcrafted-ant``    the Handcrafted Ant: gymnasium's Ant imported (:func:`sard.robots.import_ant`), control
-                       training only on that one design (``design = "ant"``, ``symmetry = "none"``)
-``fixed:<name>``       one fixed point, e.g. ``fixed:H_{2,0}``, ``fixed:H_{1,0}``, ``fixed:K_0``
-``sard-nge``           SARD + NGE (:data:`NGE_METHODS`): no PPO; the NGE adapter's evolutionary loop
-                       (:class:`symdesign.adapters.nge.Evolution`) with SARD's symmetry search over the same
-                       space (``K = 3``), each evaluation hill-climbing an open-loop sine gait
-                       (``examples/nge_mujoco.py``'s :class:`GaitFitness`)
-=====================  ===========================================================================
+"""Experiment grids: every comparison of the paper (a method of :mod:`sard.methods`) run over tasks x seeds from one
+TOML file.
 
 **SARD + NGE runs** (``sard-nge``). The step budget ``timesteps`` counts the env steps the fitness evaluations
 spend (every hill-climbing episode, to its termination or ``max_episode_steps``); generations run until that count
@@ -57,12 +40,8 @@ Command line::
 
 Examples
 --------
->>> method_overrides("sard-k5")
-{'symmetry': 'search', 'K': 5}
->>> method_overrides("fixed:H_{2,0}")
-{'symmetry': 'fixed:H_{2,0}'}
->>> slug("fixed:H_{2,0}")
-'fixed-H_2_0'
+>>> import tempfile; run_state(tempfile.mkdtemp(), 100)
+'new'
 """
 
 from __future__ import annotations
@@ -71,7 +50,6 @@ import argparse
 import json
 import multiprocessing
 import os
-import re
 import sys
 import time
 import tomllib
@@ -81,127 +59,16 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .config import TrainConfig
+from symdesign.io import write_text_atomic
+
+from . import robots
+from .config import TrainConfig, load_toml, save_toml
+from .gait import CountingGaitFitness
+from .methods import NGE_METHODS, NGESettings, RunSpec, method_overrides, slug
+from .report import write_report
 from .tasks import TASKS
 
-__all__ = ["METHODS", "NGE_METHODS", "UNAVAILABLE", "Grid", "NGESettings", "RunSpec", "load_grid", "method_of",
-           "method_overrides", "run_grid", "run_one", "run_state", "slug"]
-
-#: The named methods and the TrainConfig fields each sets (``fixed:<name>`` is accepted on top of these).
-METHODS: dict[str, dict[str, Any]] = {
-    "sard": {"symmetry": "search", "K": 3},
-    "sard-k1": {"symmetry": "search", "K": 1},
-    "sard-k5": {"symmetry": "search", "K": 5},
-    "sard-unstructured": {"symmetry": "search", "K": 3, "unstructured": True},
-    "transform2act": {"symmetry": "none"},
-    "handcrafted-ant": {"symmetry": "none", "design": "ant"},
-}
-
-#: The methods run by the NGE adapter's evolutionary loop instead of PPO (module docstring), and the TrainConfig
-#: fields each sets (saved in its ``config.toml``: the symmetry space the search runs over).
-NGE_METHODS: dict[str, dict[str, Any]] = {
-    "sard-nge": {"symmetry": "search", "K": 3},
-}
-
-#: Methods of the paper this runner cannot express, and why (none at present).
-UNAVAILABLE: dict[str, str] = {}
-
-
-@dataclass(frozen=True)
-class NGESettings:
-    """The evolution and gait-climb settings of a ``sard-nge`` run (the grid's ``[nge]`` table).
-
-    Attributes
-    ----------
-    population : int
-        Designs in the population (cull-and-refill replaces half of them each generation).
-    iterations : int
-        Hill-climbing episodes per evaluation after the one of the starting (inherited) gait.
-    frequency, sigma : float
-        The gait frequency (Hz) and the climb's step size (:class:`nge_mujoco.GaitFitness`).
-    """
-
-    population: int = 8
-    iterations: int = 4
-    frequency: float = 2.0
-    sigma: float = 0.3
-
-    def __post_init__(self) -> None:
-        for name, low in (("population", 2), ("iterations", 0)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < low:
-                raise ValueError(f"NGESettings.{name} must be an int >= {low}, got {v!r}")
-        for name in ("frequency", "sigma"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0 or v == float("inf"):
-                raise ValueError(f"NGESettings.{name} must be a finite number > 0, got {v!r}")
-
-
-def method_overrides(method: str) -> dict[str, Any]:
-    """The :class:`~sard.config.TrainConfig` fields that define ``method``.
-
-    Raises
-    ------
-    ValueError
-        For an unknown or unavailable method (the message lists the known ones).
-    """
-    if not isinstance(method, str):
-        raise TypeError(f"method must be a str, got {type(method).__name__}")
-    if method in METHODS:
-        return dict(METHODS[method])
-    if method in NGE_METHODS:
-        return dict(NGE_METHODS[method])
-    if method.startswith("fixed:") and len(method) > len("fixed:"):
-        return {"symmetry": method}
-    if method in UNAVAILABLE:
-        raise ValueError(f"method {method!r} is not available: {UNAVAILABLE[method]}")
-    raise ValueError(f"unknown method {method!r}; the methods are {sorted([*METHODS, *NGE_METHODS])} and "
-                     f"'fixed:<point name>'")
-
-
-def method_of(cfg: TrainConfig) -> str:
-    """The method name of a configuration (the inverse of :func:`method_overrides`, for runs made without a grid).
-
-    >>> method_of(TrainConfig(symmetry="none")), method_of(TrainConfig(K=5))
-    ('transform2act', 'sard-k5')
-    >>> method_of(TrainConfig(symmetry="none", design="ant"))
-    'handcrafted-ant'
-    """
-    if cfg.design == "ant":
-        return "handcrafted-ant"
-    if cfg.design:
-        return "fixed-design"
-    if cfg.symmetry.startswith("fixed:"):
-        return cfg.symmetry
-    if cfg.symmetry == "none":
-        return "transform2act"
-    for name, fields in METHODS.items():
-        if fields["symmetry"] == "search" and fields["K"] == cfg.K and fields.get("unstructured", False) == \
-                cfg.unstructured:
-            return name
-    return f"search-K{cfg.K}" + ("-unstructured" if cfg.unstructured else "")
-
-
-def slug(method: str) -> str:
-    """A directory name for a method: runs of anything but letters, digits, ``_``, ``.`` and ``-`` become ``-`` or
-    ``_`` (braces and commas of point names become ``_``)."""
-    s = re.sub(r"[{},]+", "_", method).strip("_")
-    s = re.sub(r"_+", "_", s)
-    return re.sub(r"[^A-Za-z0-9_.-]+", "-", s)
-
-
-@dataclass(frozen=True)
-class RunSpec:
-    """One run of a grid: its method, task, seed, full configuration and directory (and, for a ``sard-nge`` run,
-    its :class:`NGESettings`)."""
-
-    method: str
-    task: str
-    seed: int
-    config: TrainConfig
-    out: Path
-    nge: NGESettings = field(default_factory=NGESettings)
-
+__all__ = ["Grid", "load_grid", "main", "run_grid", "run_one", "run_state"]
 
 @dataclass(frozen=True)
 class Grid:
@@ -348,7 +215,7 @@ def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
     t0 = time.perf_counter()
     if state != "done":
         spec.out.mkdir(parents=True, exist_ok=True)
-        (spec.out / "experiment.json").write_text(json.dumps(
+        write_text_atomic(spec.out / "experiment.json", json.dumps(
             {"method": spec.method, "task": spec.task, "seed": spec.seed}, indent=1) + "\n")
         train(spec.config, spec.out, resume=state == "partial", progress=progress)
     action = {"done": "skipped", "partial": "resumed", "new": "trained"}[state]
@@ -356,45 +223,16 @@ def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
             "seconds": time.perf_counter() - t0}
 
 
-def _nge_mujoco() -> Any:
-    """``examples/nge_mujoco.py`` as a module (it sits beside the ``sard`` package)."""
-    try:
-        import nge_mujoco
-    except ImportError:
-        sys.path.append(os.fspath(Path(__file__).resolve().parents[1]))
-        import nge_mujoco
-    return nge_mujoco
-
-
-def _nge_fitness(spec: RunSpec) -> Any:
+def _nge_fitness(spec: RunSpec) -> CountingGaitFitness:
     """The step-counting gait fitness of a ``sard-nge`` run."""
-    from dataclasses import field as dc_field
-
-    ng = _nge_mujoco()
-
-    @dataclass(frozen=True)
-    class CountingGait(ng.GaitFitness):
-        """:class:`GaitFitness` that adds every episode's env steps to ``counter[0]`` (serial evaluation)."""
-
-        counter: list = dc_field(default_factory=lambda: [0], compare=False)
-
-        def episode(self, env: Any, params: Any, seed: int) -> float:
-            ret, steps = self.rollout(env, params, seed)
-            self.counter[0] += steps
-            return ret
-
     cfg, s = spec.config, spec.nge
-    fitness = CountingGait(cfg.task, steps=cfg.max_episode_steps, iterations=s.iterations, frequency=s.frequency,
-                           sigma=s.sigma, seed=cfg.seed)
-    return fitness
+    return CountingGaitFitness(cfg.task, steps=cfg.max_episode_steps, iterations=s.iterations, frequency=s.frequency,
+                               sigma=s.sigma, seed=cfg.seed)
 
 
 def _nge_files(out: Path, evo: Any, cfg: TrainConfig, s: NGESettings) -> None:
     """Rewrite ``metrics.jsonl`` from the loop's history and export the best individual if it is new."""
     import numpy as np
-
-    from . import robots
-    from .train import _write_text
 
     lines = []
     for r in evo.history:
@@ -404,7 +242,7 @@ def _nge_files(out: Path, evo: Any, cfg: TrainConfig, s: NGESettings) -> None:
             "env_steps": r["env_steps"], "design_steps": 0, "mean_return": best, "best_return": best,
             "population_mean": r["mean"], "evaluations": r["evaluations"], "errors": len(r["errors"]),
             "mutations": r["mutations"]}) + "\n")
-    _write_text(out / "metrics.jsonl", "".join(lines))
+    write_text_atomic(out / "metrics.jsonl", "".join(lines))
     fitness = np.array([-np.inf if f is None else f for f in evo.fitness])
     if not np.isfinite(fitness).any():
         return
@@ -413,12 +251,12 @@ def _nge_files(out: Path, evo: Any, cfg: TrainConfig, s: NGESettings) -> None:
     old = json.loads(best_file.read_text())["return"] if best_file.exists() else -np.inf
     if fitness[i] > old:
         design, params, last = evo.population[i], evo.params[i], evo.history[-1]
-        _write_text(best_file, json.dumps({
+        write_text_atomic(best_file, json.dumps({
             "return": float(fitness[i]), "point": last["point"], "iteration": last["generation"],
             "design": design.to_dict(),
             "gait": {"params": np.asarray(params).tolist(), "frequency": s.frequency,
                      "steps": cfg.max_episode_steps}}, indent=1))
-        _write_text(out / "best_design.xml", robots.to_mjcf(design))
+        write_text_atomic(out / "best_design.xml", robots.to_mjcf(design))
 
 
 def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
@@ -428,7 +266,6 @@ def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
     import symdesign as sd
     from symdesign.adapters.nge import Evolution, EvolutionConfig, MutationConfig, random_population
 
-    from .config import load_toml, save_toml
     from .train import make_search
 
     cfg, s, out = spec.config, spec.nge, spec.out
@@ -463,7 +300,7 @@ def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
             children = s.population - min(max(round(0.5 * s.population), 1), s.population - 1)
             planned = 1 + max(0, math.ceil((cfg.timesteps - s.population * per_eval) / (children * per_eval)))
             experiment["planned_generations"] = planned
-            (out / "experiment.json").write_text(json.dumps(experiment, indent=1) + "\n")
+            write_text_atomic(out / "experiment.json", json.dumps(experiment, indent=1) + "\n")
             mutation = MutationConfig(max_depth=cfg.max_depth, max_children=cfg.max_children)
             population = random_population(sd.Dihedral(cfg.n), s.population, seed=cfg.seed, config=mutation,
                                            scalar_dim=3)
@@ -536,8 +373,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if not args.no_report:
-        from .report import write_report
-
         index = write_report([grid.out], grid.out / "report")
         print(f"report: {os.fspath(index)}")
     return 0

@@ -1,11 +1,12 @@
 """Transform2Act-style GNN policies for the three stages of an episode, and a value network.
 
 Every state, design or control, is one graph in a *dense* layout: ``P = max_nodes + 1`` rows, row 0 the torso and
-row ``i + 1`` the design's node ``i`` (breadth-first order, as in :mod:`sard.tasks`), padding rows masked out
-(:class:`States`). A node's input is its row of the task's ``"nodes"`` observation (17 columns; in the design
-stages only the static columns: depth, attributes, is-torso), its slot direction ``(cos, sin)``, the ``"global"``
-observation, the stage (one-hot: skeleton, attribute, control) and the current symmetry point
-(:func:`point_features`).
+row ``i + 1`` the design's node ``i`` (breadth-first order, as in :mod:`sard.observations`), padding rows masked
+out (:class:`PolicyInput`). A node's input is its row of the task's ``"nodes"`` observation (17 columns; in the
+design stages only the static columns: depth, attributes, is-torso, :func:`sard.observations.static_node_features`),
+its slot direction ``(cos, sin)``, the ``"global"`` observation, the stage (one-hot over :class:`Stage`) and the
+current symmetry point (:func:`point_features`). :func:`design_states` and :func:`control_states` build these
+inputs, the only two places that do.
 
 A :class:`Tower` is a linear embedding, GraphConv layers (``torch_geometric``, parent-child edges both ways) and a
 joint-specialised MLP: one MLP per node index, computed for all index groups at once as a batched matmul over the
@@ -29,17 +30,19 @@ Examples
 --------
 >>> import torch, symdesign as sd
 >>> agent = Agent(node_dim=NODE_INPUT_DIM, global_dim=16, point_dim=3, max_nodes=4)
->>> states = design_states([sd.DesignGraph(2, 3, 3)], SKELETON, torch.zeros(3), max_nodes=4, global_dim=16)
+>>> states = design_states([sd.DesignGraph(2, 3, 3)], Stage.SKELETON, torch.zeros(3), max_nodes=4, global_dim=16)
 >>> agent.value(states).shape
 torch.Size([1])
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
+from enum import IntEnum
 
 import numpy as np
 import torch
@@ -49,43 +52,59 @@ from torch.distributions import Categorical, Normal
 import symdesign as sd
 from symdesign.adapters.transform2act import AttributeLayout, DesignDistributions, SymmetricDesignPolicy
 
-from . import tasks
+from .observations import NODE_DIM, edge_index, static_node_features
 
 with warnings.catch_warnings():  # torch_geometric's import triggers torch.jit deprecation warnings
     warnings.simplefilter("ignore")
     from torch_geometric.nn import GraphConv
 
-__all__ = ["ATTRIBUTE", "CONTROL", "LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "SKELETON", "Agent", "JointMLP", "States",
-           "Tower", "adjacency", "design_states", "point_features", "slot_directions",
-           "squash_attributes"]
+__all__ = ["LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "Agent", "JointMLP", "PolicyInput", "Stage", "Tower", "adjacency",
+           "control_states", "design_states", "point_features", "slot_directions", "squash_attributes"]
 
-SKELETON, ATTRIBUTE, CONTROL = 0, 1, 2
+
+class Stage(IntEnum):
+    """The three stages of an episode (the stage one-hot's index; the value of :attr:`PolicyInput.stage`)."""
+
+    SKELETON = 0
+    ATTRIBUTE = 1
+    CONTROL = 2
+
+
 #: The attribute columns: scalars ``(gear, radius, ext_start)``, then the offset vector ``(x, y, z)``.
 LAYOUT = AttributeLayout(scalars=(0, 1, 2), vector=(3, 4, 5))
 #: The shortest applied offset (normalised units: 5 mm with the default offset bound of 0.5 m).
 MIN_OFFSET = 0.01
 #: Per-node observation columns fed to the towers: the task's 17 plus the slot direction (cos, sin).
-NODE_INPUT_DIM = tasks.NODE_DIM + 2
+NODE_INPUT_DIM = NODE_DIM + 2
 
 
 @dataclass
-class States:
-    """A batch of graphs in the dense layout (see the module docstring); every field has the batch on axis 0.
+class PolicyInput:
+    """A batch of graphs in the dense layout, the input of every tower (see the module docstring); every field has
+    the batch on axis 0.
 
     Attributes
     ----------
     nodes : Tensor ``(B, P, NODE_INPUT_DIM)``
-    glob : Tensor ``(B, global_dim)``
+    global_features : Tensor ``(B, global_dim)``
+        The ``"global"`` observation (zero in the design stages).
     mask : Tensor bool ``(B, P)``
         Real rows (the torso and the design's limbs).
     edges : Tensor int64 ``(B, 2, P - 1)``
         Parent and child rows of every limb, ``-1`` padding.
     stage : Tensor int64 ``(B,)``
+        A :class:`Stage` per graph.
     point : Tensor ``(B, point_dim)``
+
+    Examples
+    --------
+    >>> s = design_states([sd.DesignGraph(2, 3, 3)] * 3, Stage.ATTRIBUTE, torch.zeros(1), max_nodes=2, global_dim=4)
+    >>> len(s), len(PolicyInput.cat([s, s[:1]])), s.limb_rows().sum().item()
+    (3, 4, 6)
     """
 
     nodes: torch.Tensor
-    glob: torch.Tensor
+    global_features: torch.Tensor
     mask: torch.Tensor
     edges: torch.Tensor
     stage: torch.Tensor
@@ -94,15 +113,14 @@ class States:
     def __len__(self) -> int:
         return self.nodes.shape[0]
 
-    def __getitem__(self, index: torch.Tensor | slice) -> States:
-        return States(self.nodes[index], self.glob[index], self.mask[index], self.edges[index], self.stage[index],
-                      self.point[index])
+    def __getitem__(self, index: torch.Tensor | slice) -> PolicyInput:
+        return PolicyInput(self.nodes[index], self.global_features[index], self.mask[index], self.edges[index],
+                           self.stage[index], self.point[index])
 
     @staticmethod
-    def cat(parts: Sequence[States]) -> States:
+    def cat(parts: Sequence[PolicyInput]) -> PolicyInput:
         """Concatenate batches along axis 0."""
-        return States(*(torch.cat([getattr(p, f) for p in parts]) for f in
-                        ("nodes", "glob", "mask", "edges", "stage", "point")))
+        return PolicyInput(*(torch.cat([getattr(p, f.name) for p in parts]) for f in dataclasses.fields(PolicyInput)))
 
     def limb_rows(self) -> torch.Tensor:
         """Bool ``(B, P)``: the design's nodes (real rows but the torso), in :class:`~symdesign.DesignBatch` order
@@ -141,12 +159,12 @@ def slot_directions(design: sd.DesignGraph) -> np.ndarray:
     return out
 
 
-def design_states(designs: Sequence[sd.DesignGraph], stage: int, point: torch.Tensor, max_nodes: int,
-                  global_dim: int) -> States:
-    """The design-stage states of ``designs``: static node columns only, the global observation zero.
+def design_states(designs: Sequence[sd.DesignGraph], stage: Stage, point: torch.Tensor, max_nodes: int,
+                  global_dim: int) -> PolicyInput:
+    """The design-stage inputs of ``designs``: static node columns only, the global observation zero.
 
     >>> import torch, symdesign as sd
-    >>> s = design_states([sd.DesignGraph(2, 3, 3)], ATTRIBUTE, torch.zeros(1), max_nodes=3, global_dim=5)
+    >>> s = design_states([sd.DesignGraph(2, 3, 3)], Stage.ATTRIBUTE, torch.zeros(1), max_nodes=3, global_dim=5)
     >>> s.nodes.shape, s.mask.tolist(), s.edges.tolist()
     (torch.Size([1, 4, 19]), [[True, True, True, False]], [[[0, 0, -1], [1, 2, -1]]])
     """
@@ -158,15 +176,32 @@ def design_states(designs: Sequence[sd.DesignGraph], stage: int, point: torch.Te
         N = len(D)
         if N > max_nodes:
             raise ValueError(f"designs[{b}] has {N} nodes, more than max_nodes = {max_nodes}")
-        nodes[b, 1:N + 1, 9] = D.depths()
-        nodes[b, 1:N + 1, 10:13] = D.scalars
-        nodes[b, 1:N + 1, 13:16] = D.vectors
-        nodes[b, 0, 16] = 1.0
-        nodes[b, :N + 1, tasks.NODE_DIM:] = slot_directions(D)
+        nodes[b, :N + 1, :NODE_DIM] = static_node_features(D)
+        nodes[b, :N + 1, NODE_DIM:] = slot_directions(D)
         mask[b, :N + 1] = True
-        edges[b, :, :N] = tasks.edge_index(D)
-    return States(torch.from_numpy(nodes), torch.zeros(B, global_dim), torch.from_numpy(mask),
-                  torch.from_numpy(edges), torch.full((B,), stage, dtype=torch.int64), point.expand(B, -1).clone())
+        edges[b, :, :N] = edge_index(D)
+    return PolicyInput(torch.from_numpy(nodes), torch.zeros(B, global_dim), torch.from_numpy(mask),
+                       torch.from_numpy(edges), torch.full((B,), stage, dtype=torch.int64), point.expand(B, -1).clone())
+
+
+def control_states(obs: dict[str, np.ndarray], slots: np.ndarray, point: torch.Tensor) -> PolicyInput:
+    """The control-stage inputs of a batch of observations in the vectorised env's layout (:mod:`sard.vec_env`,
+    or :func:`sard.observations.pad_observation` for one env): the ``"nodes"`` columns and each row's slot direction
+    ``slots`` ``(B, P, 2)``, the ``"global"`` observation, ``"node_mask"`` and ``"edge_index"``.
+
+    >>> import symdesign as sd
+    >>> from sard.observations import pad_observation
+    >>> o = pad_observation({"nodes": np.zeros((3, NODE_DIM), np.float32), "global": np.zeros(16, np.float32),
+    ...                      "edge_index": np.array([[0, 0], [1, 2]])}, max_nodes=3)
+    >>> slots = np.zeros((1, 4, 2)); slots[0, :3] = slot_directions(sd.DesignGraph(2))
+    >>> s = control_states(o, slots, torch.zeros(5)); s.nodes.shape, s.stage.tolist(), s.mask.tolist()
+    (torch.Size([1, 4, 19]), [2], [[True, True, True, False]])
+    """
+    nodes = np.concatenate([obs["nodes"], slots], axis=2).astype(np.float32, copy=False)
+    B = nodes.shape[0]
+    return PolicyInput(torch.from_numpy(nodes), torch.from_numpy(obs["global"]),
+                       torch.from_numpy(obs["node_mask"].astype(bool)), torch.from_numpy(obs["edge_index"]),
+                       torch.full((B,), Stage.CONTROL, dtype=torch.int64), point.expand(B, -1).clone())
 
 
 def squash_attributes(applied: torch.Tensor) -> torch.Tensor:
@@ -242,12 +277,12 @@ class Tower(nn.Module):
         return self.mlp(h.reshape(B, P, -1))
 
 
-def adjacency(states: States) -> torch.Tensor:
+def adjacency(states: PolicyInput) -> torch.Tensor:
     """The flattened dense batch's adjacency (parent-child edges both ways) as a sparse CSR matrix, the form in
     which GraphConv aggregates fastest (about 1.6x faster than an edge-index list, forward and backward).
 
     >>> import symdesign as sd
-    >>> s = design_states([sd.DesignGraph(1, 3, 3)], SKELETON, torch.zeros(1), max_nodes=2, global_dim=1)
+    >>> s = design_states([sd.DesignGraph(1, 3, 3)], Stage.SKELETON, torch.zeros(1), max_nodes=2, global_dim=1)
     >>> adjacency(s).to_dense().tolist()
     [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
     """
@@ -273,11 +308,12 @@ class _DesignHeads:
     def __init__(self, agent: Agent) -> None:
         self.agent = agent
 
-    def __call__(self, states: States, skeleton_mask: torch.Tensor | None = None) -> dict[str, Categorical | Normal]:
+    def __call__(self, states: PolicyInput, skeleton_mask: torch.Tensor | None = None,
+                 ) -> dict[str, Categorical | Normal]:
         a = self.agent
         rows = states.limb_rows()
         stage = int(states.stage[0])
-        if stage == SKELETON:
+        if stage == Stage.SKELETON:
             h = a.skeleton_tower(a.inputs(states), adjacency(states))[rows]
             logits = a.skeleton_head(h)
             if skeleton_mask is not None:
@@ -332,26 +368,26 @@ class Agent(nn.Module):
         """The value network's parameters."""
         return [*self.value_tower.parameters(), *self.value_head.parameters()]
 
-    def inputs(self, states: States) -> torch.Tensor:
+    def inputs(self, states: PolicyInput) -> torch.Tensor:
         """The tower input ``(B, P, in)``: node columns, then global, stage one-hot and point, broadcast."""
         B, P, _ = states.nodes.shape
-        per_graph = torch.cat([states.glob, nn.functional.one_hot(states.stage, 3).to(states.glob.dtype),
-                               states.point], dim=1)
+        g = states.global_features
+        per_graph = torch.cat([g, nn.functional.one_hot(states.stage, 3).to(g.dtype), states.point], dim=1)
         return torch.cat([states.nodes, per_graph.unsqueeze(1).expand(B, P, -1)], dim=2)
 
-    def value(self, states: States) -> torch.Tensor:
+    def value(self, states: PolicyInput) -> torch.Tensor:
         """``(B,)``: the mean over each graph's real rows of the per-node value."""
         h = self.value_head(self.value_tower(self.inputs(states), adjacency(states))).squeeze(-1)
         m = states.mask.to(h.dtype)
         return (h * m).sum(1) / m.sum(1)
 
-    def control(self, states: States) -> Normal:
+    def control(self, states: PolicyInput) -> Normal:
         """The control distribution, ``(B, max_nodes)`` (padding columns are to be masked by the caller)."""
         h = self.control_tower(self.inputs(states), adjacency(states))[:, 1:]
         mean = self.control_head(h).squeeze(-1)
         return Normal(mean, self.control_log_std.exp().expand_as(mean))
 
-    def design_distributions(self, states: States, designs: Sequence[sd.DesignGraph] | sd.DesignBatch,
+    def design_distributions(self, states: PolicyInput, designs: Sequence[sd.DesignGraph] | sd.DesignBatch,
                              point: sd.Point | None, skeleton_mask: torch.Tensor | None = None,
                              ) -> DesignDistributions:
         """The symmetric design distributions of a batch of one design stage (``states.stage`` all equal).

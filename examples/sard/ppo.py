@@ -1,4 +1,4 @@
-"""PPO with GAE over a :class:`~sard.sampler.Rollout` of the design MDP (design and control transitions alike).
+"""PPO with GAE over a :class:`~sard.sampler.RolloutBatch` of the design MDP (design and control transitions alike).
 
 Advantages (:func:`gae`) follow each episode's chain of transitions: ``delta_i = r_i + gamma V(s'_i) - V(s_i)``
 with ``V(s'_i)`` the value of the next transition's state, of the stored bootstrap state where the episode was
@@ -22,8 +22,8 @@ import torch
 import symdesign as sd
 
 from .config import TrainConfig
-from .policies import ATTRIBUTE, CONTROL, SKELETON, Agent, States
-from .sampler import Rollout
+from .policies import Agent, PolicyInput, Stage
+from .sampler import RolloutBatch
 
 __all__ = ["UpdateStats", "gae", "make_optimiser", "minibatch_log_prob", "ppo_update", "rollout_values"]
 
@@ -53,13 +53,13 @@ def make_optimiser(agent: Agent, cfg: TrainConfig) -> torch.optim.Adam:
                              {"params": agent.value_parameters(), "lr": cfg.lr_value}])
 
 
-def _values(agent: Agent, states: States, chunk: int) -> np.ndarray:
+def _values(agent: Agent, states: PolicyInput, chunk: int) -> np.ndarray:
     with torch.no_grad():
         return np.concatenate([np.zeros(0)] + [agent.value(states[i:i + chunk]).double().numpy()
                                                for i in range(0, len(states), chunk)])
 
 
-def rollout_values(agent: Agent, rollout: Rollout, chunk: int = 4096) -> tuple[np.ndarray, np.ndarray]:
+def rollout_values(agent: Agent, rollout: RolloutBatch, chunk: int = 4096) -> tuple[np.ndarray, np.ndarray]:
     """The value of every state and of every bootstrap state, batched in chunks of ``chunk`` states."""
     return _values(agent, rollout.states, chunk), _values(agent, rollout.bootstrap_states, chunk)
 
@@ -104,16 +104,16 @@ def gae(rewards: np.ndarray, values: np.ndarray, next_index: np.ndarray, termina
     return adv, adv + values
 
 
-def minibatch_log_prob(agent: Agent, rollout: Rollout, index: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
+def minibatch_log_prob(agent: Agent, rollout: RolloutBatch, index: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
     """The current log-probability of the stored actions of transitions ``index`` (one forward per stage)."""
     states = rollout.states[index]
     out = torch.zeros(len(index))
-    for stage in (CONTROL, SKELETON, ATTRIBUTE):
+    for stage in (Stage.CONTROL, Stage.SKELETON, Stage.ATTRIBUTE):
         pos = torch.nonzero(states.stage == stage).squeeze(1)
         if len(pos) == 0:
             continue
         st = states[pos]
-        if stage == CONTROL:
+        if stage == Stage.CONTROL:
             dist = agent.control(st)
             out[pos] = (dist.log_prob(rollout.actions[index[pos]]) * st.mask[:, 1:]).sum(1)
             continue
@@ -121,7 +121,7 @@ def minibatch_log_prob(agent: Agent, rollout: Rollout, index: torch.Tensor, cfg:
         designs = [rollout.designs[i] for i in ids]
         action = torch.cat([rollout.design_actions[i] for i in ids])
         batch = sd.DesignBatch(designs, rollout.point)
-        if stage == SKELETON:
+        if stage == Stage.SKELETON:
             mask = torch.from_numpy(np.concatenate(
                 [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))
             out[pos] = batch.sum_per_design(agent.design_distributions(st, batch, None, mask).skeleton.log_prob(action))
@@ -131,7 +131,7 @@ def minibatch_log_prob(agent: Agent, rollout: Rollout, index: torch.Tensor, cfg:
     return out
 
 
-def ppo_update(agent: Agent, optimiser: torch.optim.Optimizer, rollout: Rollout, advantages: np.ndarray,
+def ppo_update(agent: Agent, optimiser: torch.optim.Optimizer, rollout: RolloutBatch, advantages: np.ndarray,
                returns: np.ndarray, cfg: TrainConfig) -> UpdateStats:
     """``cfg.epochs`` epochs of clipped PPO over ``rollout`` in minibatches of ``cfg.minibatch_size``; the
     minibatch order comes from torch's global generator."""

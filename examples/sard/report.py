@@ -18,7 +18,7 @@ writes into one output folder:
 * ``best-<task>-<method>.png`` / ``.gif`` / ``.xml``: the best design of each method and task (the best finished
   episode over its seeds, from ``best_design.json``), a still and a rollout of the run's trained controller (the
   mean action; for a sard-nge run, the best individual's inherited sine gait, ``best_design.json``'s ``"gait"``,
-  played by :class:`nge_mujoco.SineGait`), and its MJCF. Where no OpenGL backend works, the page says so with the
+  played by :class:`sard.gait.SineGait`), and its MJCF. Where no OpenGL backend works, the page says so with the
   reason instead;
 * ``overview.png``: one picture of it all, one row per task: the curves, the symmetry search on the lattice, the
   best robot;
@@ -44,8 +44,15 @@ from typing import Any
 
 import numpy as np
 
+import symdesign as sd
+from symdesign.io import write_text_atomic
+
 from .config import TrainConfig, load_toml
-from .experiments import METHODS, NGE_METHODS, method_of, slug
+from .env import TaskConfig
+from .gait import SineGait
+from .methods import METHODS, NGE_METHODS, method_of, slug
+from .observations import pad_observation
+from .tasks import make_task
 
 __all__ = ["Run", "TableCell", "final_return", "load_runs", "plot_curves", "plot_overview", "plot_symmetry",
            "render_best", "summary_table", "table_markdown", "write_report"]
@@ -135,7 +142,7 @@ def summary_table(runs: Sequence[Run]) -> dict[tuple[str, str], TableCell]:
 
 
 def _methods_tasks(runs: Sequence[Run]) -> tuple[list[str], list[str]]:
-    """The methods (SARD and its variants first, in :data:`~sard.experiments.METHODS` order, then the rest
+    """The methods (SARD and its variants first, in :data:`~sard.methods.METHODS` order, then the rest
     alphabetically) and the tasks (alphabetically) of ``runs``."""
     order = [*METHODS, *NGE_METHODS]
     methods = sorted({r.method for r in runs}, key=lambda m: (order.index(m) if m in order else len(order), m))
@@ -236,18 +243,9 @@ def _lattice_layout(cfg: TrainConfig) -> dict[Any, tuple[float, float]]:
 
 
 def _point_xy(point: Any, pos: dict[Any, tuple[float, float]]) -> tuple[float, float]:
-    import symdesign as sd
-
     lo, hi, t = sd.point_endpoints(point)
     t = float(t)
     return ((1 - t) * pos[lo][0] + t * pos[hi][0], (1 - t) * pos[lo][1] + t * pos[hi][1])
-
-
-def _effective_order(point: Any) -> float:
-    import symdesign as sd
-
-    lo, hi, t = sd.point_endpoints(point)
-    return (1 - float(t)) * lo.order + float(t) * hi.order
 
 
 def _points(run: Run) -> list[Any]:
@@ -278,7 +276,7 @@ def _draw_lattice(ax: Any, group: Sequence[Run]) -> None:
 def _draw_orders(ax: Any, group: Sequence[Run]) -> None:
     """Each run's effective order per iteration."""
     for r in group:
-        ax.step([m["iteration"] for m in r.metrics], [_effective_order(p) for p in _points(r)], where="post",
+        ax.step([m["iteration"] for m in r.metrics], [sd.effective_order(p) for p in _points(r)], where="post",
                 label=f"seed {r.seed}")
     ax.set_yscale("log", base=2)
     ax.set_xlabel("iteration")
@@ -339,8 +337,7 @@ def _controller(run: Run, design: Any, point_name: str) -> Callable[[dict[str, n
         return None
     import torch
 
-    from .policies import CONTROL, NODE_INPUT_DIM, States, point_features, slot_directions
-    from .tasks import NODE_DIM
+    from .policies import control_states, point_features, slot_directions
     from .train import load_checkpoint, make_agent
 
     cfg = run.config
@@ -349,23 +346,13 @@ def _controller(run: Run, design: Any, point_name: str) -> Callable[[dict[str, n
     agent.eval()
     space = cfg.space()
     point_vec = point_features(space.point(point_name), space.group).unsqueeze(0)
-    slots = slot_directions(design)
-    P = cfg.max_nodes + 1
+    slots = np.zeros((1, cfg.max_nodes + 1, 2), dtype=np.float32)
+    slots[0, :len(design) + 1] = slot_directions(design)
 
     def policy(obs: dict[str, np.ndarray]) -> np.ndarray:
-        n1 = obs["nodes"].shape[0]
-        nodes = np.zeros((1, P, NODE_INPUT_DIM), dtype=np.float32)
-        nodes[0, :n1, :NODE_DIM] = obs["nodes"]
-        nodes[0, :n1, NODE_DIM:] = slots
-        mask = np.zeros((1, P), dtype=bool)
-        mask[0, :n1] = True
-        edges = np.full((1, 2, P - 1), -1, dtype=np.int64)
-        edges[0, :, :n1 - 1] = obs["edge_index"]
-        states = States(torch.from_numpy(nodes), torch.from_numpy(obs["global"][None].astype(np.float32)),
-                        torch.from_numpy(mask), torch.from_numpy(edges), torch.full((1,), CONTROL),
-                        point_vec.clone())
+        states = control_states(pad_observation(obs, cfg.max_nodes), slots, point_vec)
         with torch.no_grad():
-            return agent.control(states).mean[0, :n1 - 1].clamp(-1.0, 1.0).numpy()
+            return agent.control(states).mean[0, :len(design)].clamp(-1.0, 1.0).numpy()
 
     return policy
 
@@ -376,19 +363,14 @@ def _gait(run: Run, env: Any) -> Callable[[Any], np.ndarray] | None:
     gait = (run.best or {}).get("gait")
     if gait is None:
         return None
-    from .experiments import _nge_mujoco
-
-    return _nge_mujoco().SineGait(np.array(gait["params"], dtype=np.float64), gait["frequency"], env.dt)
+    return SineGait(np.array(gait["params"], dtype=np.float64), gait["frequency"], env.dt)
 
 
 def render_best(run: Run, png: str | os.PathLike, gif: str | os.PathLike, steps: int = 80) -> int:
     """Render ``run``'s best design: a still to ``png`` and a rollout of the run's controller to ``gif`` (of a
     sard-nge run: its best evolved sine gait); returns the number of GIF frames. Raises
     :class:`sard.render.RenderUnavailable` where no GL backend works."""
-    import symdesign as sd
-
     from .render import save_png, save_rollout
-    from .tasks import TaskConfig, make_task
 
     if run.best is None:
         raise ValueError(f"run {os.fspath(run.path)!r} has no best_design.json")
@@ -452,7 +434,7 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
                  "their steps are the env steps the fitness evaluations spent, and their robots' rollouts play "
                  "that gait.", ""]
     table = table_markdown(runs)
-    (out / "table.md").write_text(table)
+    write_text_atomic(out / "table.md", table)
     page += [table, "[table.md](table.md)", ""]
     gl_message = None
     stills: dict[str, Path] = {}
@@ -510,7 +492,7 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
         page.append(f"| {r.task} | {r.method} | {r.seed} | {last['iteration']} | {last['total_steps']} | "
                     f"{final_return(r):.2f} | {best_ret} | `{_rel(r.path, out)}` |")
     index = out / "index.md"
-    index.write_text("\n".join(page) + "\n")
+    write_text_atomic(index, "\n".join(page) + "\n")
     return index
 
 

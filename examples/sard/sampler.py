@@ -41,14 +41,13 @@ import torch
 import symdesign as sd
 from symdesign.adapters.transform2act import apply_symmetric_skeleton
 
-from . import tasks
 from .config import TrainConfig
+from .env import TaskConfig
 from .policies import (
-    ATTRIBUTE,
-    CONTROL,
-    SKELETON,
     Agent,
-    States,
+    PolicyInput,
+    Stage,
+    control_states,
     design_states,
     point_features,
     slot_directions,
@@ -56,7 +55,7 @@ from .policies import (
 )
 from .vec_env import SardVectorEnv
 
-__all__ = ["Episode", "Rollout", "Sampler", "initial_design"]
+__all__ = ["Episode", "RolloutBatch", "Sampler", "initial_design"]
 
 
 def initial_design(n: int) -> sd.DesignGraph:
@@ -79,12 +78,12 @@ class Episode:
 
 
 @dataclass
-class Rollout:
+class RolloutBatch:
     """One PPO batch, transitions in creation order (a transition's successor always comes after it).
 
     Attributes
     ----------
-    states : States
+    states : PolicyInput
         ``N`` states; ``states.stage`` tells the kind of each transition.
     actions : Tensor ``(N, max_nodes)``
         Control actions as sampled (before clipping to ``[-1, 1]``); zero rows for design transitions.
@@ -100,7 +99,7 @@ class Rollout:
         The episode's next transition, ``-1`` at the episode's (or the batch's) end.
     terminated : ndarray bool ``(N,)``
         Ended by termination: no bootstrap.
-    bootstrap_index : ndarray ``(M,)`` and bootstrap_states : States
+    bootstrap_index : ndarray ``(M,)`` and bootstrap_states : PolicyInput
         Transitions ended by truncation or by the batch's end, and the states to bootstrap them from.
     episodes : list of Episode
         The episodes that finished inside the batch.
@@ -112,7 +111,7 @@ class Rollout:
     env_steps, design_steps : int
     """
 
-    states: States
+    states: PolicyInput
     actions: torch.Tensor
     design_actions: dict[int, torch.Tensor]
     designs: dict[int, sd.DesignGraph]
@@ -121,7 +120,7 @@ class Rollout:
     next_index: np.ndarray
     terminated: np.ndarray
     bootstrap_index: np.ndarray
-    bootstrap_states: States
+    bootstrap_states: PolicyInput
     episodes: list[Episode]
     cut_returns: list[float]
     built: list[sd.DesignGraph]
@@ -134,8 +133,11 @@ class Rollout:
 
 
 @dataclass
-class _Buffer:
-    states: list[States] = field(default_factory=list)
+class _TransitionBuffer:
+    """The transitions of a batch being collected, appended in creation order (:meth:`Sampler._finish` packs them
+    into a :class:`RolloutBatch`)."""
+
+    states: list[PolicyInput] = field(default_factory=list)
     actions: list[torch.Tensor] = field(default_factory=list)
     log_prob: list[torch.Tensor] = field(default_factory=list)
     rewards: list[np.ndarray] = field(default_factory=list)
@@ -144,11 +146,12 @@ class _Buffer:
     links: list[np.ndarray] = field(default_factory=list)  # (k, 2) pairs (transition, its successor)
     terminated: list[int] = field(default_factory=list)
     bootstrap_index: list[int] = field(default_factory=list)
-    bootstrap_states: list[States] = field(default_factory=list)
+    bootstrap_states: list[PolicyInput] = field(default_factory=list)
     built: list[sd.DesignGraph] = field(default_factory=list)
     count: int = 0
 
-    def add(self, states: States, actions: torch.Tensor, log_prob: torch.Tensor, rewards: np.ndarray) -> np.ndarray:
+    def add(self, states: PolicyInput, actions: torch.Tensor, log_prob: torch.Tensor, rewards: np.ndarray,
+            ) -> np.ndarray:
         index = np.arange(self.count, self.count + len(states))
         self.states.append(states)
         self.actions.append(actions)
@@ -159,17 +162,17 @@ class _Buffer:
 
 
 @dataclass
-class _Pool:
+class _DesignPool:
     """Designs made together: per design step, the states, log-probs, designs acted on and actions of all of them
     (step-major: row ``t * size + i`` is design ``i``'s step ``t``), and the finished designs."""
 
     size: int
-    states: list[States] = field(default_factory=list)
+    states: list[PolicyInput] = field(default_factory=list)
     log_prob: list[torch.Tensor] = field(default_factory=list)
     before: list[sd.DesignGraph] = field(default_factory=list)
     actions: list[torch.Tensor] = field(default_factory=list)
     final: list[sd.DesignGraph] = field(default_factory=list)
-    all_states: States | None = None
+    all_states: PolicyInput | None = None
     all_log_prob: torch.Tensor | None = None
     next: int = 0
 
@@ -189,19 +192,19 @@ class Sampler:
         self.venv: SardVectorEnv | None = None
         self._slots = np.zeros((cfg.num_envs, cfg.max_nodes + 1, 2), dtype=np.float32)
         self._designs: list[sd.DesignGraph] = []
-        self._pool: _Pool | None = None
+        self._pool: _DesignPool | None = None
         self.fixed = cfg.fixed_robot()
 
-    def _design_pool(self, point: sd.Point, point_vec: torch.Tensor) -> _Pool:
+    def _design_pool(self, point: sd.Point, point_vec: torch.Tensor) -> _DesignPool:
         """Design ``num_envs`` robots at once (one batched forward per design step), to be handed out to episodes."""
         cfg, agent = self.cfg, self.agent
         k = cfg.num_envs
         designs = [initial_design(cfg.n) for _ in range(k)]
-        pool = _Pool(size=k)
+        pool = _DesignPool(size=k)
         for t in range(cfg.skeleton_steps + 1):
-            stage = SKELETON if t < cfg.skeleton_steps else ATTRIBUTE
+            stage = Stage.SKELETON if t < cfg.skeleton_steps else Stage.ATTRIBUTE
             st = design_states(designs, stage, point_vec, cfg.max_nodes, agent.global_dim)
-            if stage == SKELETON:
+            if stage == Stage.SKELETON:
                 mask = torch.from_numpy(np.concatenate(
                     [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))
                 dd = agent.design_distributions(st, designs, point, mask)
@@ -224,11 +227,11 @@ class Sampler:
             pool.actions.extend(dd.split(action))
             designs = applied
         pool.final = designs
-        pool.all_states = States.cat(pool.states)
+        pool.all_states = PolicyInput.cat(pool.states)
         pool.all_log_prob = torch.cat(pool.log_prob)
         return pool
 
-    def _assign(self, envs: Sequence[int], point: sd.Point, point_vec: torch.Tensor, buf: _Buffer,
+    def _assign(self, envs: Sequence[int], point: sd.Point, point_vec: torch.Tensor, buf: _TransitionBuffer,
                 last: np.ndarray) -> list[sd.DesignGraph]:
         """Give each of ``envs`` the next design of the pool (designing a new pool when it runs out) and store
         that design's transitions; returns the designs."""
@@ -261,26 +264,19 @@ class Sampler:
             out.append(D)
         return out
 
-    def _control_states(self, obs: dict[str, np.ndarray], point_vec: torch.Tensor) -> States:
-        nodes = np.concatenate([obs["nodes"], self._slots], axis=2)
-        B = nodes.shape[0]
-        return States(torch.from_numpy(nodes), torch.from_numpy(obs["global"]),
-                      torch.from_numpy(obs["node_mask"].astype(bool)), torch.from_numpy(obs["edge_index"]),
-                      torch.full((B,), CONTROL, dtype=torch.int64), point_vec.expand(B, -1).clone())
-
-    def collect(self, point: sd.Point, seed: int | Sequence[int]) -> Rollout:
+    def collect(self, point: sd.Point, seed: int | Sequence[int]) -> RolloutBatch:
         """Collect one batch under symmetry ``point``; ``seed`` seeds the environments' resets (with torch's global
         generator, seeded by the caller, it makes the batch reproducible).
 
         Returns
         -------
-        Rollout
+        RolloutBatch
         """
         cfg = self.cfg
         B = cfg.num_envs
         point_vec = point_features(point, self.group)
         seeds = [int(s) for s in np.random.SeedSequence(seed).generate_state(B)]
-        buf = _Buffer()
+        buf = _TransitionBuffer()
         last = np.full(B, -1, dtype=np.int64)  # each env's latest transition, whose successor comes next
         episodes: list[Episode] = []
         ep_ret, ep_len = np.zeros(B), np.zeros(B, dtype=np.int64)
@@ -290,14 +286,14 @@ class Sampler:
             self._designs = self._assign(range(B), point, point_vec, buf, last)
             if self.venv is None:
                 extra = {} if self.fixed is None else {
-                    "config": tasks.TaskConfig(bounds=self.fixed.bounds, build=self.fixed.config)}
+                    "config": TaskConfig(bounds=self.fixed.bounds, build=self.fixed.config)}
                 self.venv = SardVectorEnv(cfg.task, self._designs, max_nodes=cfg.max_nodes,
                                           max_episode_steps=cfg.max_episode_steps, **extra)
                 obs, _ = self.venv.reset(seed=seeds)
             else:
                 obs, _ = self.venv.reset(seed=seeds, options={"designs": self._designs})
             while buf.count < cfg.batch_size:
-                st = self._control_states(obs, point_vec)
+                st = control_states(obs, self._slots, point_vec)
                 dist = self.agent.control(st)
                 action = dist.sample()
                 log_prob = (dist.log_prob(action) * st.mask[:, 1:]).sum(1)
@@ -316,7 +312,7 @@ class Sampler:
                 cut = truncated & ~terminated
                 if cut.any():
                     buf.bootstrap_index.extend(index[cut].tolist())
-                    buf.bootstrap_states.append(self._control_states(obs, point_vec)[torch.from_numpy(cut)])
+                    buf.bootstrap_states.append(control_states(obs, self._slots, point_vec)[torch.from_numpy(cut)])
                 for b in ended:
                     episodes.append(Episode(float(ep_ret[b]), int(ep_len[b]), self._designs[b],
                                             bool(terminated[b])))
@@ -330,11 +326,11 @@ class Sampler:
             # the batch ends: every running episode is cut and bootstrapped from its current state
             running = np.flatnonzero(last >= 0)
             buf.bootstrap_index.extend(last[running].tolist())
-            buf.bootstrap_states.append(self._control_states(obs, point_vec)[torch.from_numpy(running)])
+            buf.bootstrap_states.append(control_states(obs, self._slots, point_vec)[torch.from_numpy(running)])
         return self._finish(buf, episodes, ep_ret[running].tolist(), point, env_steps)
 
-    def _finish(self, buf: _Buffer, episodes: list[Episode], cut_returns: list[float], point: sd.Point,
-                env_steps: int) -> Rollout:
+    def _finish(self, buf: _TransitionBuffer, episodes: list[Episode], cut_returns: list[float], point: sd.Point,
+                env_steps: int) -> RolloutBatch:
         N = buf.count
         next_index = np.full(N, -1, dtype=np.int64)
         links = np.concatenate(buf.links)
@@ -342,11 +338,11 @@ class Sampler:
         next_index[links[:, 0]] = links[:, 1]
         terminated = np.zeros(N, dtype=bool)
         terminated[buf.terminated] = True
-        return Rollout(
-            states=States.cat(buf.states), actions=torch.cat(buf.actions), design_actions=buf.design_actions,
+        return RolloutBatch(
+            states=PolicyInput.cat(buf.states), actions=torch.cat(buf.actions), design_actions=buf.design_actions,
             designs=buf.designs, log_prob=torch.cat(buf.log_prob), rewards=np.concatenate(buf.rewards),
             next_index=next_index, terminated=terminated, bootstrap_index=np.array(buf.bootstrap_index, dtype=np.int64),
-            bootstrap_states=States.cat(buf.bootstrap_states), episodes=episodes, cut_returns=cut_returns,
+            bootstrap_states=PolicyInput.cat(buf.bootstrap_states), episodes=episodes, cut_returns=cut_returns,
             built=buf.built, point=point, env_steps=env_steps,
             design_steps=N - env_steps,
         )

@@ -19,7 +19,8 @@ training step counted in ``total_steps``. The metrics give ``env_steps`` and ``d
 shorter than an episode), the mean partial return of the cut episodes.
 
 **A run directory** (``--out``) holds ``config.toml``, ``metrics.jsonl`` (one JSON object per iteration),
-``checkpoint.pt`` (replaced atomically: written to a temporary file, loaded back, then ``os.replace``),
+``checkpoint.pt`` (replaced atomically: written to a temporary file, loaded back, then ``os.replace``; every file
+of the run directory but the appended ``metrics.jsonl`` is written through :mod:`symdesign.io`),
 ``best_design.json`` and ``best_design.xml`` (the best finished episode's design and its MJCF), and ``tensorboard/``
 when TensorBoard is installed.
 
@@ -39,6 +40,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import io
 import json
 import math
 import os
@@ -54,6 +56,7 @@ import numpy as np
 import torch
 
 import symdesign as sd
+from symdesign.io import write_bytes_atomic, write_text_atomic
 from symdesign.search import SymmetrySearch
 
 from . import robots, tasks
@@ -128,16 +131,17 @@ def _seed(cfg: TrainConfig, iteration: int, stream: int) -> int:
 
 
 def save_checkpoint(path: str | os.PathLike, state: dict[str, Any]) -> None:
-    """Write ``state`` to ``path`` atomically: to a temporary file, loaded back to check it, then ``os.replace``
-    (a failed or corrupt write never replaces a good checkpoint)."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "wb") as f:
-        torch.save(state, f)
-        f.flush()
-        os.fsync(f.fileno())
-    _read_checkpoint(tmp)
-    os.replace(tmp, path)
+    """Write ``state`` to ``path`` atomically (:func:`symdesign.io.write_bytes_atomic`): serialised in memory, written
+    to a temporary file, loaded back to check it, then ``os.replace`` d over ``path`` (a failed or corrupt write never
+    replaces a good checkpoint).
+
+    >>> import tempfile; path = Path(tempfile.mkdtemp()) / "checkpoint.pt"
+    >>> save_checkpoint(path, {"format": CHECKPOINT_FORMAT, "iteration": 3}); load_checkpoint(path)["iteration"]
+    3
+    """
+    buffer = io.BytesIO()
+    torch.save(state, buffer)
+    write_bytes_atomic(path, buffer.getvalue(), check=_read_checkpoint)
 
 
 def _read_checkpoint(path: Path) -> dict[str, Any]:
@@ -156,12 +160,6 @@ def _read_checkpoint(path: Path) -> dict[str, Any]:
 def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
     """Read a checkpoint; raises ``FileNotFoundError`` if missing and ``ValueError`` if corrupt or foreign."""
     return _read_checkpoint(Path(path))
-
-
-def _write_text(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def _open_tensorboard(out: Path) -> Any:
@@ -224,7 +222,7 @@ def _prepare_out(cfg: TrainConfig, out: Path, resume: bool) -> dict[str, Any] | 
     metrics = out / "metrics.jsonl"
     lines = metrics.read_text().splitlines() if metrics.exists() else []
     kept = [ln for ln in lines if ln.strip() and json.loads(ln)["iteration"] <= state["iteration"]]
-    _write_text(metrics, "".join(ln + "\n" for ln in kept))
+    write_text_atomic(metrics, "".join(ln + "\n" for ln in kept))
     return state
 
 
@@ -318,8 +316,8 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
                 "search": search.state_dict(), "best": None if best is None else best.to_dict(),
             })
             if best is not None and best.iteration == iteration:
-                _write_text(out / "best_design.json", json.dumps(best.to_dict(), indent=1))
-                _write_text(out / "best_design.xml", robots.to_mjcf(best.design) if fixed is None else
+                write_text_atomic(out / "best_design.json", json.dumps(best.to_dict(), indent=1))
+                write_text_atomic(out / "best_design.xml", robots.to_mjcf(best.design) if fixed is None else
                             robots.to_mjcf(best.design, fixed.bounds, fixed.config))
             if writer is not None:
                 for key, value in record.items():

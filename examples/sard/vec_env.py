@@ -5,7 +5,7 @@ every sub-environment's physics and reward, gathers the raw MuJoCo arrays into p
 frame changes as batched numpy. Designs may differ in size: observations are padded to ``max_nodes`` limbs.
 
 Observation (a ``Dict``, batched on axis 0): ``"nodes"`` ``(B, max_nodes + 1, NODE_DIM)`` and ``"global"`` as in
-:mod:`sard.tasks` (padding rows zero), ``"node_mask"`` ``(B, max_nodes + 1)`` (1 for the torso and real limbs),
+:mod:`sard.observations` (padding rows zero), ``"node_mask"`` ``(B, max_nodes + 1)`` (1 for the torso and real limbs),
 ``"edge_index"`` ``(B, 2, max_nodes)`` (padding columns ``-1``). Actions ``(B, max_nodes)``: entries beyond a
 design's limbs are ignored.
 
@@ -27,6 +27,7 @@ from gymnasium.vector.utils import batch_space
 import symdesign as sd
 
 from . import tasks
+from .observations import NODE_DIM, OBS_LIMIT, ObservationBuffers, edge_index
 
 __all__ = ["SardVectorEnv"]
 
@@ -80,8 +81,8 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
         P = self.max_nodes + 1
         gdim = first.observation_space["global"].shape[0]
         self.single_observation_space = spaces.Dict({
-            "nodes": spaces.Box(-tasks.OBS_LIMIT, tasks.OBS_LIMIT, (P, tasks.NODE_DIM), np.float32),
-            "global": spaces.Box(-tasks.OBS_LIMIT, tasks.OBS_LIMIT, (gdim,), np.float32),
+            "nodes": spaces.Box(-OBS_LIMIT, OBS_LIMIT, (P, NODE_DIM), np.float32),
+            "global": spaces.Box(-OBS_LIMIT, OBS_LIMIT, (gdim,), np.float32),
             "node_mask": spaces.Box(0, 1, (P,), np.int8),
             "edge_index": spaces.Box(-1, self.max_nodes, (2, self.max_nodes), np.int64),
         })
@@ -89,7 +90,7 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.render_mode = None
-        self._batch = tasks.Batch(self.num_envs, self.max_nodes)
+        self._buffers = ObservationBuffers(self.num_envs, self.max_nodes)
         self._edges = np.full((self.num_envs, 2, self.max_nodes), -1, dtype=np.int64)
         self._global = np.zeros((self.num_envs, gdim))
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
@@ -103,10 +104,10 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
 
     def _load(self, b: int) -> None:
         env = self.envs[b]
-        self._batch.set_design(b, env.robot, env.design)
+        self._buffers.set_design(b, env.robot, env.design)
         N = len(env.design)
         self._edges[b] = -1
-        self._edges[b, :, :N] = tasks.edge_index(env.design)
+        self._edges[b, :, :N] = edge_index(env.design)
 
     def reset(self, *, seed: int | Sequence[int] | None = None,
               options: dict[str, Any] | None = None) -> tuple[dict, dict]:
@@ -165,16 +166,16 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
         return out
 
     def _observe(self) -> dict[str, np.ndarray]:
-        batch = self._batch
+        buffers = self._buffers
         for b, env in enumerate(self.envs):
-            batch.gather(b, env.robot, env.data)
-        nodes, torso = batch.assemble()
+            buffers.gather(b, env.robot, env.data)
+        nodes, torso = buffers.assemble()
         for b, env in enumerate(self.envs):
             self._global[b] = env.global_features(torso[b])
         return {
-            "nodes": np.clip(nodes, -tasks.OBS_LIMIT, tasks.OBS_LIMIT).astype(np.float32),
-            "global": np.clip(self._global, -tasks.OBS_LIMIT, tasks.OBS_LIMIT).astype(np.float32),
-            "node_mask": batch.mask.astype(np.int8),
+            "nodes": np.clip(nodes, -OBS_LIMIT, OBS_LIMIT).astype(np.float32),
+            "global": np.clip(self._global, -OBS_LIMIT, OBS_LIMIT).astype(np.float32),
+            "node_mask": buffers.mask.astype(np.int8),
             "edge_index": self._edges.copy(),
         }
 

@@ -10,7 +10,7 @@ import symdesign as sd
 mujoco = pytest.importorskip("mujoco")
 pytest.importorskip("gymnasium")
 
-from sard import robots  # noqa: E402
+from sard import mjcf_import, robots  # noqa: E402
 
 CASES = [(n, layout) for n in (3, 4) for layout in ("plus", "cross")]
 
@@ -140,7 +140,7 @@ def test_mjcf_export_round_trips(tmp_path, quad_design):
 
 
 def test_ant_import_symmetry_and_random_walk():
-    ant = robots.import_ant()
+    ant = mjcf_import.import_ant()
     assert ant.config.layout == "cross" and ant.design.n == 4 and len(ant.design) == 8
     assert ant.config.attach == pytest.approx(0.2 * np.sqrt(2))
     offsets = ant.bounds.vectors_to_physical(ant.design.vectors)
@@ -159,4 +159,4 @@ def test_ant_import_symmetry_and_random_walk():
 
 def test_import_rejects_unknown_torso():
     with pytest.raises(ValueError, match="no body named 'body0'"):
-        robots.import_mjcf_robot(robots.ant_xml_path(), torso="body0")
+        mjcf_import.import_mjcf_robot(mjcf_import.ant_xml_path(), torso="body0")

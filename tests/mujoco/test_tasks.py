@@ -12,7 +12,8 @@ gymnasium = pytest.importorskip("gymnasium")
 
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
-from sard import render, robots, tasks  # noqa: E402
+from sard import env as sard_env  # noqa: E402
+from sard import mjcf_import, observations, render, robots, tasks  # noqa: E402
 
 NAMES = sorted(tasks.TASKS)
 
@@ -125,7 +126,7 @@ def test_manipulate_box_reward(quad_design):
 
 
 def test_falling_terminates(quad_design):
-    env = tasks.LocomotionFlatEnv(quad_design, config=tasks.TaskConfig(fall_fraction=0.7), max_episode_steps=50)
+    env = tasks.LocomotionFlatEnv(quad_design, config=sard_env.TaskConfig(fall_fraction=0.7), max_episode_steps=50)
     env.reset(seed=0)
     assert 0.7 * env.robot.init_height > 0.27
     env.data.qpos[3:7] = [0.0, 1.0, 0.0, 0.0]  # upside down: the torso lies on its back, low
@@ -158,11 +159,11 @@ def test_terrain_regenerates_without_recompiling(quad_design):
 
 
 def test_observation_layout(quad_design):
-    env = tasks.LocomotionFlatEnv(quad_design, config=tasks.TaskConfig(reset_noise=0.0))
+    env = tasks.LocomotionFlatEnv(quad_design, config=sard_env.TaskConfig(reset_noise=0.0))
     obs, _ = env.reset(seed=0)
     nodes, glob = obs["nodes"], obs["global"]
     geo = env.robot.geometry
-    assert nodes.shape == (9, tasks.NODE_DIM) and nodes[0, 16] == 1 and np.all(nodes[1:, 16] == 0)
+    assert nodes.shape == (9, observations.NODE_DIM) and nodes[0, 16] == 1 and np.all(nodes[1:, 16] == 0)
     np.testing.assert_allclose(nodes[1:, 2:5], geo.joint, atol=1e-6)
     np.testing.assert_allclose(nodes[1:, 9], geo.depth)
     np.testing.assert_allclose(nodes[1:, 10:13], quad_design.scalars, atol=1e-6)
@@ -182,14 +183,14 @@ def test_design_swap_on_reset(quad_design, random_design):
     env.reset(seed=0)
     other = random_design(4, seed=3)
     obs, _ = env.reset(seed=0, options={"design": other})
-    assert obs["nodes"].shape == (len(other) + 1, tasks.NODE_DIM) and env.action_space.shape == (len(other),)
+    assert obs["nodes"].shape == (len(other) + 1, observations.NODE_DIM) and env.action_space.shape == (len(other),)
     assert env.observation_space.contains(obs)
     env.step(env.action_space.sample())
 
 
 def test_imported_ant_walks(quad_design):
-    ant = robots.import_ant()
-    env = tasks.LocomotionFlatEnv(ant.design, config=tasks.TaskConfig(bounds=ant.bounds, build=ant.config),
+    ant = mjcf_import.import_ant()
+    env = tasks.LocomotionFlatEnv(ant.design, config=sard_env.TaskConfig(bounds=ant.bounds, build=ant.config),
                                   max_episode_steps=200)
     env.reset(seed=0)
     env.action_space.seed(0)
@@ -228,6 +229,6 @@ def test_bad_inputs(quad_design):
     with pytest.raises(TypeError, match="DesignGraph"):
         tasks.LocomotionFlatEnv({"n": 4})
     with pytest.raises(ValueError, match="max_episode_steps"):
-        tasks.TaskConfig(max_episode_steps=0)
+        sard_env.TaskConfig(max_episode_steps=0)
     with pytest.raises(ValueError, match="render_mode"):
         tasks.LocomotionFlatEnv(quad_design, render_mode="human")

@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 from sard.config import TrainConfig
-from sard.experiments import METHODS, UNAVAILABLE, Grid, load_grid, method_of, method_overrides, run_grid, slug
+from sard.experiments import Grid, load_grid, run_grid
+from sard.methods import METHODS, UNAVAILABLE, method_of, method_overrides, slug
 from sard.report import write_report
 
 TINY = {"timesteps": 600, "batch_size": 300, "minibatch_size": 100, "num_envs": 4, "max_episode_steps": 50,
@@ -142,7 +143,8 @@ def _nge_grid(folder: Path, timesteps: int) -> Path:
 
 
 def test_sard_nge_runs_in_a_grid_reports_and_is_skipped_then_resumed(tmp_path):
-    from sard.experiments import NGE_METHODS, run_state
+    from sard.experiments import run_state
+    from sard.methods import NGE_METHODS
     from sard.report import load_runs, table_markdown
 
     assert method_overrides("sard-nge") == NGE_METHODS["sard-nge"] == {"symmetry": "search", "K": 3}

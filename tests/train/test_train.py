@@ -11,6 +11,7 @@ import pytest
 import torch
 
 import symdesign as sd
+from sard import env as sard_env
 from sard import tasks
 from sard.config import TrainConfig, load_toml, save_toml
 from sard.train import _TIMING_KEYS, load_checkpoint, main, save_checkpoint, train
@@ -157,18 +158,19 @@ def test_a_diverged_simulation_earns_no_task_reward() -> None:
     env.reset(seed=0)
     _, reward, terminated, _, info = env.step(np.zeros(4))
     assert not info["unstable"] and not terminated
-    env.data.qvel[:] = 10 * tasks.DIVERGED_QVEL  # a blown-up state
+    env.data.qvel[:] = 10 * sard_env.DIVERGED_QVEL  # a blown-up state
     _, reward, terminated, _, info = env.step(np.full(4, 0.5))
     assert info["unstable"] and terminated and reward == info["reward_ctrl"] == -1e-3 * 4 * 0.25
 
 
 def test_control_only_on_the_ant_keeps_its_design(tmp_path: Path) -> None:
     from sard import robots
-    from sard.policies import CONTROL
+    from sard.mjcf_import import import_ant
+    from sard.policies import Stage
     from sard.sampler import Sampler
     from sard.train import make_agent
 
-    ant = robots.import_ant()
+    ant = import_ant()
     cfg = tiny(design="ant", symmetry="none")
     records = train(cfg, tmp_path, progress=False)
     assert [r["iteration"] for r in records] == [1, 2]
@@ -186,7 +188,7 @@ def test_control_only_on_the_ant_keeps_its_design(tmp_path: Path) -> None:
         rollout = sampler.collect(sd.Dihedral(4).trivial, seed=0)
     finally:
         sampler.close()
-    assert rollout.design_steps == 0 and bool((rollout.states.stage == CONTROL).all())
+    assert rollout.design_steps == 0 and bool((rollout.states.stage == Stage.CONTROL).all())
     assert rollout.episodes and all(D.to_dict() == ant.design.to_dict() for D in rollout.built)
     assert all(e.design.to_dict() == ant.design.to_dict() for e in rollout.episodes)
     # a design JSON (here the run's best_design.json) works the same way
