@@ -9,6 +9,7 @@ nav:
   - Adapters and search: adapters.md
   - MuJoCo pipeline: mujoco.md
   - Training and experiments: training.md
+  - Architecture: architecture.md
   - API reference: api.md
   - Errata: errata.md
 plugins:
