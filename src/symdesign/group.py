@@ -1,6 +1,10 @@
-"""The dihedral group Dih_n: elements, representations and subgroups.
+"""Finite groups acting on root slots: the interface the library needs, and the dihedral family Dih_n.
 
-Conventions (SPEC.md section 1 and 2):
+:class:`FiniteGroup` and :class:`FiniteSubgroup` are the interface (``typing.Protocol``) that the lattice, the
+maps and detection use; :class:`Dihedral` is the family of the paper. Adding another family means one file with
+a class satisfying the protocol (``docs/concepts.md``, "Adding a group family").
+
+Conventions of the dihedral family (``docs/concepts.md``, "The group Dih_n" and "Slot layouts"):
 
 * an element is ``(k, s)`` meaning ``rho^k pi^s``; the paper's ``pi_k`` is ``(k, 1)``;
 * ``(k1, s1)(k2, s2) = (k1 + (-1)^s1 k2 mod n, s1 xor s2)``;
@@ -17,29 +21,190 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterator
+from collections.abc import Callable, Hashable, Iterator, Sequence
 from functools import cached_property
-from typing import TYPE_CHECKING, Literal
+from typing import TYPE_CHECKING, Any, Literal, Protocol, runtime_checkable
 
 import numpy as np
+
+from .validation import check_int
 
 if TYPE_CHECKING:
     from .lattice import Lattice
 
-__all__ = ["Dihedral", "GroupElement", "Subgroup", "divisors", "prime_factors"]
+__all__ = [
+    "Dihedral",
+    "FiniteGroup",
+    "FiniteSubgroup",
+    "GroupElement",
+    "Subgroup",
+    "divisors",
+    "group_from_key",
+    "is_subgroup",
+    "prime_factors",
+    "register_group_family",
+]
 
 Layout = Literal["plus", "cross"]
 _LAYOUTS = ("plus", "cross")
 
 
-def _check_n(n: object, name: str = "n") -> int:
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
-        raise TypeError(f"{name} must be an int >= 1, got {n!r} of type {type(n).__name__}")
-    if n < 1:
-        raise ValueError(f"{name} must be an int >= 1, got {n}")
-    return int(n)
+# ----------------------------------------------------------------------------------------- the interface
+@runtime_checkable
+class FiniteSubgroup(Protocol):
+    """A subgroup of a :class:`FiniteGroup`, as the lattice, the maps and detection use it.
+
+    Members must be hashable, compare equal exactly when they are the same subgroup of the same group, and order
+    by inclusion (``<=``, ``<``).
+
+    Attributes
+    ----------
+    group : FiniteGroup
+        The group it is a subgroup of.
+    name : str
+        A name unique within the group, that ``group.subgroup(name)`` parses back; it must not contain ``->``
+        or ``@`` (a midpoint's name joins two subgroup names with them).
+    order : int
+        The number of elements.
+    elements : sequence of hashable
+        Its elements (the identity first).
+    element_indices : ndarray
+        Their positions in ``group.elements``: the rows of ``group.matrices`` and ``group.permutations`` that
+        belong to it.
+
+    Examples
+    --------
+    >>> isinstance(Dihedral(4).subgroup("K_0"), FiniteSubgroup)
+    True
+    """
+
+    group: Any
+    name: str
+    order: int
+    elements: Sequence[Hashable]
+    element_indices: np.ndarray
+
+    def covers(self, other: Any) -> bool:
+        """Whether ``other < self`` with no subgroup strictly between."""
+
+    def __le__(self, other: Any) -> bool: ...
+
+    def __lt__(self, other: Any) -> bool: ...
+
+    def __hash__(self) -> int: ...
 
 
+@runtime_checkable
+class FiniteGroup(Protocol):
+    """A finite group acting on ``n`` root slots (by permutations) and on vectors (by orthogonal matrices).
+
+    This is all the lattice (:class:`~symdesign.Lattice`, :class:`~symdesign.SymmetrySpace`), the maps
+    (:func:`~symdesign.project_vectors` and its siblings, :class:`~symdesign.DesignBatch`) and detection
+    (:func:`~symdesign.is_symmetric`, :func:`~symdesign.stabilizer`, :func:`~symdesign.symmetrize`) need of a
+    group. :class:`Dihedral` satisfies it; ``docs/concepts.md`` ("Adding a group family") says what each member
+    must satisfy.
+
+    Attributes
+    ----------
+    n : int
+        The number of root slots the group permutes (a design for it has ``n`` root slots).
+    name : str
+        A short display name for messages (``"Dih_4"``).
+    key : dict
+        A JSON-able dict with a ``"family"`` entry that :func:`group_from_key` turns back into an equal group.
+    elements : sequence of hashable
+        All elements, the identity first; their positions index :meth:`matrices` and :meth:`permutations`.
+    identity : hashable
+        ``elements[0]``.
+    trivial, whole : FiniteSubgroup
+        The subgroups ``{e}`` and the whole group.
+
+    Examples
+    --------
+    >>> isinstance(Dihedral(4), FiniteGroup)
+    True
+    """
+
+    n: int
+    name: str
+    key: dict[str, Any]
+    elements: Sequence[Hashable]
+    identity: Hashable
+    trivial: Any
+    whole: Any
+
+    def __len__(self) -> int: ...
+
+    def matrices(self, dim: int = 2) -> np.ndarray:
+        """``M(g)`` for every element, shape ``(len(G), dim, dim)``, dim 2 or 3 (``blockdiag(M, 1)``)."""
+
+    def permutations(self) -> np.ndarray:
+        """``sigma_g`` for every element, shape ``(len(G), n)``: row ``g`` maps slot ``j`` to ``sigma_g(j)``."""
+
+    def subgroups(self) -> Sequence[Any]:
+        """All subgroups, by increasing order (the trivial first, the whole group last)."""
+
+    def subgroup(self, name: str) -> Any:
+        """The subgroup called ``name``; a ``ValueError`` naming ``name`` for anything else."""
+
+    def covering_pairs(self) -> Sequence[tuple[Any, Any]]:
+        """Every covering pair ``(lower, upper)`` of the subgroup lattice, each once."""
+
+
+_FAMILIES: dict[str, Callable[..., FiniteGroup]] = {}
+
+
+def register_group_family(family: str, factory: Callable[..., FiniteGroup]) -> None:
+    """Let :func:`group_from_key` rebuild groups whose ``key["family"]`` is ``family``: ``factory(**rest)``
+    gets the key's other entries.
+
+    Examples
+    --------
+    >>> register_group_family("dihedral", Dihedral)   # the dihedral family is registered already
+    >>> group_from_key({"family": "dihedral", "n": 3, "layout": "plus"})
+    Dihedral(3)
+    """
+    if not isinstance(family, str) or not family:
+        raise TypeError(f"family must be a non-empty str, got {family!r}")
+    if not callable(factory):
+        raise TypeError(f"factory must be callable, got {type(factory).__name__}")
+    _FAMILIES[family] = factory
+
+
+def group_from_key(key: object, name: str = "key") -> FiniteGroup:
+    """The group whose :attr:`FiniteGroup.key` is ``key`` (its family registered by
+    :func:`register_group_family`).
+
+    Examples
+    --------
+    >>> group_from_key(Dihedral(4, "cross").key) is Dihedral(4, "cross")
+    True
+    >>> group_from_key({"family": "icosahedral"})
+    Traceback (most recent call last):
+    ...
+    ValueError: key['family'] must be one of ['dihedral'], got 'icosahedral'
+    """
+    if not isinstance(key, dict) or "family" not in key:
+        raise ValueError(f"{name} must be a dict with a 'family' entry, got {key!r}")
+    rest = dict(key)
+    family = rest.pop("family")
+    if family not in _FAMILIES:
+        raise ValueError(f"{name}['family'] must be one of {sorted(_FAMILIES)}, got {family!r}")
+    return _FAMILIES[family](**rest)
+
+
+def is_subgroup(obj: object) -> bool:
+    """Whether ``obj`` is a subgroup (a :class:`Subgroup` of ``Dih_n`` or any :class:`FiniteSubgroup`).
+
+    Examples
+    --------
+    >>> is_subgroup(Dihedral(4).trivial), is_subgroup("H_4")
+    (True, False)
+    """
+    return isinstance(obj, Subgroup) or isinstance(obj, FiniteSubgroup)
+
+
+# -------------------------------------------------------------------------------------------- helpers
 def divisors(n: int) -> tuple[int, ...]:
     """The positive divisors of ``n`` in increasing order.
 
@@ -48,7 +213,7 @@ def divisors(n: int) -> tuple[int, ...]:
     >>> divisors(12)
     (1, 2, 3, 4, 6, 12)
     """
-    n = _check_n(n)
+    n = check_int(n, "n", low=1)
     small, large = [], []
     for d in range(1, math.isqrt(n) + 1):
         if n % d == 0:
@@ -68,7 +233,7 @@ def prime_factors(n: int) -> tuple[int, ...]:
     >>> prime_factors(1)
     ()
     """
-    n = _check_n(n)
+    n = check_int(n, "n", low=1)
     out, p = [], 2
     while p * p <= n:
         if n % p == 0:
@@ -236,7 +401,7 @@ class Dihedral:
     layout: Layout
 
     def __new__(cls, n: int, layout: Layout = "plus") -> Dihedral:
-        n = _check_n(n)
+        n = check_int(n, "n", low=1)
         if layout not in _LAYOUTS:
             raise ValueError(f"layout must be one of {_LAYOUTS}, got {layout!r}")
         key = (n, layout)
@@ -257,6 +422,28 @@ class Dihedral:
 
     def __len__(self) -> int:
         return 2 * self.n
+
+    @property
+    def name(self) -> str:
+        """``"Dih_n"``, for messages.
+
+        Examples
+        --------
+        >>> Dihedral(6).name
+        'Dih_6'
+        """
+        return f"Dih_{self.n}"
+
+    @property
+    def key(self) -> dict[str, Any]:
+        """The JSON-able key that :func:`group_from_key` turns back into this group.
+
+        Examples
+        --------
+        >>> Dihedral(4).key
+        {'family': 'dihedral', 'n': 4, 'layout': 'plus'}
+        """
+        return {"family": "dihedral", "n": self.n, "layout": self.layout}
 
     def __iter__(self) -> Iterator[GroupElement]:
         return iter(self.elements)
@@ -310,8 +497,7 @@ class Dihedral:
         >>> Dihedral(4).element(3, 1)
         pi_3
         """
-        if isinstance(k, bool) or not isinstance(k, (int, np.integer)):
-            raise TypeError(f"k must be an int, got {type(k).__name__}")
+        k = check_int(k, "k")
         if s not in (0, 1):
             raise ValueError(f"s must be 0 or 1, got {s!r}")
         return self.elements[int(k) % self.n + self.n * int(s)]
@@ -425,7 +611,7 @@ class Dihedral:
         >>> Dihedral(6).cyclic(2).elements
         (e, rho^2, rho^4)
         """
-        d = _check_n(d, "d")
+        d = check_int(d, "d", low=1)
         if self.n % d:
             raise ValueError(f"d must divide n = {self.n}, got d = {d}")
         return self._lookup("cyclic", d, 0)
@@ -436,7 +622,7 @@ class Dihedral:
         >>> Dihedral(4).dihedral(2, 1).name
         'H_{2,1}'
         """
-        d = _check_n(d, "d")
+        d = check_int(d, "d", low=1)
         if self.n % d:
             raise ValueError(f"d must divide n = {self.n}, got d = {d}")
         if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < d:
@@ -519,17 +705,38 @@ class Dihedral:
             return self.cyclic(d)
         return self.dihedral(d, refl % d)
 
-    def lattice(self) -> Lattice:
-        """The subgroup lattice (covering pairs), memoised.
+    def covering_pairs(self) -> list[tuple[Subgroup, Subgroup]]:
+        """Every covering pair ``(lower, upper)``, in closed form: ``C(d)`` is covered by ``C(d/p)`` for each prime
+        ``p | d`` and by every ``D(d, i)``; ``D(d, i)`` by ``D(d/p, i mod d/p)``.
 
+        Examples
+        --------
+        >>> Dihedral(2).covering_pairs()[:3]
+        [(H_2, H_1), (H_2, K_0), (H_2, K_1)]
+        """
+        keys = self._by_key()
+        primes = {d: prime_factors(d) for d in {H.d for H in self.subgroups()}}
+        pairs = []
+        for H in self.subgroups():
+            d = H.d
+            if H.kind == "cyclic":
+                pairs.extend((H, keys[("cyclic", d // p, 0)]) for p in primes[d])
+                pairs.extend((H, keys[("dihedral", d, i)]) for i in range(d))
+            else:
+                pairs.extend((H, keys[("dihedral", d // p, H.i % (d // p))]) for p in primes[d])
+        return pairs
+
+    def lattice(self) -> Lattice:
+        """The subgroup lattice (covering pairs), memoised (:meth:`Lattice.of`).
+
+        Examples
+        --------
         >>> Dihedral(4).lattice().graph.number_of_edges()
         15
         """
         from .lattice import Lattice
 
-        if "_lattice" not in self.__dict__:
-            self.__dict__["_lattice"] = Lattice(self)
-        return self.__dict__["_lattice"]
+        return Lattice.of(self)
 
 
 class Subgroup:
@@ -702,6 +909,9 @@ class Subgroup:
         4
         """
         return 2 * self.group.n // self.order
+
+
+register_group_family("dihedral", Dihedral)
 
 
 def _subgroup_from_key(group: Dihedral, kind: str, d: int, i: int) -> Subgroup:

@@ -1,8 +1,10 @@
-"""The subgroup lattice of Dih_n and the K-midpoint symmetry space (paper section 4.2, SPEC.md section 2).
+"""The subgroup lattice and the K-midpoint symmetry space (paper section 4.2; ``docs/concepts.md``, "The lattice
+and Neighbor" and "The K-midpoint symmetry space").
 
-A *point* of the symmetry space is a :class:`~symdesign.group.Subgroup` or a :class:`Midpoint`
-``(G, G', t)`` on a covering pair ``G < G'``, ``t`` in ``{1/K, ..., (K-1)/K}``. Its mixing weight is
-``beta = 1 - t (1 - |G| / |G'|)``.
+A *point* of the symmetry space is a subgroup (:class:`~symdesign.group.Subgroup`, or any
+:class:`~symdesign.group.FiniteSubgroup`) or a :class:`Midpoint` ``(G, G', t)`` on a covering pair ``G < G'``,
+``t`` in ``{1/K, ..., (K-1)/K}``. Its mixing weight is ``beta = 1 - t (1 - |G| / |G'|)``. Everything here uses
+the group only through the :class:`~symdesign.group.FiniteGroup` interface.
 """
 
 from __future__ import annotations
@@ -10,11 +12,12 @@ from __future__ import annotations
 import numbers
 import re
 from fractions import Fraction
-from functools import cached_property
+from functools import cache, cached_property
 
 import networkx as nx
 
-from .group import Dihedral, Subgroup, prime_factors
+from .group import Dihedral, FiniteGroup, FiniteSubgroup, group_from_key, is_subgroup
+from .validation import check_int
 
 __all__ = [
     "Lattice",
@@ -29,14 +32,15 @@ __all__ = [
 
 
 class Lattice:
-    """The Hasse diagram of subgroup inclusion of ``Dih_n`` (covering pairs only), in closed form.
+    """The Hasse diagram of subgroup inclusion (covering pairs only) of a :class:`~symdesign.group.FiniteGroup`.
 
-    Use :meth:`Dihedral.lattice` to get the memoised instance.
+    The covering pairs are the group's own (:meth:`Dihedral.covering_pairs`: closed form). Use
+    :meth:`Lattice.of` (or :meth:`Dihedral.lattice`) to get the memoised instance.
 
     Attributes
     ----------
     graph : networkx.DiGraph
-        Nodes are the :class:`Subgroup` objects; an edge ``lower -> upper`` for every covering pair, with the
+        Nodes are the subgroups; an edge ``lower -> upper`` for every covering pair, with the
         index ``|upper| / |lower|`` as the edge attribute ``"index"``.
 
     Examples
@@ -49,32 +53,27 @@ class Lattice:
     2
     """
 
-    def __init__(self, group: Dihedral) -> None:
-        if not isinstance(group, Dihedral):
-            raise TypeError(f"group must be a Dihedral, got {type(group).__name__}")
-        self.group = group
-        self._up: dict[Subgroup, list[Subgroup]] = {}
-        self._down: dict[Subgroup, list[Subgroup]] = {}
+    def __init__(self, group: FiniteGroup) -> None:
+        self.group = _check_group(group)
+        self._up: dict[FiniteSubgroup, list[FiniteSubgroup]] = {}
+        self._down: dict[FiniteSubgroup, list[FiniteSubgroup]] = {}
         for H in group.subgroups():
             self._up[H] = []
             self._down[H] = []
-        for lo, hi in self._covering_pairs():
+        for lo, hi in group.covering_pairs():
             self._up[lo].append(hi)
             self._down[hi].append(lo)
 
-    def _covering_pairs(self) -> list[tuple[Subgroup, Subgroup]]:
-        G = self.group
-        keys = G._by_key()
-        primes = {d: prime_factors(d) for d in {H.d for H in G.subgroups()}}
-        pairs = []
-        for H in G.subgroups():
-            d = H.d
-            if H.kind == "cyclic":
-                pairs.extend((H, keys[("cyclic", d // p, 0)]) for p in primes[d])
-                pairs.extend((H, keys[("dihedral", d, i)]) for i in range(d))
-            else:
-                pairs.extend((H, keys[("dihedral", d // p, H.i % (d // p))]) for p in primes[d])
-        return pairs
+    @staticmethod
+    def of(group: FiniteGroup) -> Lattice:
+        """The memoised lattice of ``group``.
+
+        Examples
+        --------
+        >>> Lattice.of(Dihedral(4)) is Dihedral(4).lattice()
+        True
+        """
+        return _lattice(_check_group(group))
 
     @cached_property
     def graph(self) -> nx.DiGraph:
@@ -91,7 +90,7 @@ class Lattice:
         return g
 
     @property
-    def edges(self) -> list[tuple[Subgroup, Subgroup]]:
+    def edges(self) -> list[tuple[FiniteSubgroup, FiniteSubgroup]]:
         """All covering pairs ``(lower, upper)``.
 
         >>> len(Dihedral(4).lattice().edges)
@@ -99,14 +98,14 @@ class Lattice:
         """
         return [(lo, hi) for lo, ups in self._up.items() for hi in ups]
 
-    def _check(self, H: object, name: str = "H") -> Subgroup:
-        if not isinstance(H, Subgroup):
-            raise TypeError(f"{name} must be a Subgroup, got {type(H).__name__}")
+    def _check(self, H: object, name: str = "H") -> FiniteSubgroup:
+        if not is_subgroup(H):
+            raise TypeError(f"{name} must be a Subgroup (a FiniteSubgroup), got {type(H).__name__}")
         if H.group is not self.group:
             raise ValueError(f"{name} is a subgroup of {H.group!r}, not of {self.group!r}")
         return H
 
-    def upper_covers(self, H: Subgroup) -> tuple[Subgroup, ...]:
+    def upper_covers(self, H: FiniteSubgroup) -> tuple[FiniteSubgroup, ...]:
         """The subgroups that cover ``H`` (minimal strictly larger).
 
         >>> G = Dihedral(4); G.lattice().upper_covers(G.trivial)
@@ -114,7 +113,7 @@ class Lattice:
         """
         return tuple(self._up[self._check(H)])
 
-    def lower_covers(self, H: Subgroup) -> tuple[Subgroup, ...]:
+    def lower_covers(self, H: FiniteSubgroup) -> tuple[FiniteSubgroup, ...]:
         """The subgroups that ``H`` covers (maximal strictly smaller).
 
         >>> G = Dihedral(4); G.lattice().lower_covers(G.whole)
@@ -122,7 +121,7 @@ class Lattice:
         """
         return tuple(self._down[self._check(H)])
 
-    def neighbors(self, H: Subgroup) -> frozenset[Subgroup]:
+    def neighbors(self, H: FiniteSubgroup) -> frozenset[FiniteSubgroup]:
         """The paper's ``Neighbor(H)``: ``H`` itself, the groups it covers and the groups that cover it.
 
         >>> G = Dihedral(4)
@@ -138,7 +137,7 @@ class Midpoint:
 
     Parameters
     ----------
-    lower, upper : Subgroup
+    lower, upper : FiniteSubgroup
         A covering pair: ``upper`` covers ``lower``.
     t : fractions.Fraction
         The fraction of the way from ``lower`` to ``upper``, strictly between 0 and 1.
@@ -154,10 +153,10 @@ class Midpoint:
 
     __slots__ = ("lower", "upper", "t", "_hash")
 
-    def __init__(self, lower: Subgroup, upper: Subgroup, t: Fraction | int) -> None:
+    def __init__(self, lower: FiniteSubgroup, upper: FiniteSubgroup, t: Fraction | int) -> None:
         for name, H in (("lower", lower), ("upper", upper)):
-            if not isinstance(H, Subgroup):
-                raise TypeError(f"{name} must be a Subgroup, got {type(H).__name__}")
+            if not is_subgroup(H):
+                raise TypeError(f"{name} must be a Subgroup (a FiniteSubgroup), got {type(H).__name__}")
         if lower.group is not upper.group:
             raise ValueError(f"lower and upper must be subgroups of one group, got {lower.group!r} and {upper.group!r}")
         if not upper.covers(lower):
@@ -173,7 +172,7 @@ class Midpoint:
         object.__setattr__(self, "_hash", hash((lower, upper, t)))
 
     @classmethod
-    def _unchecked(cls, lower: Subgroup, upper: Subgroup, t: Fraction) -> Midpoint:
+    def _unchecked(cls, lower: FiniteSubgroup, upper: FiniteSubgroup, t: Fraction) -> Midpoint:
         """Construct without validation, for pairs already known to be covering (the space's own edges)."""
         self = cls.__new__(cls)
         object.__setattr__(self, "lower", lower)
@@ -201,8 +200,8 @@ class Midpoint:
         return f"Midpoint({self.lower.name}, {self.upper.name}, {self.t})"
 
     @property
-    def group(self) -> Dihedral:
-        """The group ``Dih_n`` the point lives in.
+    def group(self) -> FiniteGroup:
+        """The group the point lives in.
 
         >>> from fractions import Fraction
         >>> G = Dihedral(4); Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 2)).group
@@ -251,10 +250,10 @@ class Midpoint:
         return f"{1 - self.t} {self.lower.name} + {self.t} {self.upper.name}"
 
 
-Point = Subgroup | Midpoint
+Point = FiniteSubgroup | Midpoint
 
 
-def point_endpoints(point: Point) -> tuple[Subgroup, Subgroup, Fraction]:
+def point_endpoints(point: Point) -> tuple[FiniteSubgroup, FiniteSubgroup, Fraction]:
     """``(G, G', t)`` for any point; a subgroup ``H`` is ``(H, H, 0)``.
 
     Examples
@@ -263,10 +262,10 @@ def point_endpoints(point: Point) -> tuple[Subgroup, Subgroup, Fraction]:
     >>> point_endpoints(G.subgroup("K_0"))
     (K_0, K_0, Fraction(0, 1))
     """
-    if isinstance(point, Subgroup):
-        return point, point, Fraction(0)
     if isinstance(point, Midpoint):
         return point.lower, point.upper, point.t
+    if is_subgroup(point):
+        return point, point, Fraction(0)
     raise TypeError(f"point must be a Subgroup or a Midpoint, got {type(point).__name__}")
 
 
@@ -286,7 +285,7 @@ def effective_order(point: Point) -> float:
 
 
 def point_to_dict(point: Point) -> dict[str, object]:
-    """The one serialisation of a point outside its space: its group (``n``, ``layout``) and its name.
+    """The one serialisation of a point outside its space: its group's key and its name (JSON-able).
 
     :func:`point_from_dict` inverts it. Inside a :class:`SymmetrySpace`, the name alone identifies a point
     (:meth:`SymmetrySpace.point`).
@@ -294,10 +293,10 @@ def point_to_dict(point: Point) -> dict[str, object]:
     Examples
     --------
     >>> point_to_dict(Dihedral(4).subgroup("K_0"))
-    {'n': 4, 'layout': 'plus', 'name': 'K_0'}
+    {'group': {'family': 'dihedral', 'n': 4, 'layout': 'plus'}, 'name': 'K_0'}
     """
     lo, _, _ = point_endpoints(point)
-    return {"n": lo.group.n, "layout": lo.group.layout, "name": point.name}
+    return {"group": lo.group.key, "name": point.name}
 
 
 def point_from_dict(data: object, name: str = "point") -> Point:
@@ -312,20 +311,20 @@ def point_from_dict(data: object, name: str = "point") -> Point:
     >>> point_from_dict({"n": 4, "name": "K_0"})
     Traceback (most recent call last):
     ...
-    ValueError: point must be a dict with keys ['layout', 'n', 'name'], got ['n', 'name']
+    ValueError: point must be a dict with keys ['group', 'name'], got ['n', 'name']
     """
-    keys = ["layout", "n", "name"]
+    keys = ["group", "name"]
     if not isinstance(data, dict) or sorted(data) != keys:
         got = sorted(data) if isinstance(data, dict) else type(data).__name__
         raise ValueError(f"{name} must be a dict with keys {keys}, got {got}")
-    group = Dihedral(data["n"], data["layout"])
+    group = group_from_key(data["group"], f"{name}['group']")
     text = data["name"]
     if not isinstance(text, str):
         raise TypeError(f"{name}['name'] must be a str, got {type(text).__name__}")
     return _parse_point(group, text, f"{name}['name']")
 
 
-def _parse_point(group: Dihedral, text: str, name: str) -> Point:
+def _parse_point(group: FiniteGroup, text: str, name: str) -> Point:
     """The point of ``group`` named ``text``: a subgroup's paper name or ``"lower->upper@t"``."""
     m = re.fullmatch(r"\s*(.+?)\s*->\s*(.+?)\s*@\s*(\d+)\s*/\s*(\d+)\s*", text)
     if not m:
@@ -340,8 +339,8 @@ class SymmetrySpace:
 
     Parameters
     ----------
-    group : Dihedral
-        The group ``Dih_n``.
+    group : FiniteGroup
+        The group (``Dih_n``, or another :class:`~symdesign.group.FiniteGroup`).
     K : int
         Steps per covering pair, ``K >= 1``; ``K = 1`` is the plain lattice.
 
@@ -355,16 +354,10 @@ class SymmetrySpace:
     40
     """
 
-    def __init__(self, group: Dihedral, K: int = 3) -> None:
-        if not isinstance(group, Dihedral):
-            raise TypeError(f"group must be a Dihedral, got {type(group).__name__}")
-        if isinstance(K, bool) or not isinstance(K, int):
-            raise TypeError(f"K must be an int >= 1, got {K!r}")
-        if K < 1:
-            raise ValueError(f"K must be an int >= 1, got {K}")
-        self.group = group
-        self.K = K
-        self.lattice = group.lattice()
+    def __init__(self, group: FiniteGroup, K: int = 3) -> None:
+        self.group = _check_group(group)
+        self.K = check_int(K, "K", low=1)
+        self.lattice = Lattice.of(group)
 
     def __repr__(self) -> str:
         return f"SymmetrySpace({self.group!r}, K={self.K})"
@@ -392,10 +385,10 @@ class SymmetrySpace:
             g.add_edges_from(zip(chain[:-1], chain[1:]))
         return g
 
-    def _chain(self, lo: Subgroup, hi: Subgroup) -> list[Point]:
+    def _chain(self, lo: FiniteSubgroup, hi: FiniteSubgroup) -> list[Point]:
         return [lo, *(Midpoint._unchecked(lo, hi, Fraction(k, self.K)) for k in range(1, self.K)), hi]
 
-    def _at(self, lo: Subgroup, hi: Subgroup, t: Fraction) -> Point:
+    def _at(self, lo: FiniteSubgroup, hi: FiniteSubgroup, t: Fraction) -> Point:
         if t == 0:
             return lo
         if t == 1:
@@ -409,13 +402,9 @@ class SymmetrySpace:
         >>> S.check_point(Dihedral(4).subgroup("K_1"))
         K_1
         """
-        lo, hi, t = (
-            point_endpoints(point)
-            if isinstance(point, (Subgroup, Midpoint))
-            else (None, None, None)
-        )
-        if lo is None:
+        if not (isinstance(point, Midpoint) or is_subgroup(point)):
             raise TypeError(f"{name} must be a Subgroup or a Midpoint, got {type(point).__name__}")
+        lo, _, t = point_endpoints(point)
         if lo.group is not self.group:
             raise ValueError(f"{name} lives in {lo.group!r}, not in this space's {self.group!r}")
         if (t * self.K).denominator != 1:
@@ -451,7 +440,7 @@ class SymmetrySpace:
         if not isinstance(name, str):
             raise TypeError(f"name must be a str, got {type(name).__name__}")
         point = _parse_point(self.group, name, "name")
-        return point if isinstance(point, Subgroup) else self.check_point(point, "name")
+        return self.check_point(point, "name")
 
     def to_text(self) -> str:
         """A plain-text rendering: one line per covering pair, with its midpoints and beta values.
@@ -475,7 +464,7 @@ class SymmetrySpace:
         """
         ids = {p: f"p{i}" for i, p in enumerate(self.points)}
         lines = ["digraph symmetry_space {", "  rankdir=BT;", '  node [fontname="Helvetica"];']
-        by_order: dict[int, list[Subgroup]] = {}
+        by_order: dict[int, list[FiniteSubgroup]] = {}
         for H in self.group.subgroups():
             by_order.setdefault(H.order, []).append(H)
             label = f"{H.name}\\n|G|={H.order}"
@@ -489,3 +478,14 @@ class SymmetrySpace:
             lines.append(f"  {ids[a]} -> {ids[b]} [arrowhead=none];")
         lines.append("}")
         return "\n".join(lines)
+
+
+def _check_group(group: object, name: str = "group") -> FiniteGroup:
+    if not (isinstance(group, Dihedral) or isinstance(group, FiniteGroup)):
+        raise TypeError(f"{name} must be a Dihedral (or another symdesign.FiniteGroup), got {type(group).__name__}")
+    return group
+
+
+@cache
+def _lattice(group: FiniteGroup) -> Lattice:
+    return Lattice(group)
