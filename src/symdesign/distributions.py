@@ -11,10 +11,10 @@ A design policy outputs per-node distributions over a packed batch of designs (n
   sample is the projection of a base sample, and ``log_prob()`` is the exact density of that applied action on the
   symmetric subspace: the push-forward Gaussian, in an orthonormal basis of the subspace, one block per orbit of the
   upper group.
-* :class:`SymmetricNormal` with ``mode="raw"``: the documented alternative of SPEC.md section 6: ``sample()``
-  returns the pre-projection sample, which is what PPO stores and scores (``log_prob`` is the base density);
-  :meth:`SymmetricNormal.apply` maps it to the action the environment applies (the projection is then part of the
-  environment, which is exact).
+* :class:`SymmetricNormal` with ``mode="raw"``: the documented alternative (``docs/concepts.md``, "Learning with
+  the maps"): ``sample()`` returns the pre-projection sample, which is what PPO stores and scores (``log_prob`` is
+  the base density); :meth:`SymmetricNormal.apply` maps it to the action the environment applies (the projection
+  is then part of the environment, which is exact).
 
 **Per-node convention.** ``log_prob(value)`` and ``entropy()`` have the base distribution's shape. Summed over a
 design's nodes (and action dimensions; :meth:`DesignBatch.sum_per_design`) they give the design's log-probability
@@ -46,7 +46,7 @@ import numpy as np
 import torch
 from torch.distributions import Categorical, Normal
 
-from .maps import DesignBatch, _orbits_cached
+from .maps import BatchEntry, DesignBatch
 
 __all__ = ["SymmetricCategorical", "SymmetricNormal"]
 
@@ -69,12 +69,11 @@ def _check_nodes(n: int, batch: DesignBatch, name: str) -> None:
 
 def _rep_tensors(batch: DesignBatch, device: torch.device) -> tuple[torch.Tensor, torch.Tensor]:
     """Representative index of every node (upper group's orbits) and the mask of representatives, on device."""
-    key = ("rep", str(device))
-    cache = batch.__dict__.setdefault("_dist_cache", {})
-    if key not in cache:
-        rep = torch.as_tensor(batch.upper.rep, device=device)
-        cache[key] = (rep, rep == torch.arange(len(rep), device=device))
-    return cache[key]
+    def build() -> tuple[torch.Tensor, torch.Tensor]:
+        rep = torch.as_tensor(batch.representatives, device=device)
+        return rep, rep == torch.arange(len(rep), device=device)
+
+    return batch.memo(("rep", str(device)), build)
 
 
 # ------------------------------------------------------------------------------------------ skeleton
@@ -183,9 +182,10 @@ def _fixed_basis(P: np.ndarray) -> np.ndarray:
 
 
 @lru_cache(maxsize=4096)
-def _design_blocks(skeleton_key: tuple, lo: Any, hi: Any, t: Any, vector: bool) -> _Blocks:
+def _design_blocks(entry: BatchEntry, vector: bool) -> _Blocks:
     """Blocks for one design at one point; ``vector`` picks M (2-D vectors) or the trivial representation."""
-    Olo, Ohi = _orbits_cached(skeleton_key, lo), _orbits_cached(skeleton_key, hi)
+    lo, t = entry.lower, entry.t
+    Olo, Ohi = entry.lower_orbits(), entry.upper_orbits()
     d = 2 if vector else 1
     tf = float(t)
     if vector:
@@ -242,11 +242,11 @@ def _pad(a: np.ndarray, shape: tuple[int, ...], fill: Any) -> np.ndarray:
 def _batch_blocks(batch: DesignBatch, vector: bool, device: torch.device, dtype: torch.dtype) -> list[dict[str, Any]]:
     """The packed blocks of every design of ``batch`` as tensors on ``device``, in groups of equal coordinate count
     (1, 2, or more: closed forms for the first two), each padded only to its own sizes; cached on the batch."""
-    cache = batch.__dict__.setdefault("_dist_cache", {})
-    key = ("blocks", vector, str(device), dtype)
-    if key in cache:
-        return cache[key]
-    parts = [_design_blocks(k[0], k[1], k[2], k[3], vector) for k in batch.keys]
+    return batch.memo(("blocks", vector, str(device), dtype), lambda: _pack_blocks(batch, vector, device, dtype))
+
+
+def _pack_blocks(batch: DesignBatch, vector: bool, device: torch.device, dtype: torch.dtype) -> list[dict[str, Any]]:
+    parts = [_design_blocks(e, vector) for e in batch.entries]
     K = max(p.H.shape[1] for p in parts)
     L = max(p.H.shape[2] for p in parts)
     d = parts[0].H.shape[3]
@@ -284,7 +284,6 @@ def _batch_blocks(batch: DesignBatch, vector: bool, device: torch.device, dtype:
         }
         g["pad_eye"] = torch.diag_embed((~g["kmask"]).to(dtype))
         groups.append(g)
-    cache[key] = groups
     return groups
 
 
@@ -446,21 +445,13 @@ class SymmetricNormal:
                 total = total.index_add(total.ndim - 1, blocks["block_rep"], lp)
         shape = (*total.shape, D)
         if value is not None and self.validate:  # the applied action must lie in the symmetric subspace
-            ref, v = _lower_only(self.batch), value.detach()
+            ref, v = self.batch.at_lower(), value.detach()
             back = ref.project_vectors(v) if self.kind == "vector" else ref.symmetrize_scalars(v, mode="mean")
             tol = 1e-4 if loc.dtype == torch.float32 else 1e-8
             bad = (back - v).abs().amax(-1) > tol * (1 + v.abs().amax(-1))
             off = torch.zeros_like(total).index_add(total.ndim - 1, self.rep, bad.to(total.dtype)) > 0
             total = torch.where(off & self.is_rep, torch.full_like(total, -math.inf), total)
         return torch.cat([total[..., None], total.new_zeros(shape)[..., 1:]], dim=-1)
-
-
-def _lower_only(batch: DesignBatch) -> DesignBatch:
-    """The batch at the lower groups of its points: the applied values must be symmetric under those."""
-    cache = batch.__dict__.setdefault("_dist_cache", {})
-    if "lower_only" not in cache:
-        cache["lower_only"] = DesignBatch._from_keys([(k[0], k[1], k[1], 0) for k in batch.keys])
-    return cache["lower_only"]
 
 
 def _block_log_prob(blocks: dict[str, Any], loc: torch.Tensor, scale: torch.Tensor, value: torch.Tensor | None,

@@ -7,8 +7,8 @@ For a point with lower group ``G``, upper group ``G'`` and fraction ``t`` (a sub
 * vectors (eqs. 3-4): ``Pi_{G,G',beta} = (1 - t) Pi_G + t Pi_{G'}`` with
   ``Pi_G(z)_v = (1/|G|) sum_{g in G} M(g) z_{alpha_g^-1(v)}``.
 
-At a strict midpoint the skeleton and representative maps use the orbits of ``G'`` (SPEC.md section 4), and every
-map needs a skeleton closed under ``G'``.
+At a strict midpoint the skeleton and representative maps use the orbits of ``G'``, and every map needs a skeleton
+closed under ``G'`` (``docs/concepts.md``, "Maps at a midpoint").
 
 ``Pi_G`` is computed without dense ``|V| x |V|`` matrices. For each node ``u`` with representative ``r``,
 ``B_u = (1/|G|) sum_{g : g u = r} M(g)``; ``y_r = sum_{u in orbit(r)} B_u z_u`` is one scatter-add over orbits and
@@ -17,18 +17,20 @@ map needs a skeleton closed under ``G'``.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import lru_cache
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from .design import Address, DesignGraph
-from .group import Subgroup
+from .group import FiniteSubgroup, is_subgroup
 from .lattice import Midpoint, Point, point_endpoints
 
 __all__ = [
+    "BatchEntry",
     "DesignBatch",
     "Orbits",
     "image_table",
@@ -51,7 +53,7 @@ class Orbits:
 
     Attributes
     ----------
-    subgroup : Subgroup
+    subgroup : FiniteSubgroup
     images : ndarray, shape (|H|, N)
         ``images[g, v]`` is the node index of ``alpha_g(v)`` for the ``g``-th element of ``subgroup.elements``.
     rep : ndarray, shape (N,)
@@ -74,7 +76,7 @@ class Orbits:
     (array([0, 1, 2, 1]), array([1, 2, 1]))
     """
 
-    subgroup: Subgroup
+    subgroup: FiniteSubgroup
     images: np.ndarray
     rep: np.ndarray
     orbit_id: np.ndarray
@@ -136,7 +138,7 @@ def image_table(skeleton_key: tuple, perms: np.ndarray) -> np.ndarray:
 
 
 @lru_cache(maxsize=4096)
-def _orbits_cached(skeleton_key: tuple, subgroup: Subgroup) -> Orbits:
+def _orbits_cached(skeleton_key: tuple, subgroup: FiniteSubgroup) -> Orbits:
     nodes: tuple[Address, ...] = skeleton_key[1:]
     N = len(nodes)
     elem = subgroup.element_indices
@@ -162,15 +164,15 @@ def _orbits_cached(skeleton_key: tuple, subgroup: Subgroup) -> Orbits:
     )
 
 
-def _check_design(design: object, group_n: int, name: str = "design") -> DesignGraph:
+def _check_design(design: object, group: Any, name: str = "design") -> DesignGraph:
     if not isinstance(design, DesignGraph):
         raise TypeError(f"{name} must be a DesignGraph, got {type(design).__name__}")
-    if design.n != group_n:
-        raise ValueError(f"{name} has n = {design.n} root slots but the point lives in Dih_{group_n}")
+    if design.n != group.n:
+        raise ValueError(f"{name} has n = {design.n} root slots but the point lives in {group.name}")
     return design
 
 
-def orbits(design: DesignGraph, subgroup: Subgroup) -> Orbits:
+def orbits(design: DesignGraph, subgroup: FiniteSubgroup) -> Orbits:
     """The orbits of ``subgroup`` on the skeleton of ``design``, cached per (skeleton, subgroup).
 
     Raises :class:`SkeletonClosureError` if the skeleton is not closed under ``subgroup``.
@@ -183,13 +185,74 @@ def orbits(design: DesignGraph, subgroup: Subgroup) -> Orbits:
     >>> orbits(D, G.trivial).n_orbits
     5
     """
-    if not isinstance(subgroup, Subgroup):
+    if not is_subgroup(subgroup):
         raise TypeError(f"subgroup must be a Subgroup, got {type(subgroup).__name__}")
-    _check_design(design, subgroup.group.n)
+    _check_design(design, subgroup.group)
     return _orbits_cached(design.skeleton_key, subgroup)
 
 
+class BatchEntry(NamedTuple):
+    """One design of a :class:`DesignBatch`, by its skeleton and point: what every map of it depends on.
+
+    Entries are hashable, so per-design data derived from them can be cached (:func:`functools.lru_cache`).
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(2)
+    >>> e = DesignBatch([sd.DesignGraph(2)], G.whole).entries[0]
+    >>> e.skeleton_key, e.lower, e.upper, e.t
+    ((2, (0,), (1,)), H_{1,0}, H_{1,0}, Fraction(0, 1))
+    >>> e.upper_orbits().n_orbits
+    1
+    """
+
+    skeleton_key: tuple
+    lower: FiniteSubgroup
+    upper: FiniteSubgroup
+    t: Fraction
+
+    def lower_orbits(self) -> Orbits:
+        """The orbits of the lower group on the skeleton (cached).
+
+        Examples
+        --------
+        >>> import symdesign as sd
+        >>> DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial).entries[0].lower_orbits().n_orbits
+        2
+        """
+        return _orbits_cached(self.skeleton_key, self.lower)
+
+    def upper_orbits(self) -> Orbits:
+        """The orbits of the upper group on the skeleton (cached); the lower group's at a subgroup point.
+
+        Examples
+        --------
+        >>> import symdesign as sd
+        >>> DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial).entries[0].upper_orbits().sizes
+        array([1, 1])
+        """
+        return _orbits_cached(self.skeleton_key, self.upper)
+
+
 # ------------------------------------------------------------------------------------------ the plan
+class _Coefficients(NamedTuple):
+    """One side's kernel data for one backend: ``B_u`` and ``C_v`` entry-wise, ``1/|orbit|`` per node, and the
+    orbit and representative index of every node (numpy: ``B`` and ``inv`` in orbit-sorted node order)."""
+
+    b00: Any
+    b01: Any
+    b10: Any
+    b11: Any
+    inv: Any
+    c00: Any
+    c01: Any
+    c10: Any
+    c11: Any
+    orbit_id: Any
+    rep: Any
+
+
 class _Side:
     """Concatenated orbit arrays of one side (lower or upper group) over a packed batch of designs."""
 
@@ -203,9 +266,9 @@ class _Side:
         self.C = np.concatenate([p.C for p in parts])
         self.sort = np.argsort(self.orbit_id, kind="stable")
         self.starts = np.concatenate([[0], np.cumsum(np.bincount(self.orbit_id, minlength=self.n_orbits))[:-1]])
-        self._cache: dict[Any, tuple] = {}
+        self._cache: dict[Any, _Coefficients] = {}
 
-    def numpy(self, dtype: np.dtype) -> tuple[np.ndarray, ...]:
+    def numpy(self, dtype: np.dtype) -> _Coefficients:
         """Coefficients for the numpy kernel: stage 1 (B, and 1/|O| for z and scalars) in orbit-sorted node
         order, stage 2 (C) in node order."""
         key = ("np", np.dtype(dtype))
@@ -215,10 +278,11 @@ class _Side:
             C = self.C.astype(dtype)
             coefs = (Bs[:, 0, 0], Bs[:, 0, 1], Bs[:, 1, 0], Bs[:, 1, 1], inv[self.sort],
                      C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1])
-            self._cache[key] = tuple(np.ascontiguousarray(a) for a in coefs)  # contiguous: strided is slower
+            # contiguous: strided is slower
+            self._cache[key] = _Coefficients(*(np.ascontiguousarray(a) for a in coefs), self.orbit_id, self.rep)
         return self._cache[key]
 
-    def torch(self, device: Any, dtype: Any) -> tuple[Any, ...]:
+    def torch(self, device: Any, dtype: Any) -> _Coefficients:
         """Coefficients and indices for the torch kernel, on ``device``."""
         import torch
 
@@ -228,7 +292,7 @@ class _Side:
                 return torch.as_tensor(np.ascontiguousarray(a), dtype=dtype, device=device)
 
             inv = (1.0 / self.sizes)[self.orbit_id]
-            self._cache[key] = (
+            self._cache[key] = _Coefficients(
                 t(self.B[:, 0, 0]), t(self.B[:, 0, 1]), t(self.B[:, 1, 0]), t(self.B[:, 1, 1]), t(inv),
                 t(self.C[:, 0, 0]), t(self.C[:, 0, 1]), t(self.C[:, 1, 0]), t(self.C[:, 1, 1]),
                 torch.as_tensor(self.orbit_id, device=device),
@@ -247,6 +311,15 @@ class DesignBatch:
     ----------
     designs : sequence of DesignGraph
     points : a point, or a sequence of points (one per design)
+
+    Attributes
+    ----------
+    entries : tuple of BatchEntry
+        Each design's skeleton key and point (lower group, upper group, ``t``), in batch order.
+    offsets : ndarray
+        ``offsets[i]:offsets[i+1]`` are design ``i``'s nodes; ``num_nodes = offsets[-1]``.
+    representatives : ndarray
+        The (upper group's) orbit representative of every packed node, as a packed node index.
 
     Examples
     --------
@@ -267,55 +340,105 @@ class DesignBatch:
             raise TypeError("designs must be a sequence of DesignGraph (use the map functions for one design)")
         if not designs:
             raise ValueError("designs must hold at least one design")
-        if isinstance(points, (Subgroup, Midpoint)):
+        if isinstance(points, Midpoint) or is_subgroup(points):
             points = [points] * len(designs)
         points = list(points)
         if len(points) != len(designs):
             raise ValueError(f"points must hold one point per design: {len(points)} points for {len(designs)} designs")
-        keys = []
+        entries = []
         for i, (d, p) in enumerate(zip(designs, points)):
             lo, hi, t = point_endpoints(p)
-            _check_design(d, lo.group.n, f"designs[{i}]")
-            keys.append((d.skeleton_key, lo, hi, t))
-        self._init(keys)
+            _check_design(d, lo.group, f"designs[{i}]")
+            entries.append(BatchEntry(d.skeleton_key, lo, hi, t))
+        self._init(entries)
 
     @classmethod
-    def _from_keys(cls, keys: list) -> DesignBatch:
+    def from_entries(cls, entries: Sequence[BatchEntry]) -> DesignBatch:
+        """A batch from :class:`BatchEntry` values (another batch's :attr:`entries`, changed or not), unchecked.
+
+        Examples
+        --------
+        >>> import symdesign as sd
+        >>> b = DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
+        >>> DesignBatch.from_entries(b.entries).offsets
+        array([0, 2])
+        """
         self = cls.__new__(cls)
-        self._init(keys)
+        self._init([BatchEntry(*e) for e in entries])
         return self
 
-    def _init(self, keys: list) -> None:
-        self.keys = keys
-        sizes = [len(k[0]) - 1 for k in keys]
+    def _init(self, entries: list[BatchEntry]) -> None:
+        self.entries = tuple(entries)
+        sizes = [len(e.skeleton_key) - 1 for e in entries]
         self.offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp)
         self.num_nodes = int(self.offsets[-1])
-        self.lower = _Side([_orbits_cached(k[0], k[1]) for k in keys], self.offsets[:-1])
-        self.has_midpoints = any(k[3] != 0 for k in keys)
+        self.lower = _Side([e.lower_orbits() for e in entries], self.offsets[:-1])
+        self.has_midpoints = any(e.t != 0 for e in entries)
         if self.has_midpoints:
-            self.upper = _Side([_orbits_cached(k[0], k[2]) for k in keys], self.offsets[:-1])
-            self.t = np.repeat(np.array([float(k[3]) for k in keys]), sizes)
+            self.upper = _Side([e.upper_orbits() for e in entries], self.offsets[:-1])
+            self.t = np.repeat(np.array([float(e.t) for e in entries]), sizes)
         else:
             self.upper = self.lower
             self.t = np.zeros(self.num_nodes)
-        self._t_cache: dict[Any, Any] = {}
+        self._memo: dict[Any, Any] = {}
+
+    @property
+    def representatives(self) -> np.ndarray:
+        """The orbit representative of every packed node under its design's upper group (packed indices).
+
+        Examples
+        --------
+        >>> import symdesign as sd
+        >>> DesignBatch([sd.DesignGraph(4)], sd.Dihedral(4).subgroup("K_0")).representatives
+        array([0, 1, 2, 1])
+        """
+        return self.upper.rep
+
+    def at_lower(self) -> DesignBatch:
+        """The same designs at the lower groups of their points (memoised): a midpoint's output is symmetric
+        under its lower group, and this batch's maps test that.
+
+        Examples
+        --------
+        >>> from fractions import Fraction
+        >>> import symdesign as sd
+        >>> G = sd.Dihedral(2); m = sd.Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 2))
+        >>> DesignBatch([sd.DesignGraph(2)], m).at_lower().has_midpoints
+        False
+        """
+        return self.memo("at_lower", lambda: DesignBatch.from_entries(
+            [BatchEntry(e.skeleton_key, e.lower, e.lower, Fraction(0)) for e in self.entries]))
+
+    def memo(self, key: Hashable, build: Callable[[], Any]) -> Any:
+        """``build()``, computed once per ``key`` and kept with the batch: for data derived from it (index
+        tensors on a device, packed blocks) by code that maps over the same batch many times.
+
+        Examples
+        --------
+        >>> import symdesign as sd
+        >>> b = DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
+        >>> b.memo("twice", lambda: 2 * b.num_nodes), b.memo("twice", lambda: 0)
+        (4, 4)
+        """
+        if key not in self._memo:
+            self._memo[key] = build()
+        return self._memo[key]
 
     def __len__(self) -> int:
-        return len(self.keys)
+        return len(self.entries)
 
     def __repr__(self) -> str:
         return f"DesignBatch({len(self)} designs, {self.num_nodes} nodes, midpoints={self.has_midpoints})"
 
     def _t_for(self, z: Any) -> Any:
-        key = (_kind(z), getattr(z, "device", None), z.dtype)
-        if key not in self._t_cache:
+        def build() -> Any:
             if _kind(z) == "torch":
                 import torch
 
-                self._t_cache[key] = torch.as_tensor(self.t, dtype=z.dtype, device=z.device)
-            else:
-                self._t_cache[key] = self.t.astype(z.dtype)
-        return self._t_cache[key]
+                return torch.as_tensor(self.t, dtype=z.dtype, device=z.device)
+            return self.t.astype(z.dtype)
+
+        return self.memo(("t", _kind(z), str(getattr(z, "device", None)), z.dtype), build)
 
     def sum_per_design(self, x: Any) -> Any:
         """Sum a packed per-node array (nodes on axis 0, any trailing axes) per design: shape ``(len(batch),)``.
@@ -336,10 +459,8 @@ class DesignBatch:
             return np.bincount(owner, weights=flat, minlength=len(self)).astype(flat.dtype, copy=False)
         import torch
 
-        key = ("owner", str(x.device))
-        if key not in self._t_cache:
-            self._t_cache[key] = torch.as_tensor(owner, device=x.device)
-        return flat.new_zeros(len(self)).index_add(0, self._t_cache[key], flat)
+        index = self.memo(("owner", str(x.device)), lambda: torch.as_tensor(owner, device=x.device))
+        return flat.new_zeros(len(self)).index_add(0, index, flat)
 
     # ------------------------------------------------------------------------------------------ maps
     def project_vectors(self, z: Any, check_finite: bool = True) -> Any:
@@ -456,8 +577,7 @@ def _check_actions(a: Any, num_nodes: int, num_actions: int | None) -> Any:
 def _take(x: Any, index: np.ndarray, axis: int, side: _Side) -> Any:
     if _kind(x) == "numpy":
         return np.take(x, index, axis=axis)
-    rep = side.torch(x.device, _float_dtype(x))[10]
-    return x.index_select(x.ndim + axis, rep)
+    return x.index_select(x.ndim + axis, side.torch(x.device, _float_dtype(x)).rep)
 
 
 def _float_dtype(x: Any) -> Any:
@@ -481,7 +601,7 @@ def _project_side(side: _Side, z: Any) -> Any:
     if _numel(z) == 0:
         return z * 1
     if _kind(z) == "numpy":
-        b00, b01, b10, b11, inv, c00, c01, c10, c11 = side.numpy(z.dtype)
+        b00, b01, b10, b11, inv, c00, c01, c10, c11, _, _ = side.numpy(z.dtype)
         w = np.take(z, side.sort, axis=-2)  # an orbit-contiguous copy, transformed in place (few temporaries)
         _matvec_inplace(w, b00, b01, b10, b11)
         if w.shape[-1] == 3:
@@ -508,10 +628,10 @@ def _mean_side(side: _Side, s: Any) -> Any:
         return s * 1
     if _kind(s) == "numpy":
         w = np.take(s, side.sort, axis=-2)
-        w *= side.numpy(s.dtype)[4][:, None]
+        w *= side.numpy(s.dtype).inv[:, None]
         return np.take(np.add.reduceat(w, side.starts, axis=-2), side.orbit_id, axis=-2)
-    parts = side.torch(s.device, s.dtype)
-    inv, oid = parts[4], parts[9]
+    coefs = side.torch(s.device, s.dtype)
+    inv, oid = coefs.inv, coefs.orbit_id
     w = s * inv[:, None]
     tot = w.new_zeros((*s.shape[:-2], side.n_orbits, s.shape[-1])).index_add(s.ndim - 2, oid, w)
     return tot.index_select(s.ndim - 2, oid)
@@ -519,8 +639,8 @@ def _mean_side(side: _Side, s: Any) -> Any:
 
 # ------------------------------------------------------------------------------------ public maps
 @lru_cache(maxsize=4096)
-def _single(skeleton_key: tuple, lo: Subgroup, hi: Subgroup, t: Any) -> DesignBatch:
-    return DesignBatch._from_keys([(skeleton_key, lo, hi, t)])
+def _single(entry: BatchEntry) -> DesignBatch:
+    return DesignBatch.from_entries([entry])
 
 
 def _batch_for(design: DesignGraph | DesignBatch | Sequence[DesignGraph], point: Any) -> DesignBatch:
@@ -530,8 +650,8 @@ def _batch_for(design: DesignGraph | DesignBatch | Sequence[DesignGraph], point:
         return design
     if isinstance(design, DesignGraph):
         lo, hi, t = point_endpoints(point)
-        _check_design(design, lo.group.n)
-        return _single(design.skeleton_key, lo, hi, t)
+        _check_design(design, lo.group)
+        return _single(BatchEntry(design.skeleton_key, lo, hi, t))
     return DesignBatch(design, point)
 
 
