@@ -12,9 +12,20 @@ True
 
 from __future__ import annotations
 
-from .design import DesignGraph, SkeletonAction, apply_skeleton_actions, skeleton_action_mask
+from .design import DesignGraph, DesignNode, SkeletonAction, apply_skeleton_actions, skeleton_action_mask
 from .detect import is_symmetric, stabilizer, symmetric_elements, symmetrize
-from .group import Dihedral, GroupElement, Subgroup, divisors, prime_factors
+from .group import (
+    Dihedral,
+    FiniteGroup,
+    FiniteSubgroup,
+    GroupElement,
+    Subgroup,
+    divisors,
+    group_from_key,
+    is_subgroup,
+    prime_factors,
+    register_group_family,
+)
 from .lattice import (
     Lattice,
     Midpoint,
@@ -26,6 +37,7 @@ from .lattice import (
     point_to_dict,
 )
 from .maps import (
+    BatchEntry,
     DesignBatch,
     Orbits,
     SkeletonClosureError,
@@ -39,9 +51,13 @@ from .search import SearchRecord, SymmetrySearch
 __version__ = "0.1.0"
 
 __all__ = [
+    "BatchEntry",
     "DesignBatch",
     "DesignGraph",
+    "DesignNode",
     "Dihedral",
+    "FiniteGroup",
+    "FiniteSubgroup",
     "GroupElement",
     "Lattice",
     "Midpoint",
@@ -56,6 +72,8 @@ __all__ = [
     "apply_skeleton_actions",
     "divisors",
     "effective_order",
+    "group_from_key",
+    "is_subgroup",
     "is_symmetric",
     "orbits",
     "point_endpoints",
@@ -63,6 +81,7 @@ __all__ = [
     "point_to_dict",
     "prime_factors",
     "project_vectors",
+    "register_group_family",
     "skeleton_action_mask",
     "stabilizer",
     "symmetric_elements",

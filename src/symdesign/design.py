@@ -9,12 +9,22 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
+from dataclasses import dataclass
 from enum import IntEnum
 from typing import Any
 
 import numpy as np
 
-__all__ = ["Address", "DesignGraph", "SkeletonAction", "apply_skeleton_actions", "skeleton_action_mask"]
+from .validation import check_int
+
+__all__ = [
+    "Address",
+    "DesignGraph",
+    "DesignNode",
+    "SkeletonAction",
+    "apply_skeleton_actions",
+    "skeleton_action_mask",
+]
 
 Address = tuple[int, ...]
 
@@ -39,6 +49,62 @@ class _Node:
         out = _Node(self.scalars.copy(), self.vectors.copy())
         out.children = [c.copy() for c in self.children]
         return out
+
+
+@dataclass(frozen=True, eq=False)
+class DesignNode:
+    """A detached subtree: one node's attributes and its children, for building designs
+    (:meth:`DesignGraph.subtree`, :meth:`DesignGraph.set_subtree`).
+
+    Parameters
+    ----------
+    scalars, vectors : array_like
+        The node's attributes (stored as float64 arrays).
+    children : sequence of DesignNode
+        Its children, in child-index order.
+
+    Examples
+    --------
+    >>> leaf = DesignNode([], [1.0, 0.0])
+    >>> tree = DesignNode([], [0.0, 1.0], (leaf,))
+    >>> tree.moved(np.array([[0.0, -1.0], [1.0, 0.0]])).children[0].vectors
+    array([0., 1.])
+    >>> tree.size
+    2
+    """
+
+    scalars: np.ndarray
+    vectors: np.ndarray
+    children: tuple[DesignNode, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "scalars", np.asarray(self.scalars, dtype=np.float64))
+        object.__setattr__(self, "vectors", np.asarray(self.vectors, dtype=np.float64))
+        object.__setattr__(self, "children", tuple(self.children))
+        for i, c in enumerate(self.children):
+            if not isinstance(c, DesignNode):
+                raise TypeError(f"children[{i}] must be a DesignNode, got {type(c).__name__}")
+
+    def moved(self, M: np.ndarray) -> DesignNode:
+        """The subtree with every vector attribute ``v`` replaced by ``M v`` (scalars unchanged).
+
+        Examples
+        --------
+        >>> DesignNode([2.0], [1.0, 2.0]).moved(np.diag([1.0, -1.0])).vectors
+        array([ 1., -2.])
+        """
+        return DesignNode(self.scalars.copy(), M @ self.vectors, tuple(c.moved(M) for c in self.children))
+
+    @property
+    def size(self) -> int:
+        """The number of nodes in the subtree, this one included.
+
+        Examples
+        --------
+        >>> DesignNode([], [0.0, 0.0]).size
+        1
+        """
+        return 1 + sum(c.size for c in self.children)
 
 
 def _check_address(address: object, name: str = "address") -> Address:
@@ -87,14 +153,10 @@ class DesignGraph:
     """
 
     def __init__(self, n: int, scalar_dim: int = 0, vector_dim: int = 3) -> None:
-        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-            raise ValueError(f"n must be an int >= 1, got {n!r}")
-        if isinstance(scalar_dim, bool) or not isinstance(scalar_dim, (int, np.integer)) or scalar_dim < 0:
-            raise ValueError(f"scalar_dim must be an int >= 0, got {scalar_dim!r}")
+        self.n = check_int(n, "n", low=1)
+        self.scalar_dim = check_int(scalar_dim, "scalar_dim", low=0)
         if vector_dim not in (2, 3):
             raise ValueError(f"vector_dim must be 2 or 3, got {vector_dim!r}")
-        self.n = int(n)
-        self.scalar_dim = int(scalar_dim)
         self.vector_dim = int(vector_dim)
         self._slots: list[_Node | None] = [self._new_node() for _ in range(self.n)]
         self._order: tuple[tuple[Address, _Node], ...] | None = None
@@ -310,6 +372,62 @@ class DesignGraph:
         if vectors is not None:
             node.vectors = _as_attr(vectors, self.vector_dim, "vectors")
 
+    def subtree(self, address: Address) -> DesignNode:
+        """A detached copy of the node at ``address`` with all its descendants.
+
+        Examples
+        --------
+        >>> D = DesignGraph(2, vector_dim=2); D.add_child((0,))
+        (0, 0)
+        >>> D.subtree((0,)).size, D.subtree((0,)).children[0].vectors
+        (2, array([0., 0.]))
+        """
+        return _detach(self._get(address))
+
+    def set_subtree(self, address: Address, tree: DesignNode | None) -> None:
+        """Graft ``tree`` at ``address``, replacing the subtree there: ``address`` is a node of the design, an empty
+        root slot ``(j,)``, or the next child of a node (``(*parent, len(children))``). ``None`` removes the
+        subtree (as :meth:`remove`; an absent address is then left alone).
+
+        Examples
+        --------
+        >>> D = DesignGraph(2, vector_dim=2)
+        >>> D.set_subtree((1,), DesignNode([], [0.0, 1.0], (DesignNode([], [0.0, 2.0]),)))
+        >>> D.nodes, D.vectors[2]
+        (((0,), (1,), (1, 0)), array([0., 2.]))
+        >>> D.set_subtree((0,), None); D.nodes
+        ((1,), (1, 0))
+        """
+        addr = _check_address(address)
+        if not addr:
+            raise ValueError("address () is the torso: graft subtrees at root slots (j,) or below")
+        if tree is None:
+            if addr in self:
+                self.remove(addr)
+            return
+        if not isinstance(tree, DesignNode):
+            raise TypeError(f"tree must be a DesignNode or None, got {type(tree).__name__}")
+        node = self._attach(tree, f"tree at {addr}")
+        if len(addr) == 1:
+            if addr[0] >= self.n:
+                raise ValueError(f"address {addr} names root slot {addr[0]}, out of range for n = {self.n}")
+            self._slots[addr[0]] = node
+        else:
+            parent = self._get(addr[:-1], "address[:-1]")
+            if addr[-1] > len(parent.children):
+                raise ValueError(f"address {addr} is neither a node nor the next child of {addr[:-1]}")
+            if addr[-1] == len(parent.children):
+                parent.children.append(node)
+            else:
+                parent.children[addr[-1]] = node
+        self._touch()
+
+    def _attach(self, tree: DesignNode, name: str) -> _Node:
+        node = _Node(_as_attr(tree.scalars, self.scalar_dim, f"scalars of the {name}"),
+                     _as_attr(tree.vectors, self.vector_dim, f"vectors of the {name}"))
+        node.children = [self._attach(c, name) for c in tree.children]
+        return node
+
     def node_attributes(self, address: Address) -> tuple[np.ndarray, np.ndarray]:
         """``(scalars, vectors)`` of one node (copies).
 
@@ -502,6 +620,10 @@ class DesignGraph:
             e["scalars"] = e["scalars"] or [0.0] * sd
             e["vectors"] = e["vectors"] or [0.0] * vd
         return cls.from_dict({"n": meta["n"], "scalar_dim": sd, "vector_dim": vd, "nodes": nodes})
+
+
+def _detach(node: _Node) -> DesignNode:
+    return DesignNode(node.scalars.copy(), node.vectors.copy(), tuple(_detach(c) for c in node.children))
 
 
 def _to_numpy(values: object) -> np.ndarray:

@@ -5,6 +5,9 @@
 * :func:`stabilizer`: the largest subgroup under which it is symmetric ("what is this robot's symmetry?").
 * :func:`symmetrize`: make a design symmetric at a point: the skeleton by the representatives (each root-slot
   orbit takes its representative slot's subtree), then the attributes by the maps.
+
+Everything here uses the group only through the :class:`~symdesign.group.FiniteGroup` interface; the functions
+that take a design alone act with ``Dihedral(design.n, layout)`` unless given ``group``.
 """
 
 from __future__ import annotations
@@ -13,8 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from .design import DesignGraph, _Node, _to_numpy
-from .group import Dihedral, GroupElement, Subgroup
+from .design import DesignGraph, DesignNode, _to_numpy
+from .group import Dihedral, FiniteGroup, FiniteSubgroup
 from .lattice import Point, point_endpoints
 from .maps import image_table, project_vectors, symmetrize_scalars
 
@@ -30,13 +33,27 @@ def _attrs(design: DesignGraph, values: Any, default: np.ndarray, name: str) -> 
     return arr
 
 
+def _group_for(design: DesignGraph, group: FiniteGroup | None, layout: str) -> FiniteGroup:
+    """``group``, or ``Dihedral(design.n, layout)`` when it is None."""
+    if group is None:
+        if not isinstance(design, DesignGraph):
+            raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
+        return Dihedral(design.n, layout)  # type: ignore[arg-type]
+    if layout != "plus":
+        raise ValueError(f"layout must be left at its default when group is given (the group has its own), "
+                         f"got layout={layout!r}")
+    if not isinstance(group, FiniteGroup):
+        raise TypeError(f"group must be a Dihedral (or another symdesign.FiniteGroup), got {type(group).__name__}")
+    return group
+
+
 def _symmetric_mask(
-    design: DesignGraph, group: Dihedral, vectors: Any, scalars: Any, atol: float
+    design: DesignGraph, group: FiniteGroup, vectors: Any, scalars: Any, atol: float
 ) -> np.ndarray:
     if not isinstance(design, DesignGraph):
         raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
     if design.n != group.n:
-        raise ValueError(f"design has n = {design.n} root slots but the group is Dih_{group.n}")
+        raise ValueError(f"design has n = {design.n} root slots but the group is {group.name}")
     if not (isinstance(atol, (int, float)) and atol >= 0):
         raise ValueError(f"atol must be a float >= 0, got {atol!r}")
     z = _attrs(design, vectors, design.vectors, "vectors")
@@ -56,10 +73,11 @@ def _symmetric_mask(
 
 
 def symmetric_elements(
-    design: DesignGraph, vectors: Any = None, scalars: Any = None, atol: float = 1e-9, layout: str = "plus"
-) -> tuple[GroupElement, ...]:
-    """The elements ``g`` of ``Dih_n`` under which the design is symmetric (``vectors``/``scalars`` default to the
-    design's own attributes).
+    design: DesignGraph, vectors: Any = None, scalars: Any = None, atol: float = 1e-9, layout: str = "plus",
+    group: FiniteGroup | None = None,
+) -> tuple[Any, ...]:
+    """The elements ``g`` of ``group`` (default ``Dihedral(design.n, layout)``) under which the design is symmetric
+    (``vectors``/``scalars`` default to the design's own attributes).
 
     Examples
     --------
@@ -69,7 +87,7 @@ def symmetric_elements(
     >>> symmetric_elements(D)
     (e, pi_0)
     """
-    group = Dihedral(design.n, layout)  # type: ignore[arg-type]
+    group = _group_for(design, group, layout)
     mask = _symmetric_mask(design, group, vectors, scalars, atol)
     return tuple(g for g, m in zip(group.elements, mask) if m)
 
@@ -95,13 +113,16 @@ def is_symmetric(
 
 
 def stabilizer(
-    design: DesignGraph, vectors: Any = None, scalars: Any = None, atol: float = 1e-9, layout: str = "plus"
-) -> Subgroup:
-    """The largest subgroup ``H`` of ``Dih_n`` (layout ``layout``) under which the design is symmetric.
+    design: DesignGraph, vectors: Any = None, scalars: Any = None, atol: float = 1e-9, layout: str = "plus",
+    group: FiniteGroup | None = None,
+) -> FiniteSubgroup:
+    """The largest subgroup ``H`` of ``group`` (default ``Dihedral(design.n, layout)``) under which the design is
+    symmetric.
 
     The symmetric elements of an exactly symmetric design form a subgroup, which is returned. With a tolerance
     they may not (approximate equality is not transitive); then the largest subgroup all of whose elements pass
-    is returned (ties: the first in :meth:`Dihedral.subgroups` order, reversed).
+    is returned (ties: the first in ``group.subgroups()`` order, reversed). Both are the first subgroup, from the
+    largest down, all of whose elements pass.
 
     Examples
     --------
@@ -113,11 +134,8 @@ def stabilizer(
     >>> stabilizer(D).name
     'H_{2,0}'
     """
-    group = Dihedral(design.n, layout)  # type: ignore[arg-type]
+    group = _group_for(design, group, layout)
     mask = _symmetric_mask(design, group, vectors, scalars, atol)
-    H = group.subgroup_generated([g for g, m in zip(group.elements, mask) if m])
-    if mask[H.element_indices].all():
-        return H
     for K in reversed(group.subgroups()):
         if mask[K.element_indices].all():
             return K
@@ -154,7 +172,7 @@ def symmetrize(design: DesignGraph, point: Point, scalar_mode: str = "representa
     _, hi, _ = point_endpoints(point)
     group = hi.group
     if design.n != group.n:
-        raise ValueError(f"design has n = {design.n} root slots but the point lives in Dih_{group.n}")
+        raise ValueError(f"design has n = {design.n} root slots but the point lives in {group.name}")
     perms = group.permutations()[hi.element_indices]
     M = group.matrices(design.vector_dim)[hi.element_indices]
     out = design.copy()
@@ -163,22 +181,23 @@ def symmetrize(design: DesignGraph, point: Point, scalar_mode: str = "representa
         if r == j:
             continue
         g = int(np.argmax(perms[:, r] == j))  # an element with sigma_g(r) = j
-        out._slots[j] = _merge(design._slots[r], design._slots[j], M[g])
-    out._touch()
+        out.set_subtree((j,), _merge(_slot_tree(design, r), _slot_tree(design, j), M[g]))
     vectors = project_vectors(out, point, out.vectors)
     scalars = symmetrize_scalars(out, point, out.scalars, mode=scalar_mode) if out.scalar_dim else None
     out.set_attributes(scalars=scalars, vectors=vectors)
     return out
 
 
-def _merge(rep: _Node | None, own: _Node | None, M: np.ndarray) -> _Node | None:
+def _slot_tree(design: DesignGraph, j: int) -> DesignNode | None:
+    return design.subtree((j,)) if (j,) in design else None
+
+
+def _merge(rep: DesignNode | None, own: DesignNode | None, M: np.ndarray) -> DesignNode | None:
     """The representative's subtree moved by ``M``, keeping ``own``'s attributes where ``own`` has the node."""
     if rep is None:
         return None
-    node = _Node(rep.scalars.copy(), M @ rep.vectors) if own is None else _Node(own.scalars.copy(), own.vectors.copy())
-    own_children = [] if own is None else own.children
-    node.children = [
-        _merge(c, own_children[i] if i < len(own_children) else None, M)  # type: ignore[misc]
-        for i, c in enumerate(rep.children)
-    ]
-    return node
+    if own is None:
+        return rep.moved(M)
+    children = tuple(_merge(c, own.children[i] if i < len(own.children) else None, M)
+                     for i, c in enumerate(rep.children))
+    return DesignNode(own.scalars, own.vectors, children)  # type: ignore[arg-type]

@@ -19,7 +19,7 @@ from fractions import Fraction
 import numpy as np
 from hypothesis import strategies as st
 
-from ..design import DesignGraph, _Node
+from ..design import DesignGraph, DesignNode
 from ..group import Dihedral, GroupElement, Subgroup
 from ..lattice import Midpoint, Point, SymmetrySpace
 
@@ -98,12 +98,13 @@ def points(draw: st.DrawFn, group: Dihedral, max_K: int = 5, midpoints_only: boo
 
 
 def _random_tree(rng: np.random.Generator, depth: int, max_depth: int, max_children: int,
-                 scalar_dim: int, vector_dim: int) -> _Node:
-    node = _Node(rng.normal(size=scalar_dim), rng.normal(size=vector_dim))
+                 scalar_dim: int, vector_dim: int) -> DesignNode:
+    scalars, vectors = rng.normal(size=scalar_dim), rng.normal(size=vector_dim)
+    children = []
     if depth < max_depth:
         for _ in range(int(rng.integers(0, max_children + 1))):
-            node.children.append(_random_tree(rng, depth + 1, max_depth, max_children, scalar_dim, vector_dim))
-    return node
+            children.append(_random_tree(rng, depth + 1, max_depth, max_children, scalar_dim, vector_dim))
+    return DesignNode(scalars, vectors, tuple(children))
 
 
 @st.composite
@@ -120,11 +121,8 @@ def designs(draw: st.DrawFn, n: int | st.SearchStrategy[int] = 4, max_depth: int
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     D = DesignGraph(n, scalar_dim, vd)
     for j in range(n):
-        if drop_slots and rng.random() < 0.15:
-            D._slots[j] = None
-        else:
-            D._slots[j] = _random_tree(rng, 1, max_depth, max_children, scalar_dim, vd)
-    D._touch()
+        drop = drop_slots and rng.random() < 0.15
+        D.set_subtree((j,), None if drop else _random_tree(rng, 1, max_depth, max_children, scalar_dim, vd))
     return D
 
 
@@ -152,21 +150,8 @@ def symmetric_designs(draw: st.DrawFn, H: Subgroup, max_depth: int = 3, max_chil
         stab = M[perms[:, r] == r]
         tree = None if rng.random() < 0.1 else _random_tree(rng, 1, max_depth, max_children, scalar_dim, vd)
         if tree is not None:
-            _fix(tree, stab.mean(axis=0))
+            tree = tree.moved(stab.mean(axis=0))  # fixed by the representative's stabilizer
         for j in sorted(set(perms[:, r].tolist())):
             g = int(np.argmax(perms[:, r] == j))
-            D._slots[j] = None if tree is None else _moved(tree, M[g])
-    D._touch()
+            D.set_subtree((j,), None if tree is None else tree.moved(M[g]))
     return D
-
-
-def _fix(node: _Node, P: np.ndarray) -> None:
-    node.vectors = P @ node.vectors
-    for c in node.children:
-        _fix(c, P)
-
-
-def _moved(node: _Node, M: np.ndarray) -> _Node:
-    out = _Node(node.scalars.copy(), M @ node.vectors)
-    out.children = [_moved(c, M) for c in node.children]
-    return out
