@@ -14,7 +14,7 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from typing import Any
 
 import numpy as np
@@ -27,6 +27,7 @@ from ..maps import image_table
 __all__ = [
     "TOLERANCES",
     "assert_allclose",
+    "assert_equivariant",
     "assert_equivariant_slots",
     "assert_g_symmetric",
     "assert_group_axioms",
@@ -35,6 +36,7 @@ __all__ = [
     "brute_force_subgroups",
     "closure",
     "dense_permutation",
+    "equivariance_error",
     "reference_midpoint",
     "reference_project",
     "tolerance",
@@ -235,24 +237,154 @@ def reference_midpoint(design: DesignGraph, point: Point, z: Any) -> np.ndarray:
     return (beta * pi_lo + (1 - beta) * pi_rest).T
 
 
-def assert_g_symmetric(design: DesignGraph, H: Point, vectors: Any = None, scalars: Any = None,
+def assert_g_symmetric(design: DesignGraph, point: Point, vectors: Any = None, scalars: Any = None,
                        dtype: Any = np.float64) -> None:
-    """Assert the design is ``H``-symmetric on *every* element (skeleton closed, ``z_{alpha_g v} = M(g) z_v``,
-    ``s_{alpha_g v} = s_v``), with the tolerance of ``dtype``; the message names the failing element and node.
+    """Assert the design is symmetric under the point's (lower) group on *every* element (skeleton closed,
+    ``z_{alpha_g v} = M(g) z_v``, ``s_{alpha_g v} = s_v``), with the tolerance of ``dtype``; the message names the
+    failing element.
 
+    Examples
+    --------
     >>> G = Dihedral(4); assert_g_symmetric(DesignGraph(4), G.whole)
     """
-    lo, _, _ = point_endpoints(H)
+    lo, _, _ = point_endpoints(point)
     z = design.vectors if vectors is None else _np(vectors)
     s = design.scalars if scalars is None else _np(scalars)
     rtol, atol = tolerance(dtype)
     scale = max(1.0, float(np.abs(z).max(initial=0.0)), float(np.abs(s).max(initial=0.0)))
-    for g in lo.elements:
-        images = image_table(design.skeleton_key, np.asarray(g.permutation)[None, :])[0]
-        assert (images >= 0).all(), f"skeleton not closed under {g!r} of {lo.name}"
-        moved = z @ g.matrix_nd(z.shape[1]).T
-        err = np.abs(z[images] - moved).max(initial=0.0)
+    images = image_table(design.skeleton_key, lo.group.permutations()[lo.element_indices])
+    Ms = lo.group.matrices(z.shape[1])[lo.element_indices]
+    for g, img, M in zip(lo.elements, images, Ms):
+        assert (img >= 0).all(), f"skeleton not closed under {g!r} of {lo.name}"
+        err = np.abs(z[img] - z @ M.T).max(initial=0.0)
         assert err <= atol + rtol * scale, f"vectors not symmetric under {g!r} of {lo.name} (max error {err:.3g})"
         if s.size:
-            err = np.abs(s[images] - s).max(initial=0.0)
+            err = np.abs(s[img] - s).max(initial=0.0)
             assert err <= atol + rtol * scale, f"scalars not symmetric under {g!r} of {lo.name} (max error {err:.3g})"
+
+
+# ------------------------------------------------------------------------------------------- equivariance
+def _group_actions(design: DesignGraph, point: Point, dim: int) -> list[tuple[Any, np.ndarray, np.ndarray]]:
+    """``(g, inverse image index, M(g))`` for every ``g`` of the point's lower group: ``(g . x) = x[inv]`` on
+    per-node scalars and ``(x @ M(g).T)[inv]`` on vectors."""
+    lo, _, _ = point_endpoints(point)
+    if design.n != lo.group.n:
+        raise ValueError(f"design has n = {design.n} root slots but the point lives in {lo.group.name}")
+    perms = lo.group.permutations()[lo.element_indices]
+    images = image_table(design.skeleton_key, perms)
+    Ms = lo.group.matrices(dim)[lo.element_indices]
+    out = []
+    for g, img, M in zip(lo.elements, images, Ms):
+        if (img < 0).any():
+            raise AssertionError(f"the skeleton is not closed under {g!r} of {lo.name}: equivariance is undefined")
+        out.append((g, np.argsort(img), M))
+    return out
+
+
+def _act(x: Any, inv: np.ndarray, M: np.ndarray | None) -> Any:
+    """``g . x`` on a per-node array (numpy or torch): vectors by ``M`` and the nodes, scalars by the nodes."""
+    if x is None:
+        return None
+    if M is not None:
+        Mt = M.T if not hasattr(x, "detach") else _torch_like(M.T, x)
+        x = x @ Mt
+    return x[inv] if not hasattr(x, "detach") else x[_torch_like(inv, x, index=True)]
+
+
+def _torch_like(a: np.ndarray, x: Any, index: bool = False) -> Any:
+    import torch
+
+    if index:
+        return torch.as_tensor(a, device=x.device)
+    return torch.as_tensor(a, dtype=x.dtype, device=x.device)
+
+
+def _outputs(result: Any) -> tuple[Any, Any]:
+    if not (isinstance(result, tuple) and len(result) == 2):
+        raise TypeError("fn must return a pair (vectors, scalars) of per-node outputs (either may be None)")
+    return result
+
+
+def _errors(fn: Callable[[Any, Any], tuple[Any, Any]], design: DesignGraph, point: Point, vectors: Any,
+            scalars: Any, seed: int) -> tuple[dict[Any, float], float, Any]:
+    """Per-element error ``max |fn(g . x) - g . fn(x)|``, the outputs' scale, and their dtype."""
+    if not isinstance(design, DesignGraph):
+        raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
+    rng = np.random.default_rng(seed)
+    z = rng.normal(size=(len(design), design.vector_dim)) if vectors is None else vectors
+    s = rng.normal(size=(len(design), design.scalar_dim)) if scalars is None else scalars
+    out_z, out_s = _outputs(fn(z, s))
+    scale, dtype = 1.0, None
+    for out in (out_z, out_s):
+        if out is not None:
+            scale = max(scale, float(np.abs(_np(out)).max(initial=0.0)))
+            dtype = getattr(out, "dtype", np.float64) if dtype is None else dtype
+    in_dim = int(z.shape[-1])
+    out_dim = None if out_z is None else int(out_z.shape[-1])
+    acts_in = _group_actions(design, point, in_dim)
+    acts_out = acts_in if out_dim in (None, in_dim) else _group_actions(design, point, out_dim)
+    errors = {}
+    for (g, inv, M_in), (_, _, M_out) in zip(acts_in, acts_out):
+        got_z, got_s = _outputs(fn(_act(z, inv, M_in), _act(s, inv, None)))
+        err = 0.0
+        for got, want in ((got_z, _act(out_z, inv, M_out)), (got_s, _act(out_s, inv, None))):
+            if want is not None:
+                err = max(err, float(np.abs(_np(got) - _np(want)).max(initial=0.0)))
+        errors[g] = err
+    return errors, scale, np.float64 if dtype is None else dtype
+
+
+def equivariance_error(fn: Callable[[Any, Any], tuple[Any, Any]], design: DesignGraph, point: Point,
+                       vectors: Any = None, scalars: Any = None, seed: int = 0) -> float:
+    """``max_g max |fn(g . x) - g . fn(x)|`` over the elements ``g`` of the point's (lower) group.
+
+    ``fn(vectors, scalars)`` maps per-node inputs (shapes ``(N, 2 or 3)`` and ``(N, m)``, numpy or torch) to a
+    pair ``(vectors, scalars)`` of per-node outputs, either of which may be ``None``. ``g`` acts on per-node
+    arrays as on a design's attributes: node ``v``'s row moves to ``alpha_g(v)``, vectors are multiplied by
+    ``M(g)`` (3-D: ``blockdiag(M, 1)``), scalars are unchanged. Inputs not given are standard normal (``seed``).
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(4); D = DesignGraph(4, vector_dim=2); H = G.subgroup("K_0")
+    >>> def projected(z, s):
+    ...     return sd.project_vectors(D, H, z), None
+    >>> equivariance_error(projected, D, H) < 1e-12
+    True
+    >>> equivariance_error(lambda z, s: (z + [0.0, 1.0], None), D, H)
+    2.0
+    """
+    errors, _, _ = _errors(fn, design, point, vectors, scalars, seed)
+    return max(errors.values(), default=0.0)
+
+
+def assert_equivariant(fn: Callable[[Any, Any], tuple[Any, Any]], design: DesignGraph, point: Point,
+                       vectors: Any = None, scalars: Any = None, seed: int = 0, dtype: Any = None) -> None:
+    """Assert ``fn(g . x) = g . fn(x)`` for every ``g`` of the point's (lower) group (see
+    :func:`equivariance_error`), to the tolerance of ``dtype`` (default: the outputs' dtype; :func:`tolerance`)
+    relative to the outputs' scale. The message names the worst element and its error.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(4); D = DesignGraph(4, scalar_dim=1, vector_dim=2)
+    >>> def policy(z, s):   # a per-node map: equivariant under every group
+    ...     return 2.0 * z, s**2
+    >>> assert_equivariant(policy, D, G.whole)
+    >>> assert_equivariant(lambda z, s: (z + [0.0, 1.0], None), D, G.subgroup("K_0"))
+    Traceback (most recent call last):
+    ...
+    AssertionError: fn is not equivariant under K_0: max error 2 at pi_0 (tolerance 1e-10 + 1e-10 x scale 1.95)
+    """
+    __tracebackhide__ = True
+    errors, scale, out_dtype = _errors(fn, design, point, vectors, scalars, seed)
+    rtol, atol = tolerance(out_dtype if dtype is None else dtype)
+    if not errors:
+        return
+    worst = max(errors, key=errors.__getitem__)
+    if errors[worst] > atol + rtol * scale:
+        lo, _, _ = point_endpoints(point)
+        raise AssertionError(
+            f"fn is not equivariant under {lo.name}: max error {errors[worst]:.3g} at {worst!r} "
+            f"(tolerance {atol:.3g} + {rtol:.3g} x scale {scale:.3g})"
+        )
