@@ -1,4 +1,5 @@
-"""Design graphs: a torso, ``n`` root slots and trees of any depth and branching below them (SPEC.md section 3).
+"""Design graphs: a torso, ``n`` root slots and trees of any depth and branching below them (``docs/concepts.md``,
+"Design graphs and node order").
 
 A node's address is ``(j, c1, ..., cm)``: root slot ``j``, then the child index at each level. The library's one
 node order (used by every per-node array) is breadth-first: by depth, then by address; so the root slots come
@@ -182,6 +183,8 @@ class DesignGraph:
     def nodes(self) -> tuple[Address, ...]:
         """The node addresses in the library's order (breadth-first, by address), torso excluded.
 
+        Examples
+        --------
         >>> DesignGraph(3).nodes
         ((0,), (1,), (2,))
         """
@@ -219,6 +222,8 @@ class DesignGraph:
     def index(self, address: Address) -> int:
         """The position of ``address`` in :attr:`nodes`.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((1,)); D.index((1, 0))
         (1, 0)
         2
@@ -235,6 +240,8 @@ class DesignGraph:
     def children(self, address: Address) -> tuple[Address, ...]:
         """The child addresses of a node (``()`` is the torso, whose children are the present root slots).
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.children(())
         ((0,), (1,))
         """
@@ -246,6 +253,8 @@ class DesignGraph:
     def parent_indices(self) -> np.ndarray:
         """For each node in :attr:`nodes`, the index of its parent, or -1 for a root slot (its parent is the torso).
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((1,)); D.parent_indices()
         (1, 0)
         array([-1, -1,  1])
@@ -256,6 +265,8 @@ class DesignGraph:
     def depths(self) -> np.ndarray:
         """The depth of each node: 1 for root slots.
 
+        Examples
+        --------
         >>> D = DesignGraph(1); D.add_child((0,)); D.depths()
         (0, 0)
         array([1, 2])
@@ -265,6 +276,8 @@ class DesignGraph:
     def add_child(self, address: Address) -> Address:
         """Append a child (zero attributes) to the node at ``address`` and return the child's address.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((1,))
         (1, 0)
         """
@@ -279,6 +292,8 @@ class DesignGraph:
     def add_slot(self, j: int) -> Address:
         """Put back root slot ``j`` after it was removed.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.remove((1,)); D.add_slot(1)
         (1,)
         """
@@ -296,6 +311,8 @@ class DesignGraph:
         Root slots keep their index (a slot is a fixed position on the torso), so removing ``(j,)`` leaves
         slot ``j`` empty.
 
+        Examples
+        --------
         >>> D = DesignGraph(1); D.add_child((0,)); D.add_child((0,)); D.remove((0, 0)); D.nodes
         (0, 0)
         (0, 1)
@@ -315,6 +332,8 @@ class DesignGraph:
     def scalars(self) -> np.ndarray:
         """A copy of the scalar attributes, shape ``(len(nodes), scalar_dim)``, in node order.
 
+        Examples
+        --------
         >>> DesignGraph(2, scalar_dim=1).scalars
         array([[0.],
                [0.]])
@@ -328,6 +347,8 @@ class DesignGraph:
     def vectors(self) -> np.ndarray:
         """A copy of the vector attributes, shape ``(len(nodes), vector_dim)``, in node order.
 
+        Examples
+        --------
         >>> DesignGraph(2, vector_dim=2).vectors.shape
         (2, 2)
         """
@@ -339,6 +360,8 @@ class DesignGraph:
     def set_attributes(self, scalars: object = None, vectors: object = None) -> None:
         """Set the attributes of every node from arrays in node order (numpy or torch; copied, finite only).
 
+        Examples
+        --------
         >>> D = DesignGraph(2, scalar_dim=1, vector_dim=2)
         >>> D.set_attributes(scalars=[[1.0], [2.0]], vectors=[[1.0, 0.0], [-1.0, 0.0]])
         >>> D.scalars[:, 0]
@@ -363,6 +386,8 @@ class DesignGraph:
     def set_node(self, address: Address, scalars: object = None, vectors: object = None) -> None:
         """Set the attributes of one node.
 
+        Examples
+        --------
         >>> D = DesignGraph(2, vector_dim=2); D.set_node((1,), vectors=[-1.0, 0.0]); D.vectors[1]
         array([-1.,  0.])
         """
@@ -431,6 +456,8 @@ class DesignGraph:
     def node_attributes(self, address: Address) -> tuple[np.ndarray, np.ndarray]:
         """``(scalars, vectors)`` of one node (copies).
 
+        Examples
+        --------
         >>> DesignGraph(1, scalar_dim=2).node_attributes((0,))[0]
         array([0., 0.])
         """
@@ -442,6 +469,8 @@ class DesignGraph:
     def skeleton_key(self) -> tuple[Address, ...]:
         """A hashable key of the skeleton alone (the address tuple with ``n``), for caches.
 
+        Examples
+        --------
         >>> DesignGraph(2).skeleton_key
         (2, (0,), (1,))
         """
@@ -450,6 +479,8 @@ class DesignGraph:
     def copy(self) -> DesignGraph:
         """A deep copy.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); E = D.copy(); E.add_child((0,)); len(D), len(E)
         (0, 0)
         (2, 3)
@@ -480,6 +511,8 @@ class DesignGraph:
     def summary(self) -> str:
         """A readable multi-line listing: one line per node with its attributes.
 
+        Examples
+        --------
         >>> print(DesignGraph(1, vector_dim=2).summary())
         DesignGraph(n=1, nodes=1, depth=1, scalar_dim=0, vector_dim=2)
           (0,)  s=[]  z=[0. 0.]
@@ -495,6 +528,8 @@ class DesignGraph:
 
         Its inverse order is ``np.argsort(p)`` (``x_caller = x_lib[np.argsort(p)]``).
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((0,))
         (0, 0)
         >>> D.permutation_from([(0, 0), (1,), (0,)])
@@ -511,6 +546,8 @@ class DesignGraph:
     def to_dict(self) -> dict[str, Any]:
         """A plain dict (JSON-ready) that round-trips exactly through :meth:`from_dict`.
 
+        Examples
+        --------
         >>> D = DesignGraph(2, scalar_dim=1); DesignGraph.from_dict(D.to_dict()) == D
         True
         """
@@ -528,6 +565,8 @@ class DesignGraph:
     def from_dict(cls, data: dict[str, Any]) -> DesignGraph:
         """Rebuild a design from :meth:`to_dict` output (nodes in any order; parents must be present).
 
+        Examples
+        --------
         >>> DesignGraph.from_dict({"n": 2, "scalar_dim": 0, "vector_dim": 2, "nodes": [
         ...     {"address": [1], "scalars": [], "vectors": [0.0, 1.0]}]}).nodes
         ((1,),)
@@ -570,6 +609,8 @@ class DesignGraph:
     def to_json(self) -> str:
         """JSON text of :meth:`to_dict`; floats round-trip exactly.
 
+        Examples
+        --------
         >>> D = DesignGraph(1); D.set_node((0,), vectors=[0.1, 0.2, 0.3]); DesignGraph.from_json(D.to_json()) == D
         True
         """
@@ -579,6 +620,8 @@ class DesignGraph:
     def from_json(cls, text: str) -> DesignGraph:
         """Parse :meth:`to_json` output.
 
+        Examples
+        --------
         >>> DesignGraph.from_json(DesignGraph(3).to_json()).n
         3
         """
@@ -587,6 +630,8 @@ class DesignGraph:
     def to_networkx(self) -> Any:
         """A ``networkx.DiGraph`` with the torso ``()`` as root, edges parent -> child, attributes on nodes.
 
+        Examples
+        --------
         >>> g = DesignGraph(2).to_networkx(); sorted(g.successors(()))
         [(0,), (1,)]
         """
@@ -603,6 +648,8 @@ class DesignGraph:
     def from_networkx(cls, graph: Any) -> DesignGraph:
         """Rebuild a design from :meth:`to_networkx` output.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((0,)); DesignGraph.from_networkx(D.to_networkx()) == D
         (0, 0)
         True
@@ -654,6 +701,8 @@ def skeleton_action_mask(
     AddJoint needs depth < ``max_depth`` and fewer than ``max_children`` children; DelJoint needs a leaf (and,
     unless ``delete_root_slots``, not a root slot). NoChange is always legal.
 
+    Examples
+    --------
     >>> D = DesignGraph(2); skeleton_action_mask(D, max_depth=1).astype(int)
     array([[1, 0, 0],
            [1, 0, 0]])

@@ -111,6 +111,8 @@ class SymmetricCategorical:
     def sample(self, sample_shape: torch.Size | tuple[int, ...] = ()) -> torch.Tensor:
         """An orbit-constant sample: every node takes its representative's draw.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> SymmetricCategorical(torch.distributions.Categorical(logits=torch.randn(2, 3)), b).sample((5,)).shape
@@ -122,6 +124,8 @@ class SymmetricCategorical:
         """Per-node log-probabilities with the representatives' terms only (0 elsewhere); ``-inf`` at a
         representative whose orbit does not act alike (such a value cannot be sampled).
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> d = SymmetricCategorical(torch.distributions.Categorical(logits=torch.zeros(2, 2)), b)
@@ -138,6 +142,8 @@ class SymmetricCategorical:
     def entropy(self) -> torch.Tensor:
         """Per-node entropy, the representatives' only (an orbit's choice is one draw).
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial)
         >>> SymmetricCategorical(torch.distributions.Categorical(logits=torch.zeros(2, 2)), b).entropy()
@@ -149,6 +155,8 @@ class SymmetricCategorical:
     def mode(self) -> torch.Tensor:
         """The most likely orbit-constant action (each representative's arg-max, copied).
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> SymmetricCategorical(torch.distributions.Categorical(logits=torch.tensor([[0., 1.], [5., 0.]])), b).mode()
@@ -345,6 +353,8 @@ class SymmetricNormal:
     def apply(self, x: torch.Tensor) -> torch.Tensor:
         """The action applied to the designs for a base sample ``x``: ``Pi(x)``, the orbit mean, or the copy.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> d = SymmetricNormal(torch.distributions.Normal(torch.zeros(2, 1), 1.0), b, kind="scalar")
@@ -361,6 +371,8 @@ class SymmetricNormal:
     def sample(self, sample_shape: torch.Size | tuple[int, ...] = ()) -> torch.Tensor:
         """A symmetric sample (``mode="raw"``: the base sample; apply :meth:`apply` before the environment).
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> d = SymmetricNormal(torch.distributions.Normal(torch.zeros(2, 3), 1.0), b)
@@ -373,6 +385,8 @@ class SymmetricNormal:
     def rsample(self, sample_shape: torch.Size | tuple[int, ...] = ()) -> torch.Tensor:
         """A reparameterised (differentiable) :meth:`sample`.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> mu = torch.zeros(2, 2, requires_grad=True)
@@ -390,6 +404,8 @@ class SymmetricNormal:
         ``value`` is not in it); ``"representative"``: the representatives' base terms; ``"raw"``: the base
         density of the pre-projection sample.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> d = SymmetricNormal(torch.distributions.Normal(torch.zeros(2, 1), 1.0), b, kind="scalar")
@@ -410,6 +426,8 @@ class SymmetricNormal:
     def entropy(self) -> torch.Tensor:
         """Per-entry entropy (differential entropy of the push-forward Gaussian, per block, at its representative).
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial)
         >>> d = SymmetricNormal(torch.distributions.Normal(torch.zeros(2, 2), 1.0), b)

@@ -311,6 +311,8 @@ class GroupElement:
     def is_identity(self) -> bool:
         """Whether this is the identity ``e = rho^0``.
 
+        Examples
+        --------
         >>> Dihedral(3).identity.is_identity
         True
         """
@@ -320,6 +322,8 @@ class GroupElement:
     def order(self) -> int:
         """The order of the element: 2 for reflections, ``n / gcd(k, n)`` for rotations.
 
+        Examples
+        --------
         >>> Dihedral(6).rotation(4).order
         3
         """
@@ -331,6 +335,8 @@ class GroupElement:
     def matrix(self) -> np.ndarray:
         """The 2x2 orthogonal matrix ``M(g)`` (read-only).
 
+        Examples
+        --------
         >>> Dihedral(4).rotation(1).matrix.round(12) + 0.0
         array([[ 0., -1.],
                [ 1.,  0.]])
@@ -340,6 +346,8 @@ class GroupElement:
     def matrix_nd(self, dim: int) -> np.ndarray:
         """``M(g)`` for vectors of width ``dim`` (2, or 3 as ``blockdiag(M, 1)``: z is untouched).
 
+        Examples
+        --------
         >>> Dihedral(4).reflection(0).matrix_nd(3)
         array([[ 1.,  0.,  0.],
                [ 0., -1.,  0.],
@@ -351,6 +359,8 @@ class GroupElement:
     def permutation(self) -> tuple[int, ...]:
         """The slot permutation ``sigma_g`` as a tuple: slot ``j`` goes to ``permutation[j]``.
 
+        Examples
+        --------
         >>> Dihedral(4).rotation(1).permutation
         (1, 2, 3, 0)
         >>> Dihedral(4, layout="cross").reflection(0).permutation
@@ -361,6 +371,8 @@ class GroupElement:
     def permutation_matrix(self) -> np.ndarray:
         """The n x n matrix ``P_g`` with ``P_g e_j = e_{sigma_g(j)}`` (the appendix's convention).
 
+        Examples
+        --------
         >>> Dihedral(4).rotation(1).permutation_matrix().astype(int)[0]
         array([0, 0, 0, 1])
         """
@@ -456,6 +468,8 @@ class Dihedral:
     def theta0(self) -> float:
         """The angle of root slot 0: 0 for ``"plus"``, ``pi / n`` for ``"cross"``.
 
+        Examples
+        --------
         >>> Dihedral(4, layout="cross").theta0 == math.pi / 4
         True
         """
@@ -465,6 +479,8 @@ class Dihedral:
     def elements(self) -> tuple[GroupElement, ...]:
         """All 2n elements: rotations ``rho^0..rho^{n-1}``, then reflections ``pi_0..pi_{n-1}``.
 
+        Examples
+        --------
         >>> Dihedral(2).elements
         (e, rho^1, pi_0, pi_1)
         """
@@ -473,6 +489,8 @@ class Dihedral:
     def index(self, g: GroupElement) -> int:
         """The position of ``g`` in :attr:`elements` (``k + n s``).
 
+        Examples
+        --------
         >>> G = Dihedral(3); G.index(G.reflection(1))
         4
         """
@@ -486,6 +504,8 @@ class Dihedral:
     def identity(self) -> GroupElement:
         """The identity element ``e``.
 
+        Examples
+        --------
         >>> Dihedral(5).identity
         e
         """
@@ -494,6 +514,8 @@ class Dihedral:
     def element(self, k: int, s: int) -> GroupElement:
         """The element ``rho^k pi^s``.
 
+        Examples
+        --------
         >>> Dihedral(4).element(3, 1)
         pi_3
         """
@@ -505,6 +527,8 @@ class Dihedral:
     def rotation(self, k: int) -> GroupElement:
         """``rho^k``, the counter-clockwise rotation by ``2 pi k / n``.
 
+        Examples
+        --------
         >>> Dihedral(4).rotation(5)
         rho^1
         """
@@ -513,6 +537,8 @@ class Dihedral:
     def reflection(self, k: int) -> GroupElement:
         """``pi_k = rho^k pi``, where ``pi`` mirrors across the x-axis.
 
+        Examples
+        --------
         >>> Dihedral(4).reflection(2).matrix.round(12) + 0.0
         array([[-1.,  0.],
                [ 0.,  1.]])
@@ -525,6 +551,8 @@ class Dihedral:
 
         ``dim`` is 2, or 3 for ``blockdiag(M, 1)``.
 
+        Examples
+        --------
         >>> Dihedral(3).matrices(3).shape
         (6, 3, 3)
         """
@@ -552,6 +580,8 @@ class Dihedral:
     def permutations(self) -> np.ndarray:
         """All slot permutations in :attr:`elements` order, shape ``(2n, n)``: row ``g`` maps ``j -> sigma_g(j)``.
 
+        Examples
+        --------
         >>> Dihedral(3).permutations()
         array([[0, 1, 2],
                [1, 2, 0],
@@ -573,6 +603,8 @@ class Dihedral:
     def slot_angles(self) -> np.ndarray:
         """The angle of each root slot, ``theta0 + 2 pi j / n``.
 
+        Examples
+        --------
         >>> Dihedral(4).slot_angles() / np.pi
         array([0. , 0.5, 1. , 1.5])
         """
@@ -581,6 +613,8 @@ class Dihedral:
     def slot_vectors(self) -> np.ndarray:
         """The unit vectors ``u_j`` pointing at each root slot, shape ``(n, 2)``.
 
+        Examples
+        --------
         >>> Dihedral(2).slot_vectors().round(12) + 0.0
         array([[ 1.,  0.],
                [-1.,  0.]])
@@ -592,6 +626,8 @@ class Dihedral:
     def subgroups(self) -> tuple[Subgroup, ...]:
         """All ``sum_{w | n} (1 + w)`` subgroups, in closed form, ordered by order then family.
 
+        Examples
+        --------
         >>> [H.name for H in Dihedral(4).subgroups()]
         ['H_4', 'H_2', 'K_0', 'K_1', 'K_2', 'K_3', 'H_1', 'H_{2,0}', 'H_{2,1}', 'H_{1,0}']
         """
@@ -608,6 +644,8 @@ class Dihedral:
     def cyclic(self, d: int) -> Subgroup:
         """``C(d) = <rho^d>`` for a divisor ``d`` of ``n`` (paper name ``H_d``).
 
+        Examples
+        --------
         >>> Dihedral(6).cyclic(2).elements
         (e, rho^2, rho^4)
         """
@@ -619,6 +657,8 @@ class Dihedral:
     def dihedral(self, d: int, i: int) -> Subgroup:
         """``D(d, i) = <rho^d, rho^i pi>`` for ``d | n`` and ``0 <= i < d``.
 
+        Examples
+        --------
         >>> Dihedral(4).dihedral(2, 1).name
         'H_{2,1}'
         """
@@ -641,6 +681,8 @@ class Dihedral:
     def subgroup(self, name: str) -> Subgroup:
         """Look a subgroup up by its paper name: ``"H_d"``, ``"K_i"`` or ``"H_{d,i}"``.
 
+        Examples
+        --------
         >>> G = Dihedral(4)
         >>> G.subgroup("K_0").elements
         (e, pi_0)
@@ -670,6 +712,8 @@ class Dihedral:
     def trivial(self) -> Subgroup:
         """The trivial subgroup ``{e}`` (paper name ``H_n``).
 
+        Examples
+        --------
         >>> Dihedral(4).trivial.name
         'H_4'
         """
@@ -679,6 +723,8 @@ class Dihedral:
     def whole(self) -> Subgroup:
         """The whole group as a subgroup, ``D(1, 0)`` (paper name ``H_{1,0}``; ``K_0`` when n = 1).
 
+        Examples
+        --------
         >>> Dihedral(4).whole.name
         'H_{1,0}'
         """
@@ -687,6 +733,8 @@ class Dihedral:
     def subgroup_generated(self, elements: object) -> Subgroup:
         """The smallest subgroup containing the given elements, in closed form.
 
+        Examples
+        --------
         >>> G = Dihedral(6)
         >>> G.subgroup_generated([G.rotation(2), G.reflection(1)]).name
         'H_{2,1}'
@@ -771,6 +819,8 @@ class Subgroup:
     def name(self) -> str:
         """The paper's name: ``H_d`` (cyclic), ``K_i`` (``D(n, i)``) or ``H_{d,i}`` (``D(d, i)``, d < n).
 
+        Examples
+        --------
         >>> Dihedral(6).dihedral(3, 2).name
         'H_{3,2}'
         """
@@ -797,6 +847,8 @@ class Subgroup:
     def order(self) -> int:
         """``|H|``: ``n / d`` for ``C(d)``, ``2n / d`` for ``D(d, i)``.
 
+        Examples
+        --------
         >>> Dihedral(4).subgroup("H_{2,1}").order
         4
         """
@@ -809,6 +861,8 @@ class Subgroup:
     def generators(self) -> tuple[GroupElement, ...]:
         """The generators ``(rho^d,)`` or ``(rho^d, pi_i)``; the identity is left out (trivial: ``()``).
 
+        Examples
+        --------
         >>> Dihedral(4).subgroup("K_1").generators
         (pi_1,)
         """
@@ -822,6 +876,8 @@ class Subgroup:
     def elements(self) -> tuple[GroupElement, ...]:
         """The elements, rotations first, each family by increasing ``k``.
 
+        Examples
+        --------
         >>> Dihedral(4).subgroup("H_1").elements
         (e, rho^1, rho^2, rho^3)
         """
@@ -835,6 +891,8 @@ class Subgroup:
     def element_indices(self) -> np.ndarray:
         """Indices of :attr:`elements` into ``group.elements`` (read-only array).
 
+        Examples
+        --------
         >>> Dihedral(4).subgroup("K_0").element_indices
         array([0, 4])
         """
@@ -887,6 +945,8 @@ class Subgroup:
     def covers(self, other: Subgroup) -> bool:
         """Whether ``other < self`` with no subgroup strictly between (a covering pair).
 
+        Examples
+        --------
         >>> G = Dihedral(4)
         >>> G.subgroup("H_{2,0}").covers(G.subgroup("K_0")), G.whole.covers(G.trivial)
         (True, False)
@@ -905,6 +965,8 @@ class Subgroup:
     def index(self) -> int:
         """``[Dih_n : H] = 2n / |H|``.
 
+        Examples
+        --------
         >>> Dihedral(4).subgroup("K_0").index
         4
         """

@@ -79,6 +79,8 @@ class Lattice:
     def graph(self) -> nx.DiGraph:
         """The covering pairs as a ``networkx.DiGraph`` from smaller to larger, ``index`` on each edge.
 
+        Examples
+        --------
         >>> Dihedral(2).lattice().graph.number_of_nodes()
         5
         """
@@ -93,6 +95,8 @@ class Lattice:
     def edges(self) -> list[tuple[FiniteSubgroup, FiniteSubgroup]]:
         """All covering pairs ``(lower, upper)``.
 
+        Examples
+        --------
         >>> len(Dihedral(4).lattice().edges)
         15
         """
@@ -108,6 +112,8 @@ class Lattice:
     def upper_covers(self, H: FiniteSubgroup) -> tuple[FiniteSubgroup, ...]:
         """The subgroups that cover ``H`` (minimal strictly larger).
 
+        Examples
+        --------
         >>> G = Dihedral(4); G.lattice().upper_covers(G.trivial)
         (H_2, K_0, K_1, K_2, K_3)
         """
@@ -116,6 +122,8 @@ class Lattice:
     def lower_covers(self, H: FiniteSubgroup) -> tuple[FiniteSubgroup, ...]:
         """The subgroups that ``H`` covers (maximal strictly smaller).
 
+        Examples
+        --------
         >>> G = Dihedral(4); G.lattice().lower_covers(G.whole)
         (H_1, H_{2,0}, H_{2,1})
         """
@@ -124,6 +132,8 @@ class Lattice:
     def neighbors(self, H: FiniteSubgroup) -> frozenset[FiniteSubgroup]:
         """The paper's ``Neighbor(H)``: ``H`` itself, the groups it covers and the groups that cover it.
 
+        Examples
+        --------
         >>> G = Dihedral(4)
         >>> sorted(x.name for x in G.lattice().neighbors(G.subgroup("H_{2,0}")))
         ['H_2', 'H_{1,0}', 'H_{2,0}', 'K_0', 'K_2']
@@ -203,6 +213,8 @@ class Midpoint:
     def group(self) -> FiniteGroup:
         """The group the point lives in.
 
+        Examples
+        --------
         >>> from fractions import Fraction
         >>> G = Dihedral(4); Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 2)).group
         Dihedral(4)
@@ -213,6 +225,8 @@ class Midpoint:
     def beta0(self) -> Fraction:
         """``|G| / |G'|``: the weight at which the mix equals ``Pi_{G'}``.
 
+        Examples
+        --------
         >>> from fractions import Fraction
         >>> G = Dihedral(4); Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 2)).beta0
         Fraction(1, 2)
@@ -223,6 +237,8 @@ class Midpoint:
     def beta(self) -> Fraction:
         """The paper's mixing weight ``beta = 1 - t (1 - beta0)``, in ``(beta0, 1)``.
 
+        Examples
+        --------
         >>> from fractions import Fraction
         >>> G = Dihedral(4); Midpoint(G.subgroup("K_0"), G.subgroup("H_{2,0}"), Fraction(1, 3)).beta
         Fraction(5, 6)
@@ -233,6 +249,8 @@ class Midpoint:
     def name(self) -> str:
         """A compact, parseable key: ``"lower->upper@t"``.
 
+        Examples
+        --------
         >>> from fractions import Fraction
         >>> G = Dihedral(4); Midpoint(G.trivial, G.subgroup("K_0"), Fraction(2, 3)).name
         'H_4->K_0@2/3'
@@ -243,6 +261,8 @@ class Midpoint:
     def paper_name(self) -> str:
         """The paper's notation ``"(1-t) G + t G'"``.
 
+        Examples
+        --------
         >>> from fractions import Fraction
         >>> G = Dihedral(4); Midpoint(G.subgroup("K_0"), G.subgroup("H_{2,0}"), Fraction(1, 3)).paper_name
         '2/3 K_0 + 1/3 H_{2,0}'
@@ -366,6 +386,8 @@ class SymmetrySpace:
     def points(self) -> tuple[Point, ...]:
         """All points: the subgroups, then the midpoints of each covering pair in increasing ``t``.
 
+        Examples
+        --------
         >>> len(SymmetrySpace(Dihedral(4), K=1).points)
         10
         """
@@ -375,6 +397,8 @@ class SymmetrySpace:
     def graph(self) -> nx.DiGraph:
         """The subdivided lattice: an edge between consecutive points of each covering pair, towards the upper group.
 
+        Examples
+        --------
         >>> SymmetrySpace(Dihedral(4), K=3).graph.number_of_edges()
         45
         """
@@ -398,6 +422,8 @@ class SymmetrySpace:
     def check_point(self, point: object, name: str = "point") -> Point:
         """Return ``point`` if it belongs to this space, else raise a ``ValueError``/``TypeError`` naming it.
 
+        Examples
+        --------
         >>> S = SymmetrySpace(Dihedral(4), K=3)
         >>> S.check_point(Dihedral(4).subgroup("K_1"))
         K_1
@@ -414,6 +440,8 @@ class SymmetrySpace:
     def neighbors(self, point: Point) -> frozenset[Point]:
         """The adjacent points along the subdivided edges, plus the point itself.
 
+        Examples
+        --------
         >>> G = Dihedral(4); S = SymmetrySpace(G, K=3)
         >>> m = Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 3))
         >>> sorted(map(str, (p.name for p in S.neighbors(m))))
@@ -433,6 +461,8 @@ class SymmetrySpace:
     def point(self, name: str) -> Point:
         """Parse a point from its name: a paper subgroup name, or ``"lower->upper@t"`` (see :attr:`Midpoint.name`).
 
+        Examples
+        --------
         >>> S = SymmetrySpace(Dihedral(4), K=3)
         >>> S.point("H_4->K_0@2/3")
         Midpoint(H_4, K_0, 2/3)
@@ -445,6 +475,8 @@ class SymmetrySpace:
     def to_text(self) -> str:
         """A plain-text rendering: one line per covering pair, with its midpoints and beta values.
 
+        Examples
+        --------
         >>> print(SymmetrySpace(Dihedral(2), K=2).to_text().splitlines()[1])
           H_2 -> H_1    index 2: t=1/2 (beta=3/4)
         """
@@ -459,6 +491,8 @@ class SymmetrySpace:
     def to_dot(self) -> str:
         """A Graphviz DOT rendering: subgroups as boxes ranked by order, midpoints as small dots.
 
+        Examples
+        --------
         >>> print(SymmetrySpace(Dihedral(1), K=2).to_dot().splitlines()[0])
         digraph symmetry_space {
         """

@@ -89,6 +89,8 @@ class Orbits:
     def n_orbits(self) -> int:
         """Number of orbits.
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> orbits(sd.DesignGraph(4), sd.Dihedral(4).subgroup("H_1")).n_orbits
         1
@@ -98,6 +100,8 @@ class Orbits:
     def members(self) -> list[np.ndarray]:
         """The node indices of each orbit, in orbit order.
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> orbits(sd.DesignGraph(4), sd.Dihedral(4).subgroup("K_1")).members()
         [array([0, 1]), array([2, 3])]
@@ -115,6 +119,8 @@ def _frozen(a: np.ndarray) -> np.ndarray:
 def image_table(skeleton_key: tuple, perms: np.ndarray) -> np.ndarray:
     """``images[g, v]``: the node index of ``alpha_g(v)`` for slot permutations ``perms`` (``-1`` where missing).
 
+    Examples
+    --------
     >>> import symdesign as sd
     >>> D = sd.DesignGraph(2); D.remove((1,))
     >>> image_table(D.skeleton_key, sd.Dihedral(2).permutations())
@@ -446,6 +452,8 @@ class DesignBatch:
         This is how per-node log-probabilities and entropies (see :mod:`symdesign.distributions`) become each
         design's; numpy in, numpy out; torch in, torch out (differentiable, same device).
 
+        Examples
+        --------
         >>> import numpy as np, symdesign as sd
         >>> b = DesignBatch([sd.DesignGraph(2), sd.DesignGraph(2)], sd.Dihedral(2).trivial)
         >>> b.sum_per_design(np.arange(8.0).reshape(4, 2))
@@ -466,6 +474,8 @@ class DesignBatch:
     def project_vectors(self, z: Any, check_finite: bool = True) -> Any:
         """``Pi`` of every design on packed vectors ``z`` of shape ``(..., num_nodes, 2 or 3)``; same kind back.
 
+        Examples
+        --------
         >>> import numpy as np, symdesign as sd
         >>> G = sd.Dihedral(2); b = DesignBatch([sd.DesignGraph(2)], G.whole)
         >>> b.project_vectors(np.array([[1.0, 2.0, 3.0], [0.0, 0.0, 1.0]]))
@@ -480,6 +490,8 @@ class DesignBatch:
     def symmetrize_scalars(self, s: Any, mode: str = "representative", check_finite: bool = True) -> Any:
         """The scalar map on packed ``s`` of shape ``(..., num_nodes, m)``: ``"representative"`` or ``"mean"``.
 
+        Examples
+        --------
         >>> import numpy as np, symdesign as sd
         >>> b = DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> b.symmetrize_scalars(np.array([[1.0], [3.0]]), mode="mean")[:, 0]
@@ -497,6 +509,8 @@ class DesignBatch:
 
         ``num_actions`` bounds the action values (``None`` skips the range check).
 
+        Examples
+        --------
         >>> import numpy as np, symdesign as sd
         >>> b = DesignBatch([sd.DesignGraph(4)], sd.Dihedral(4).subgroup("H_2"))
         >>> b.symmetrize_skeleton(np.array([1, 2, 0, 0]))

@@ -38,6 +38,8 @@ __all__ = [
 def orders(min_n: int = 1, max_n: int = 12) -> st.SearchStrategy[int]:
     """Group orders ``n`` in ``[min_n, max_n]``.
 
+    Examples
+    --------
     >>> orders(1, 4).example() in range(1, 5)
     True
     """
@@ -49,6 +51,8 @@ def groups(
 ) -> st.SearchStrategy[Dihedral]:
     """``Dih_n`` for n in range, in either slot layout.
 
+    Examples
+    --------
     >>> isinstance(groups(max_n=3).example(), Dihedral)
     True
     """
@@ -58,6 +62,8 @@ def groups(
 def elements(group: Dihedral) -> st.SearchStrategy[GroupElement]:
     """Elements of ``group``.
 
+    Examples
+    --------
     >>> elements(Dihedral(3)).example() in Dihedral(3)
     True
     """
@@ -67,6 +73,8 @@ def elements(group: Dihedral) -> st.SearchStrategy[GroupElement]:
 def subgroups(group: Dihedral) -> st.SearchStrategy[Subgroup]:
     """Subgroups of ``group``.
 
+    Examples
+    --------
     >>> subgroups(Dihedral(4)).example().group
     Dihedral(4)
     """
@@ -76,6 +84,8 @@ def subgroups(group: Dihedral) -> st.SearchStrategy[Subgroup]:
 def covering_pairs(group: Dihedral) -> st.SearchStrategy[tuple[Subgroup, Subgroup]]:
     """Covering pairs ``(lower, upper)`` of ``group``'s lattice (every Dih_n has at least one).
 
+    Examples
+    --------
     >>> lo, hi = covering_pairs(Dihedral(4)).example(); hi.covers(lo)
     True
     """
@@ -86,6 +96,8 @@ def covering_pairs(group: Dihedral) -> st.SearchStrategy[tuple[Subgroup, Subgrou
 def points(draw: st.DrawFn, group: Dihedral, max_K: int = 5, midpoints_only: bool = False) -> Point:
     """Points of a K-midpoint space of ``group`` for a random K (midpoints only if asked).
 
+    Examples
+    --------
     >>> isinstance(points(Dihedral(4), midpoints_only=True).example(), Midpoint)
     True
     """
@@ -113,6 +125,8 @@ def designs(draw: st.DrawFn, n: int | st.SearchStrategy[int] = 4, max_depth: int
     """Random designs: trees of random shape below each root slot (some slots possibly removed), with generic
     Gaussian attributes (``vector_dim`` None: 2 or 3 at random).
 
+    Examples
+    --------
     >>> D = designs(n=3).example(); D.n
     3
     """
@@ -133,6 +147,8 @@ def symmetric_designs(draw: st.DrawFn, H: Subgroup, max_depth: int = 3, max_chil
     orbit representative, its vectors averaged over the representative's stabilizer, copied to every orbit member
     ``c r`` moved by ``M(c)``.
 
+    Examples
+    --------
     >>> import symdesign as sd
     >>> G = sd.Dihedral(4); D = symmetric_designs(G.subgroup("K_0")).example()
     >>> sd.is_symmetric(D, G.subgroup("K_0"))
