@@ -288,3 +288,14 @@ def test_sum_per_design():
     assert (xt.grad == 1).all()
     with pytest.raises(ValueError, match="one row per node"):
         batch.sum_per_design(np.zeros(3))
+
+
+def test_alpha_acts_by_sigma_not_its_inverse():
+    """Erratum 7: eq. 3's output is symmetric when alpha_g moves slot j to sigma_g(j), not to sigma_g^-1(j)."""
+    G = sd.Dihedral(4)
+    D = sd.DesignGraph(4, vector_dim=2)
+    H = G.subgroup("H_1")
+    z = testing.reference_project(D, H, np.random.default_rng(0).normal(size=(4, 2)))
+    by_sigma = all(np.allclose(z[list(g.permutation)], z @ g.matrix.T) for g in H.elements)
+    by_inverse = all(np.allclose(z[np.argsort(g.permutation)], z @ g.matrix.T) for g in H.elements)
+    assert by_sigma and not by_inverse
