@@ -179,10 +179,10 @@ def group_from_key(key: object, name: str = "key") -> FiniteGroup:
     --------
     >>> group_from_key(Dihedral(4, "cross").key) is Dihedral(4, "cross")
     True
-    >>> group_from_key({"family": "icosahedral"})
+    >>> group_from_key({"n": 4})
     Traceback (most recent call last):
     ...
-    ValueError: key['family'] must be one of ['dihedral'], got 'icosahedral'
+    ValueError: key must be a dict with a 'family' entry, got {'n': 4}
     """
     if not isinstance(key, dict) or "family" not in key:
         raise ValueError(f"{name} must be a dict with a 'family' entry, got {key!r}")
