@@ -1,4 +1,5 @@
-"""Design graphs: a torso, ``n`` root slots and trees of any depth and branching below them (SPEC.md section 3).
+"""Design graphs: a torso, ``n`` root slots and trees of any depth and branching below them (``docs/concepts.md``,
+"Design graphs and node order").
 
 A node's address is ``(j, c1, ..., cm)``: root slot ``j``, then the child index at each level. The library's one
 node order (used by every per-node array) is breadth-first: by depth, then by address; so the root slots come
@@ -9,12 +10,22 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
+from dataclasses import dataclass
 from enum import IntEnum
 from typing import Any
 
 import numpy as np
 
-__all__ = ["Address", "DesignGraph", "SkeletonAction", "apply_skeleton_actions", "skeleton_action_mask"]
+from .validation import check_int
+
+__all__ = [
+    "Address",
+    "DesignGraph",
+    "DesignNode",
+    "SkeletonAction",
+    "apply_skeleton_actions",
+    "skeleton_action_mask",
+]
 
 Address = tuple[int, ...]
 
@@ -39,6 +50,62 @@ class _Node:
         out = _Node(self.scalars.copy(), self.vectors.copy())
         out.children = [c.copy() for c in self.children]
         return out
+
+
+@dataclass(frozen=True, eq=False)
+class DesignNode:
+    """A detached subtree: one node's attributes and its children, for building designs
+    (:meth:`DesignGraph.subtree`, :meth:`DesignGraph.set_subtree`).
+
+    Parameters
+    ----------
+    scalars, vectors : array_like
+        The node's attributes (stored as float64 arrays).
+    children : sequence of DesignNode
+        Its children, in child-index order.
+
+    Examples
+    --------
+    >>> leaf = DesignNode([], [1.0, 0.0])
+    >>> tree = DesignNode([], [0.0, 1.0], (leaf,))
+    >>> tree.moved(np.array([[0.0, -1.0], [1.0, 0.0]])).children[0].vectors
+    array([0., 1.])
+    >>> tree.size
+    2
+    """
+
+    scalars: np.ndarray
+    vectors: np.ndarray
+    children: tuple[DesignNode, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "scalars", np.asarray(self.scalars, dtype=np.float64))
+        object.__setattr__(self, "vectors", np.asarray(self.vectors, dtype=np.float64))
+        object.__setattr__(self, "children", tuple(self.children))
+        for i, c in enumerate(self.children):
+            if not isinstance(c, DesignNode):
+                raise TypeError(f"children[{i}] must be a DesignNode, got {type(c).__name__}")
+
+    def moved(self, M: np.ndarray) -> DesignNode:
+        """The subtree with every vector attribute ``v`` replaced by ``M v`` (scalars unchanged).
+
+        Examples
+        --------
+        >>> DesignNode([2.0], [1.0, 2.0]).moved(np.diag([1.0, -1.0])).vectors
+        array([ 1., -2.])
+        """
+        return DesignNode(self.scalars.copy(), M @ self.vectors, tuple(c.moved(M) for c in self.children))
+
+    @property
+    def size(self) -> int:
+        """The number of nodes in the subtree, this one included.
+
+        Examples
+        --------
+        >>> DesignNode([], [0.0, 0.0]).size
+        1
+        """
+        return 1 + sum(c.size for c in self.children)
 
 
 def _check_address(address: object, name: str = "address") -> Address:
@@ -87,14 +154,10 @@ class DesignGraph:
     """
 
     def __init__(self, n: int, scalar_dim: int = 0, vector_dim: int = 3) -> None:
-        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-            raise ValueError(f"n must be an int >= 1, got {n!r}")
-        if isinstance(scalar_dim, bool) or not isinstance(scalar_dim, (int, np.integer)) or scalar_dim < 0:
-            raise ValueError(f"scalar_dim must be an int >= 0, got {scalar_dim!r}")
+        self.n = check_int(n, "n", low=1)
+        self.scalar_dim = check_int(scalar_dim, "scalar_dim", low=0)
         if vector_dim not in (2, 3):
             raise ValueError(f"vector_dim must be 2 or 3, got {vector_dim!r}")
-        self.n = int(n)
-        self.scalar_dim = int(scalar_dim)
         self.vector_dim = int(vector_dim)
         self._slots: list[_Node | None] = [self._new_node() for _ in range(self.n)]
         self._order: tuple[tuple[Address, _Node], ...] | None = None
@@ -120,6 +183,8 @@ class DesignGraph:
     def nodes(self) -> tuple[Address, ...]:
         """The node addresses in the library's order (breadth-first, by address), torso excluded.
 
+        Examples
+        --------
         >>> DesignGraph(3).nodes
         ((0,), (1,), (2,))
         """
@@ -157,6 +222,8 @@ class DesignGraph:
     def index(self, address: Address) -> int:
         """The position of ``address`` in :attr:`nodes`.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((1,)); D.index((1, 0))
         (1, 0)
         2
@@ -173,6 +240,8 @@ class DesignGraph:
     def children(self, address: Address) -> tuple[Address, ...]:
         """The child addresses of a node (``()`` is the torso, whose children are the present root slots).
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.children(())
         ((0,), (1,))
         """
@@ -184,6 +253,8 @@ class DesignGraph:
     def parent_indices(self) -> np.ndarray:
         """For each node in :attr:`nodes`, the index of its parent, or -1 for a root slot (its parent is the torso).
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((1,)); D.parent_indices()
         (1, 0)
         array([-1, -1,  1])
@@ -194,6 +265,8 @@ class DesignGraph:
     def depths(self) -> np.ndarray:
         """The depth of each node: 1 for root slots.
 
+        Examples
+        --------
         >>> D = DesignGraph(1); D.add_child((0,)); D.depths()
         (0, 0)
         array([1, 2])
@@ -203,6 +276,8 @@ class DesignGraph:
     def add_child(self, address: Address) -> Address:
         """Append a child (zero attributes) to the node at ``address`` and return the child's address.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((1,))
         (1, 0)
         """
@@ -217,6 +292,8 @@ class DesignGraph:
     def add_slot(self, j: int) -> Address:
         """Put back root slot ``j`` after it was removed.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.remove((1,)); D.add_slot(1)
         (1,)
         """
@@ -234,6 +311,8 @@ class DesignGraph:
         Root slots keep their index (a slot is a fixed position on the torso), so removing ``(j,)`` leaves
         slot ``j`` empty.
 
+        Examples
+        --------
         >>> D = DesignGraph(1); D.add_child((0,)); D.add_child((0,)); D.remove((0, 0)); D.nodes
         (0, 0)
         (0, 1)
@@ -253,6 +332,8 @@ class DesignGraph:
     def scalars(self) -> np.ndarray:
         """A copy of the scalar attributes, shape ``(len(nodes), scalar_dim)``, in node order.
 
+        Examples
+        --------
         >>> DesignGraph(2, scalar_dim=1).scalars
         array([[0.],
                [0.]])
@@ -266,6 +347,8 @@ class DesignGraph:
     def vectors(self) -> np.ndarray:
         """A copy of the vector attributes, shape ``(len(nodes), vector_dim)``, in node order.
 
+        Examples
+        --------
         >>> DesignGraph(2, vector_dim=2).vectors.shape
         (2, 2)
         """
@@ -277,6 +360,8 @@ class DesignGraph:
     def set_attributes(self, scalars: object = None, vectors: object = None) -> None:
         """Set the attributes of every node from arrays in node order (numpy or torch; copied, finite only).
 
+        Examples
+        --------
         >>> D = DesignGraph(2, scalar_dim=1, vector_dim=2)
         >>> D.set_attributes(scalars=[[1.0], [2.0]], vectors=[[1.0, 0.0], [-1.0, 0.0]])
         >>> D.scalars[:, 0]
@@ -301,6 +386,8 @@ class DesignGraph:
     def set_node(self, address: Address, scalars: object = None, vectors: object = None) -> None:
         """Set the attributes of one node.
 
+        Examples
+        --------
         >>> D = DesignGraph(2, vector_dim=2); D.set_node((1,), vectors=[-1.0, 0.0]); D.vectors[1]
         array([-1.,  0.])
         """
@@ -310,9 +397,67 @@ class DesignGraph:
         if vectors is not None:
             node.vectors = _as_attr(vectors, self.vector_dim, "vectors")
 
+    def subtree(self, address: Address) -> DesignNode:
+        """A detached copy of the node at ``address`` with all its descendants.
+
+        Examples
+        --------
+        >>> D = DesignGraph(2, vector_dim=2); D.add_child((0,))
+        (0, 0)
+        >>> D.subtree((0,)).size, D.subtree((0,)).children[0].vectors
+        (2, array([0., 0.]))
+        """
+        return _detach(self._get(address))
+
+    def set_subtree(self, address: Address, tree: DesignNode | None) -> None:
+        """Graft ``tree`` at ``address``, replacing the subtree there: ``address`` is a node of the design, an empty
+        root slot ``(j,)``, or the next child of a node (``(*parent, len(children))``). ``None`` removes the
+        subtree (as :meth:`remove`; an absent address is then left alone).
+
+        Examples
+        --------
+        >>> D = DesignGraph(2, vector_dim=2)
+        >>> D.set_subtree((1,), DesignNode([], [0.0, 1.0], (DesignNode([], [0.0, 2.0]),)))
+        >>> D.nodes, D.vectors[2]
+        (((0,), (1,), (1, 0)), array([0., 2.]))
+        >>> D.set_subtree((0,), None); D.nodes
+        ((1,), (1, 0))
+        """
+        addr = _check_address(address)
+        if not addr:
+            raise ValueError("address () is the torso: graft subtrees at root slots (j,) or below")
+        if tree is None:
+            if addr in self:
+                self.remove(addr)
+            return
+        if not isinstance(tree, DesignNode):
+            raise TypeError(f"tree must be a DesignNode or None, got {type(tree).__name__}")
+        node = self._attach(tree, f"tree at {addr}")
+        if len(addr) == 1:
+            if addr[0] >= self.n:
+                raise ValueError(f"address {addr} names root slot {addr[0]}, out of range for n = {self.n}")
+            self._slots[addr[0]] = node
+        else:
+            parent = self._get(addr[:-1], "address[:-1]")
+            if addr[-1] > len(parent.children):
+                raise ValueError(f"address {addr} is neither a node nor the next child of {addr[:-1]}")
+            if addr[-1] == len(parent.children):
+                parent.children.append(node)
+            else:
+                parent.children[addr[-1]] = node
+        self._touch()
+
+    def _attach(self, tree: DesignNode, name: str) -> _Node:
+        node = _Node(_as_attr(tree.scalars, self.scalar_dim, f"scalars of the {name}"),
+                     _as_attr(tree.vectors, self.vector_dim, f"vectors of the {name}"))
+        node.children = [self._attach(c, name) for c in tree.children]
+        return node
+
     def node_attributes(self, address: Address) -> tuple[np.ndarray, np.ndarray]:
         """``(scalars, vectors)`` of one node (copies).
 
+        Examples
+        --------
         >>> DesignGraph(1, scalar_dim=2).node_attributes((0,))[0]
         array([0., 0.])
         """
@@ -324,6 +469,8 @@ class DesignGraph:
     def skeleton_key(self) -> tuple[Address, ...]:
         """A hashable key of the skeleton alone (the address tuple with ``n``), for caches.
 
+        Examples
+        --------
         >>> DesignGraph(2).skeleton_key
         (2, (0,), (1,))
         """
@@ -332,6 +479,8 @@ class DesignGraph:
     def copy(self) -> DesignGraph:
         """A deep copy.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); E = D.copy(); E.add_child((0,)); len(D), len(E)
         (0, 0)
         (2, 3)
@@ -362,6 +511,8 @@ class DesignGraph:
     def summary(self) -> str:
         """A readable multi-line listing: one line per node with its attributes.
 
+        Examples
+        --------
         >>> print(DesignGraph(1, vector_dim=2).summary())
         DesignGraph(n=1, nodes=1, depth=1, scalar_dim=0, vector_dim=2)
           (0,)  s=[]  z=[0. 0.]
@@ -377,6 +528,8 @@ class DesignGraph:
 
         Its inverse order is ``np.argsort(p)`` (``x_caller = x_lib[np.argsort(p)]``).
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((0,))
         (0, 0)
         >>> D.permutation_from([(0, 0), (1,), (0,)])
@@ -393,6 +546,8 @@ class DesignGraph:
     def to_dict(self) -> dict[str, Any]:
         """A plain dict (JSON-ready) that round-trips exactly through :meth:`from_dict`.
 
+        Examples
+        --------
         >>> D = DesignGraph(2, scalar_dim=1); DesignGraph.from_dict(D.to_dict()) == D
         True
         """
@@ -410,6 +565,8 @@ class DesignGraph:
     def from_dict(cls, data: dict[str, Any]) -> DesignGraph:
         """Rebuild a design from :meth:`to_dict` output (nodes in any order; parents must be present).
 
+        Examples
+        --------
         >>> DesignGraph.from_dict({"n": 2, "scalar_dim": 0, "vector_dim": 2, "nodes": [
         ...     {"address": [1], "scalars": [], "vectors": [0.0, 1.0]}]}).nodes
         ((1,),)
@@ -452,6 +609,8 @@ class DesignGraph:
     def to_json(self) -> str:
         """JSON text of :meth:`to_dict`; floats round-trip exactly.
 
+        Examples
+        --------
         >>> D = DesignGraph(1); D.set_node((0,), vectors=[0.1, 0.2, 0.3]); DesignGraph.from_json(D.to_json()) == D
         True
         """
@@ -461,6 +620,8 @@ class DesignGraph:
     def from_json(cls, text: str) -> DesignGraph:
         """Parse :meth:`to_json` output.
 
+        Examples
+        --------
         >>> DesignGraph.from_json(DesignGraph(3).to_json()).n
         3
         """
@@ -469,6 +630,8 @@ class DesignGraph:
     def to_networkx(self) -> Any:
         """A ``networkx.DiGraph`` with the torso ``()`` as root, edges parent -> child, attributes on nodes.
 
+        Examples
+        --------
         >>> g = DesignGraph(2).to_networkx(); sorted(g.successors(()))
         [(0,), (1,)]
         """
@@ -485,6 +648,8 @@ class DesignGraph:
     def from_networkx(cls, graph: Any) -> DesignGraph:
         """Rebuild a design from :meth:`to_networkx` output.
 
+        Examples
+        --------
         >>> D = DesignGraph(2); D.add_child((0,)); DesignGraph.from_networkx(D.to_networkx()) == D
         (0, 0)
         True
@@ -502,6 +667,10 @@ class DesignGraph:
             e["scalars"] = e["scalars"] or [0.0] * sd
             e["vectors"] = e["vectors"] or [0.0] * vd
         return cls.from_dict({"n": meta["n"], "scalar_dim": sd, "vector_dim": vd, "nodes": nodes})
+
+
+def _detach(node: _Node) -> DesignNode:
+    return DesignNode(node.scalars.copy(), node.vectors.copy(), tuple(_detach(c) for c in node.children))
 
 
 def _to_numpy(values: object) -> np.ndarray:
@@ -532,6 +701,8 @@ def skeleton_action_mask(
     AddJoint needs depth < ``max_depth`` and fewer than ``max_children`` children; DelJoint needs a leaf (and,
     unless ``delete_root_slots``, not a root slot). NoChange is always legal.
 
+    Examples
+    --------
     >>> D = DesignGraph(2); skeleton_action_mask(D, max_depth=1).astype(int)
     array([[1, 0, 0],
            [1, 0, 0]])

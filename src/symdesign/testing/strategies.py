@@ -19,7 +19,7 @@ from fractions import Fraction
 import numpy as np
 from hypothesis import strategies as st
 
-from ..design import DesignGraph, _Node
+from ..design import DesignGraph, DesignNode
 from ..group import Dihedral, GroupElement, Subgroup
 from ..lattice import Midpoint, Point, SymmetrySpace
 
@@ -38,6 +38,8 @@ __all__ = [
 def orders(min_n: int = 1, max_n: int = 12) -> st.SearchStrategy[int]:
     """Group orders ``n`` in ``[min_n, max_n]``.
 
+    Examples
+    --------
     >>> orders(1, 4).example() in range(1, 5)
     True
     """
@@ -49,6 +51,8 @@ def groups(
 ) -> st.SearchStrategy[Dihedral]:
     """``Dih_n`` for n in range, in either slot layout.
 
+    Examples
+    --------
     >>> isinstance(groups(max_n=3).example(), Dihedral)
     True
     """
@@ -58,6 +62,8 @@ def groups(
 def elements(group: Dihedral) -> st.SearchStrategy[GroupElement]:
     """Elements of ``group``.
 
+    Examples
+    --------
     >>> elements(Dihedral(3)).example() in Dihedral(3)
     True
     """
@@ -67,6 +73,8 @@ def elements(group: Dihedral) -> st.SearchStrategy[GroupElement]:
 def subgroups(group: Dihedral) -> st.SearchStrategy[Subgroup]:
     """Subgroups of ``group``.
 
+    Examples
+    --------
     >>> subgroups(Dihedral(4)).example().group
     Dihedral(4)
     """
@@ -76,6 +84,8 @@ def subgroups(group: Dihedral) -> st.SearchStrategy[Subgroup]:
 def covering_pairs(group: Dihedral) -> st.SearchStrategy[tuple[Subgroup, Subgroup]]:
     """Covering pairs ``(lower, upper)`` of ``group``'s lattice (every Dih_n has at least one).
 
+    Examples
+    --------
     >>> lo, hi = covering_pairs(Dihedral(4)).example(); hi.covers(lo)
     True
     """
@@ -86,6 +96,8 @@ def covering_pairs(group: Dihedral) -> st.SearchStrategy[tuple[Subgroup, Subgrou
 def points(draw: st.DrawFn, group: Dihedral, max_K: int = 5, midpoints_only: bool = False) -> Point:
     """Points of a K-midpoint space of ``group`` for a random K (midpoints only if asked).
 
+    Examples
+    --------
     >>> isinstance(points(Dihedral(4), midpoints_only=True).example(), Midpoint)
     True
     """
@@ -98,12 +110,13 @@ def points(draw: st.DrawFn, group: Dihedral, max_K: int = 5, midpoints_only: boo
 
 
 def _random_tree(rng: np.random.Generator, depth: int, max_depth: int, max_children: int,
-                 scalar_dim: int, vector_dim: int) -> _Node:
-    node = _Node(rng.normal(size=scalar_dim), rng.normal(size=vector_dim))
+                 scalar_dim: int, vector_dim: int) -> DesignNode:
+    scalars, vectors = rng.normal(size=scalar_dim), rng.normal(size=vector_dim)
+    children = []
     if depth < max_depth:
         for _ in range(int(rng.integers(0, max_children + 1))):
-            node.children.append(_random_tree(rng, depth + 1, max_depth, max_children, scalar_dim, vector_dim))
-    return node
+            children.append(_random_tree(rng, depth + 1, max_depth, max_children, scalar_dim, vector_dim))
+    return DesignNode(scalars, vectors, tuple(children))
 
 
 @st.composite
@@ -112,6 +125,8 @@ def designs(draw: st.DrawFn, n: int | st.SearchStrategy[int] = 4, max_depth: int
     """Random designs: trees of random shape below each root slot (some slots possibly removed), with generic
     Gaussian attributes (``vector_dim`` None: 2 or 3 at random).
 
+    Examples
+    --------
     >>> D = designs(n=3).example(); D.n
     3
     """
@@ -120,11 +135,8 @@ def designs(draw: st.DrawFn, n: int | st.SearchStrategy[int] = 4, max_depth: int
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     D = DesignGraph(n, scalar_dim, vd)
     for j in range(n):
-        if drop_slots and rng.random() < 0.15:
-            D._slots[j] = None
-        else:
-            D._slots[j] = _random_tree(rng, 1, max_depth, max_children, scalar_dim, vd)
-    D._touch()
+        drop = drop_slots and rng.random() < 0.15
+        D.set_subtree((j,), None if drop else _random_tree(rng, 1, max_depth, max_children, scalar_dim, vd))
     return D
 
 
@@ -135,6 +147,8 @@ def symmetric_designs(draw: st.DrawFn, H: Subgroup, max_depth: int = 3, max_chil
     orbit representative, its vectors averaged over the representative's stabilizer, copied to every orbit member
     ``c r`` moved by ``M(c)``.
 
+    Examples
+    --------
     >>> import symdesign as sd
     >>> G = sd.Dihedral(4); D = symmetric_designs(G.subgroup("K_0")).example()
     >>> sd.is_symmetric(D, G.subgroup("K_0"))
@@ -152,21 +166,8 @@ def symmetric_designs(draw: st.DrawFn, H: Subgroup, max_depth: int = 3, max_chil
         stab = M[perms[:, r] == r]
         tree = None if rng.random() < 0.1 else _random_tree(rng, 1, max_depth, max_children, scalar_dim, vd)
         if tree is not None:
-            _fix(tree, stab.mean(axis=0))
+            tree = tree.moved(stab.mean(axis=0))  # fixed by the representative's stabilizer
         for j in sorted(set(perms[:, r].tolist())):
             g = int(np.argmax(perms[:, r] == j))
-            D._slots[j] = None if tree is None else _moved(tree, M[g])
-    D._touch()
+            D.set_subtree((j,), None if tree is None else tree.moved(M[g]))
     return D
-
-
-def _fix(node: _Node, P: np.ndarray) -> None:
-    node.vectors = P @ node.vectors
-    for c in node.children:
-        _fix(c, P)
-
-
-def _moved(node: _Node, M: np.ndarray) -> _Node:
-    out = _Node(node.scalars.copy(), M @ node.vectors)
-    out.children = [_moved(c, M) for c in node.children]
-    return out
