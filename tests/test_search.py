@@ -251,7 +251,7 @@ def test_load_state_dict_errors():
         a.load_state_dict({**good, "current": "H_4->K_0@1/2"})
     with pytest.raises(ValueError, match="epsilon"):
         a.load_state_dict({**good, "settings": {**good["settings"], "epsilon": 2.0}})
-    with pytest.raises(ValueError, match="unknown bit generator"):
+    with pytest.raises(ValueError, match=r"state_dict\['rng'\] names the bit generator 'Nope'"):
         a.load_state_dict({**good, "rng": {**good["rng"], "bit_generator": "Nope"}})
     with pytest.raises(TypeError, match="state must be a dict"):
         a.load_state_dict([1, 2])
@@ -354,9 +354,9 @@ def test_candidates_paper():
 
 
 @given(st.sampled_from([1, 3, 5]), st.integers(0, 2**32 - 1), st.floats(0, 1))
-def test_candidates_unstructured(K, seed, epsilon):
+def test_candidates_points(K, seed, epsilon):
     space = SPACES[K]
-    s = SymmetrySearch(space, epsilon=epsilon, seed=seed, unstructured=True)
+    s = SymmetrySearch(space, epsilon=epsilon, seed=seed, candidates="points")
     everything = tuple(sorted(space.points, key=lambda p: p.name))
     for _ in range(5):
         assert s.candidates() == everything
@@ -364,9 +364,9 @@ def test_candidates_unstructured(K, seed, epsilon):
         s.step()
 
 
-def test_candidates_unstructured_jumps():
+def test_candidates_points_jumps():
     # with every point a candidate the search can leave the neighbourhood in one step
-    s = SymmetrySearch(SPACES[3], epsilon=1.0, seed=0, unstructured=True)
+    s = SymmetrySearch(SPACES[3], epsilon=1.0, seed=0, candidates="points")
     visited = trajectory(s, [0.0] * 200)
     assert any(p not in SPACES[3].neighbors(G4.trivial) for p in visited[:5])
     assert len(set(visited)) > 30
@@ -408,16 +408,20 @@ def test_symmetry_search_errors():
     S = SPACES[3]
     with pytest.raises(TypeError, match="space must be a SymmetrySpace"):
         SymmetrySearch(G4)
-    for bad in (-0.1, 1.5, math.nan):
+    for bad in (-0.1, 1.5):
         with pytest.raises(ValueError, match=r"epsilon must lie in \[0, 1\]"):
             SymmetrySearch(S, epsilon=bad)
+    with pytest.raises(ValueError, match="epsilon must be a finite real number"):
+        SymmetrySearch(S, epsilon=math.nan)
     with pytest.raises(TypeError, match="epsilon must be a real number"):
         SymmetrySearch(S, epsilon="0.1")
     with pytest.raises(ValueError, match="estimator must be one of"):
         SymmetrySearch(S, estimator="mean")
-    for bad in (0.0, 1.0, -0.5, 2.0, math.nan):
-        with pytest.raises(ValueError, match="ema_decay must lie strictly between 0 and 1"):
+    for bad in (0.0, 1.0, -0.5, 2.0):
+        with pytest.raises(ValueError, match=r"ema_decay must lie in \(0, 1\)"):
             SymmetrySearch(S, ema_decay=bad)
+    with pytest.raises(ValueError, match="ema_decay must be a finite real number"):
+        SymmetrySearch(S, ema_decay=math.nan)
     with pytest.raises(ValueError, match="start lives in"):
         SymmetrySearch(S, start=Dihedral(5).trivial)
     with pytest.raises(ValueError, match="start has t = 1/2"):
@@ -428,7 +432,7 @@ def test_symmetry_search_errors():
         SymmetrySearch(S, unstructured=1)
     with pytest.raises(TypeError, match="fixed must be a bool"):
         SymmetrySearch(S, fixed="yes")
-    with pytest.raises(ValueError, match="unstructured and fixed are exclusive"):
+    with pytest.raises(ValueError, match=r"candidates='subgroups' \(unstructured\) and fixed are exclusive"):
         SymmetrySearch(S, unstructured=True, fixed=True)
     with pytest.raises(ValueError, match="seed must be None or an int >= 0"):
         SymmetrySearch(S, seed=-1)
@@ -440,6 +444,7 @@ def test_symmetry_search():
     s = SymmetrySearch(SPACES[3])
     assert (s.space, s.current, s.start, s.iteration) == (SPACES[3], G4.trivial, G4.trivial, 0)
     assert (s.epsilon, s.estimator, s.ema_decay, s.unstructured, s.fixed) == (0.01, "latest", 0.9, False, False)
+    assert (s.candidate_rule, s.trend_window, s.evaluate_every, s.evaluation_episodes) == ("neighbours", 100, 1, 20)
     assert "SymmetrySearch(SymmetrySpace(Dihedral(4), K=3), current=H_4" in repr(s)
     assert s.best() is None
     assert SymmetrySearch(SPACES[1], seed=None).current == G4.trivial

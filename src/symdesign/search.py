@@ -1,26 +1,41 @@
-"""The symmetry search of SARD (paper section 4.2, Algorithm 2; SPEC.md sections 2 and 6).
+"""The symmetry search of SARD (paper section 4.2, Algorithm 2; SPEC.md sections 2 and 6; docs/search.md).
 
 :class:`SymmetrySearch` walks a :class:`~symdesign.lattice.SymmetrySpace`: it starts at the trivial group (no prior
 on the symmetry), the learner trains on the current point for one iteration and :meth:`~SymmetrySearch.report` s
-the mean episode reward of that batch, and :meth:`~SymmetrySearch.step` picks the next point epsilon-greedily among
-``Neighbor(current)`` (the current point included) on the values ``V``.
+the mean return of the complete episodes of that batch, and :meth:`~SymmetrySearch.step` picks the next point
+epsilon-greedily among the candidates (``Neighbor(current)``, the current point included) on the values ``V``.
 
 Rules (documented, seedable, explicit):
 
-* **Values.** ``estimator="latest"`` is the paper's ``V(G)``: the latest mean episode reward reported for ``G``.
-  ``estimator="ema"`` is an exponential moving average with bias correction, like Adam:
-  ``m <- d m + (1 - d) r`` from ``m = 0``, and ``V = m / (1 - d ** count)``, so the first value is the first reward
-  (the published code averaged from a zero start with no correction, which biases unvisited-looking points low).
-* **Unvisited candidates** (never reported) are *optimistic*: in the greedy branch an unvisited candidate counts as
+* **Values** (``estimator``; the cost is in env steps beyond the training batches):
+
+  - ``"latest"`` (cost 0): the paper's ``V(G)``, the latest mean return reported for ``G``. It goes stale while
+    training raises every return.
+  - ``"ema"`` (cost 0): an exponential moving average of the reports of ``G`` with bias correction, like Adam:
+    ``m <- d m + (1 - d) r`` from ``m = 0`` and ``V = m / (1 - d ** count)``, so the first value is the first return.
+  - ``"trend"`` (cost 0): the returns of ``G`` carried forward along the common training trend. The trend's slope
+    ``b`` is the within-point least-squares slope of the last ``trend_window`` reports (how fast the return of one
+    point rises with the iteration, pooled over points, :func:`trend_slope`); ``V(G)`` is the EMA of ``G``'s returns
+    plus ``b`` times the iterations elapsed since them (:func:`trend_value`), so a value measured when the policy was
+    worse is compared with a fresh one on the same footing.
+  - ``"neighbours"`` (cost: ``evaluation_episodes`` complete episodes per candidate every ``evaluate_every``
+    iterations): the published code's rule. :meth:`~SymmetrySearch.evaluation_due` names the candidates to evaluate
+    with the current policy, the learner counts those steps and :meth:`~SymmetrySearch.report_evaluation` s each
+    mean return; ``V`` is the bias-corrected EMA of a point's evaluations and the search moves only on an
+    evaluation iteration, once every due evaluation is in. Any fresh estimate of a point's return under the current
+    policy may be reported there (e.g. the critic's value at the initial state, which costs no env steps).
+
+* **Unvisited candidates** (never valued) are *optimistic*: in the greedy branch an unvisited candidate counts as
   better than any visited one, so every neighbour is tried once before the search exploits. There is no
-  accidental zero: a value is ``None`` until a reward is reported.
+  accidental zero: a value is ``None`` until a return is reported.
 * **Choice.** With probability ``epsilon`` the step explores: a candidate uniformly at random. Otherwise it is
   greedy: uniformly at random among the unvisited candidates if there are any, else among those of maximal value.
   Every random draw comes from one seeded ``numpy.random.Generator``; ``epsilon = 0`` is pure greedy and
   ``epsilon = 1`` uniform.
-* **Ablations** (paper section 5), each one argument: ``unstructured=True`` (the candidates are every point of the
-  space), ``K = 1, 3, 5`` (via :class:`~symdesign.lattice.SymmetrySpace`), ``fixed=True`` (no search: the start
-  point is kept).
+* **Ablations** (paper section 5), each one argument: ``candidates="subgroups"`` (the paper's unstructured
+  ablation: every subgroup is a candidate, 10 for Dih_4; ``unstructured=True`` means the same),
+  ``candidates="points"`` (every point of the K-midpoint space), ``K = 1, 3, 5`` (via
+  :class:`~symdesign.lattice.SymmetrySpace`), ``fixed=True`` (no search: the start point is kept).
 
 Examples
 --------
@@ -34,13 +49,15 @@ Examples
 ...     _ = search.step()
 >>> search.current
 H_{2,0}
+>>> search.summary().final, search.summary().points
+(H_{2,0}, 9)
 """
 
 from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -48,13 +65,30 @@ import numpy as np
 
 from .group import Dihedral
 from .lattice import Point, SymmetrySpace
+from .validation import check_flag, check_int, check_real, check_seed, rng_from_state, rng_state
 
-__all__ = ["ESTIMATORS", "SearchRecord", "SymmetrySearch", "ema_update", "ema_value", "epsilon_greedy", "greedy_pool"]
+__all__ = [
+    "CANDIDATES",
+    "ESTIMATORS",
+    "SearchRecord",
+    "SearchSummary",
+    "SymmetrySearch",
+    "ema_update",
+    "ema_value",
+    "epsilon_greedy",
+    "greedy_pool",
+    "summarize",
+    "trend_slope",
+    "trend_value",
+]
 
-#: The value estimators accepted by :class:`SymmetrySearch`.
-ESTIMATORS = ("latest", "ema")
+#: The value estimators accepted by :class:`SymmetrySearch` (see the module docstring for their rules and costs).
+ESTIMATORS = ("latest", "ema", "trend", "neighbours")
 
-_FORMAT = "symdesign.SymmetrySearch/1"
+#: The candidate rules accepted by :class:`SymmetrySearch`: ``Neighbor(current)``, every subgroup, every point.
+CANDIDATES = ("neighbours", "subgroups", "points")
+
+_FORMAT = "symdesign.SymmetrySearch/2"
 
 
 @dataclass(frozen=True)
@@ -68,7 +102,7 @@ class SearchRecord:
     point : Subgroup or Midpoint
         The point chosen.
     value : float or None
-        Its value at the moment it was chosen (``None`` if it had never been reported).
+        Its value at the moment it was chosen (``None`` if it had never been valued).
 
     Examples
     --------
@@ -82,98 +116,69 @@ class SearchRecord:
     value: float | None
 
 
+@dataclass(frozen=True)
+class SearchSummary:
+    """What a run's search did, for a report: see :func:`summarize`.
+
+    Parameters
+    ----------
+    points : int
+        How many distinct points were held.
+    held : tuple of (point, int)
+        Each point held and for how many iterations, in the order of first visit.
+    switches : int
+        How many steps changed the point.
+    settled_at : int
+        The first iteration of the final stretch on :attr:`final`.
+    final : Subgroup or Midpoint
+        The point held last.
+
+    Examples
+    --------
+    >>> from symdesign.group import Dihedral
+    >>> H = Dihedral(4).trivial
+    >>> SearchSummary(1, ((H, 3),), 0, 0, H).held
+    ((H_4, 3),)
+    """
+
+    points: int
+    held: tuple[tuple[Point, int], ...]
+    switches: int
+    settled_at: int
+    final: Point
+
+
 # ----------------------------------------------------------------------------------------------------------------
 # small pure helpers
 
 
-def _check_real(x: object, name: str) -> float:
-    """``float(x)`` for a real number (not a bool); a ``TypeError`` naming ``name`` otherwise.
+def _check_choice(value: object, name: str, choices: tuple[str, ...]) -> str:
+    """Validate a name among ``choices``.
 
-    >>> _check_real(0.5, "epsilon")
-    0.5
-    """
-    if isinstance(x, bool) or not isinstance(x, numbers.Real):
-        raise TypeError(f"{name} must be a real number, got {x!r} of type {type(x).__name__}")
-    return float(x)
-
-
-def _check_epsilon(epsilon: object) -> float:
-    """Validate the exploration rate, a number in ``[0, 1]``.
-
-    >>> _check_epsilon(0.01)
-    0.01
-    """
-    eps = _check_real(epsilon, "epsilon")
-    if not 0.0 <= eps <= 1.0:
-        raise ValueError(f"epsilon must lie in [0, 1], got {eps}")
-    return eps
-
-
-def _check_decay(ema_decay: object) -> float:
-    """Validate the EMA decay, a number strictly between 0 and 1.
-
-    >>> _check_decay(0.9)
-    0.9
-    """
-    d = _check_real(ema_decay, "ema_decay")
-    if not 0.0 < d < 1.0:
-        raise ValueError(f"ema_decay must lie strictly between 0 and 1, got {d}")
-    return d
-
-
-def _check_estimator(estimator: object) -> str:
-    """Validate the value estimator's name.
-
-    >>> _check_estimator("ema")
+    >>> _check_choice("ema", "estimator", ESTIMATORS)
     'ema'
     """
-    if not isinstance(estimator, str) or estimator not in ESTIMATORS:
-        raise ValueError(f"estimator must be one of {ESTIMATORS}, got {estimator!r}")
-    return estimator
+    if not isinstance(value, str) or value not in choices:
+        raise ValueError(f"{name} must be one of {choices}, got {value!r}")
+    return value
 
 
-def _check_flag(flag: object, name: str) -> bool:
-    """Validate a boolean switch.
-
-    >>> _check_flag(np.bool_(True), "fixed")
-    True
-    """
-    if not isinstance(flag, (bool, np.bool_)):
-        raise TypeError(f"{name} must be a bool, got {flag!r} of type {type(flag).__name__}")
-    return bool(flag)
-
-
-def _check_seed(seed: object) -> int | None:
-    """Validate the seed: ``None`` (fresh OS entropy) or an int ``>= 0``.
-
-    >>> _check_seed(3)
-    3
-    """
-    if seed is None:
-        return None
-    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
-        raise TypeError(f"seed must be None or an int >= 0, got {seed!r} of type {type(seed).__name__}")
-    if seed < 0:
-        raise ValueError(f"seed must be None or an int >= 0, got {seed}")
-    return int(seed)
-
-
-def _check_reward(mean_reward: object) -> float:
-    """Validate a reported mean reward: a finite real number (a 0-d array or tensor is accepted).
+def _check_reward(mean_reward: object, name: str = "mean_reward") -> float:
+    """Validate a reported mean return: a finite real number (a 0-d array or tensor is accepted).
 
     >>> _check_reward(np.float32(1.5))
     1.5
     """
     if isinstance(mean_reward, (bool, np.bool_, str, bytes)):
-        raise TypeError(f"mean_reward must be a real number, got {mean_reward!r}")
+        raise TypeError(f"{name} must be a real number, got {mean_reward!r}")
     if not isinstance(mean_reward, numbers.Real) and tuple(getattr(mean_reward, "shape", (None,))) != ():
-        raise TypeError(f"mean_reward must be a real number, got {type(mean_reward).__name__}")
+        raise TypeError(f"{name} must be a real number, got {type(mean_reward).__name__}")
     try:
         r = float(mean_reward)  # type: ignore[arg-type]
     except (TypeError, ValueError) as err:
-        raise TypeError(f"mean_reward must be a real number, got {type(mean_reward).__name__}") from err
+        raise TypeError(f"{name} must be a real number, got {type(mean_reward).__name__}") from err
     if not math.isfinite(r):
-        raise ValueError(f"mean_reward must be finite, got {r}")
+        raise ValueError(f"{name} must be finite, got {r}")
     return r
 
 
@@ -223,6 +228,68 @@ def ema_value(m: float, count: int, decay: float) -> float:
     return m / (1.0 - decay**count)
 
 
+def trend_slope(window: Sequence[tuple[int, Point, float]]) -> float:
+    """The common training trend: the least-squares slope of the return against the iteration, within points.
+
+    Each point's returns are centred on their own means (the point's quality drops out), and one slope is fitted to
+    all points together: ``b = sum (t - mean_p t)(r - mean_p r) / sum (t - mean_p t) ** 2``. If no point has two
+    reports at different iterations, the slope of all the returns together is used; ``0.0`` if that is undefined too.
+
+    Parameters
+    ----------
+    window : sequence of (iteration, point, return)
+        The recent reports.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> from symdesign.group import Dihedral
+    >>> G = Dihedral(4); a, b = G.trivial, G.subgroup("K_0")
+    >>> trend_slope([(0, a, 0.0), (1, a, 1.0), (2, b, 10.0), (3, b, 11.0)])  # each point rises 1 per iteration
+    1.0
+    >>> trend_slope([(0, a, 0.0), (1, b, 2.0)]), trend_slope([(0, a, 5.0)])  # pooled, then undefined
+    (2.0, 0.0)
+    """
+    if len(window) < 2:
+        return 0.0
+    groups: dict[Point, list[tuple[float, float]]] = {}
+    for t, p, r in window:
+        groups.setdefault(p, []).append((float(t), r))
+    within = [np.asarray(rows) for rows in groups.values()]
+    slope = _centred_slope([rows[:, 0] - rows[:, 0].mean() for rows in within],
+                           [rows[:, 1] - rows[:, 1].mean() for rows in within])
+    if slope is not None:
+        return slope
+    pooled = np.asarray([(float(t), r) for t, _, r in window])
+    slope = _centred_slope([pooled[:, 0] - pooled[:, 0].mean()], [pooled[:, 1] - pooled[:, 1].mean()])
+    return 0.0 if slope is None else slope
+
+
+def _centred_slope(ts: Sequence[np.ndarray], rs: Sequence[np.ndarray]) -> float | None:
+    """``sum t r / sum t ** 2`` over centred iterations ``ts`` and returns ``rs``; ``None`` if ``sum t ** 2 == 0``.
+
+    >>> _centred_slope([np.array([-1.0, 1.0])], [np.array([-2.0, 2.0])])
+    2.0
+    """
+    den = sum(float(t @ t) for t in ts)
+    return None if den == 0.0 else sum(float(t @ r) for t, r in zip(ts, rs)) / den
+
+
+def trend_value(mean_return: float, mean_iteration: float, slope: float, iteration: int) -> float:
+    """A point's return carried forward to ``iteration`` along the trend: ``mean_return + slope (iteration -
+    mean_iteration)``.
+
+    Examples
+    --------
+    >>> trend_value(10.0, 4.0, 0.5, 10)  # measured around iteration 4, the trend has risen 3 since
+    13.0
+    """
+    return mean_return + slope * (iteration - mean_iteration)
+
+
 def greedy_pool(values: Sequence[float | None]) -> tuple[int, ...]:
     """The indices the greedy branch picks from: the unvisited (``None``) ones if any, else those of maximal value.
 
@@ -260,21 +327,28 @@ def epsilon_greedy(rng: np.random.Generator, values: Sequence[float | None], eps
     return pool[int(rng.integers(len(pool)))]
 
 
-def _rng_from_state(state: dict[str, Any]) -> np.random.Generator:
-    """A ``Generator`` whose bit generator is restored from ``state`` (``bit_generator.state``).
+def summarize(history: Sequence[SearchRecord]) -> SearchSummary:
+    """Search statistics of a :attr:`SymmetrySearch.history`: distinct points, iterations held per point, switches.
 
-    >>> g = np.random.default_rng(1); s = g.bit_generator.state
-    >>> _rng_from_state(s).random() == g.random()
-    True
+    Every record counts as one iteration held (the last one is the point being trained on now).
+
+    Examples
+    --------
+    >>> from symdesign.group import Dihedral
+    >>> G = Dihedral(4); a, b = G.trivial, G.subgroup("K_0")
+    >>> s = summarize([SearchRecord(i, p, None) for i, p in enumerate([a, b, a, b, b, b])])
+    >>> s.points, s.held, s.switches, s.settled_at, s.final
+    (2, ((H_4, 2), (K_0, 4)), 3, 3, K_0)
     """
-    if not isinstance(state, dict) or not isinstance(state.get("bit_generator"), str):
-        raise ValueError("state_dict['rng'] must be a numpy bit_generator.state dict")
-    cls = getattr(np.random, state["bit_generator"], None)
-    if not (isinstance(cls, type) and issubclass(cls, np.random.BitGenerator)):
-        raise ValueError(f"state_dict['rng'] names an unknown bit generator {state['bit_generator']!r}")
-    bit_generator = cls()
-    bit_generator.state = state
-    return np.random.Generator(bit_generator)
+    if not history:
+        raise ValueError("history must be non-empty")
+    held: dict[Point, int] = {}
+    for rec in history:
+        held[rec.point] = held.get(rec.point, 0) + 1
+    points = [rec.point for rec in history]
+    changes = [i for i in range(1, len(points)) if points[i] != points[i - 1]]
+    settled = history[changes[-1]].iteration if changes else history[0].iteration
+    return SearchSummary(len(held), tuple(held.items()), len(changes), settled, points[-1])
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -293,26 +367,37 @@ class SymmetrySearch:
         Seed of the ``numpy.random.Generator`` that makes every random choice.
     start : Subgroup or Midpoint, optional
         The start point; ``None`` means the trivial group ``space.group.trivial`` (the paper's ``{e}``).
-    estimator : {"latest", "ema"}
-        ``"latest"``: the latest mean reward reported for a point (the paper). ``"ema"``: exponential moving average
-        with Adam-style bias correction.
+    estimator : {"latest", "ema", "trend", "neighbours"}
+        How a point is valued (see the module docstring): the paper's latest return, a bias-corrected EMA, the
+        trend-carried EMA (no extra env steps), or fresh evaluations of every candidate (the published code's rule).
     ema_decay : float
-        ``d`` of the ``"ema"`` estimator, strictly between 0 and 1.
+        ``d`` of the EMAs of ``"ema"``, ``"trend"`` and ``"neighbours"``, strictly between 0 and 1.
+    candidates : {"neighbours", "subgroups", "points"}
+        What :meth:`step` chooses from: ``Neighbor(current)``, every subgroup of the group (the paper's unstructured
+        ablation) or every point of the space.
     unstructured : bool
-        Ablation: the candidates are every point of the space instead of ``Neighbor(current)``.
+        Compatibility switch for ``candidates="subgroups"``.
     fixed : bool
         Ablation: no search; the candidates are ``(current,)`` and :meth:`step` keeps the start point.
+    trend_window : int
+        How many recent reports ``"trend"`` fits its slope to (``>= 2``).
+    evaluate_every : int
+        ``"neighbours"``: the candidates are evaluated, and the search moves, every this many iterations (``>= 1``).
+    evaluation_episodes : int
+        ``"neighbours"``: how many complete episodes of the current policy the learner runs per candidate (``>= 1``);
+        the search only passes it on.
 
     Attributes
     ----------
     space : SymmetrySpace
-    epsilon, estimator, ema_decay, unstructured, fixed
-        The settings above.
+    epsilon, estimator, ema_decay, candidate_rule, fixed, trend_window, evaluate_every, evaluation_episodes
+        The settings above (``candidate_rule`` is the ``candidates`` argument).
 
     Notes
     -----
     An unvisited candidate counts as better than any visited one in the greedy branch (see the module docstring);
-    ties are broken uniformly at random. The start is recorded in :attr:`history` as iteration 0.
+    ties are broken uniformly at random. The start is recorded in :attr:`history` as iteration 0. A report belongs
+    to the current :attr:`iteration` (the number of steps so far).
 
     Examples
     --------
@@ -337,39 +422,82 @@ class SymmetrySearch:
         start: Point | None = None,
         estimator: str = "latest",
         ema_decay: float = 0.9,
+        candidates: str = "neighbours",
         unstructured: bool = False,
         fixed: bool = False,
+        trend_window: int = 100,
+        evaluate_every: int = 1,
+        evaluation_episodes: int = 20,
     ) -> None:
         if not isinstance(space, SymmetrySpace):
             raise TypeError(f"space must be a SymmetrySpace, got {type(space).__name__}")
         self.space = space
-        self._configure(epsilon, estimator, ema_decay, unstructured, fixed)
-        self._rng = np.random.default_rng(_check_seed(seed))
+        candidates = _check_choice(candidates, "candidates", CANDIDATES)
+        if check_flag(unstructured, "unstructured"):
+            if candidates not in ("neighbours", "subgroups"):
+                raise ValueError(f"unstructured=True means candidates='subgroups'; got candidates={candidates!r}")
+            candidates = "subgroups"
+        self._configure({"epsilon": epsilon, "estimator": estimator, "ema_decay": ema_decay, "candidates": candidates,
+                         "fixed": fixed, "trend_window": trend_window, "evaluate_every": evaluate_every,
+                         "evaluation_episodes": evaluation_episodes})
+        self._rng = np.random.default_rng(check_seed(seed))
         start = space.group.trivial if start is None else space.check_point(start, "start")
         self._start: Point = start
         self._current: Point = start
         self._iteration = 0
-        # per point: [count, latest reward, uncorrected EMA]
-        self._stats: dict[Point, tuple[int, float, float]] = {}
+        # training reports per point: (count, latest, uncorrected EMA of the return, uncorrected EMA of the iteration)
+        self._stats: dict[Point, tuple[int, float, float, float]] = {}
+        # evaluations per point ("neighbours"): (count, latest, uncorrected EMA, iteration of the latest)
+        self._evaluations: dict[Point, tuple[int, float, float, int]] = {}
+        # the last trend_window training reports (iteration, point, return) and their trend slope
+        self._window: list[tuple[int, Point, float]] = []
+        self._slope = 0.0
         self._history: list[SearchRecord] = [SearchRecord(0, start, None)]
 
-    def _configure(self, epsilon: object, estimator: object, ema_decay: object, unstructured: object,
-                   fixed: object) -> None:
-        epsilon = _check_epsilon(epsilon)
-        estimator = _check_estimator(estimator)
-        ema_decay = _check_decay(ema_decay)
-        unstructured = _check_flag(unstructured, "unstructured")
-        fixed = _check_flag(fixed, "fixed")
-        if unstructured and fixed:
-            raise ValueError("unstructured and fixed are exclusive ablations; set at most one of them")
+    def _configure(self, settings: Mapping[str, object]) -> None:
+        epsilon = check_real(settings["epsilon"], "epsilon", low=0, high=1)
+        estimator = _check_choice(settings["estimator"], "estimator", ESTIMATORS)
+        ema_decay = check_real(settings["ema_decay"], "ema_decay", low=0, high=1, low_open=True, high_open=True)
+        candidates = _check_choice(settings["candidates"], "candidates", CANDIDATES)
+        fixed = check_flag(settings["fixed"], "fixed")
+        trend_window = check_int(settings["trend_window"], "trend_window", low=2)
+        evaluate_every = check_int(settings["evaluate_every"], "evaluate_every", low=1)
+        evaluation_episodes = check_int(settings["evaluation_episodes"], "evaluation_episodes", low=1)
+        if candidates != "neighbours" and fixed:
+            raise ValueError(f"candidates={candidates!r} (unstructured) and fixed are exclusive ablations; "
+                             "set at most one of them")
         self.epsilon, self.estimator, self.ema_decay = epsilon, estimator, ema_decay
-        self.unstructured, self.fixed = unstructured, fixed
+        self.candidate_rule, self.fixed, self.trend_window = candidates, fixed, trend_window
+        self.evaluate_every, self.evaluation_episodes = evaluate_every, evaluation_episodes
+
+    def _settings(self) -> dict[str, Any]:
+        return {
+            "epsilon": self.epsilon,
+            "estimator": self.estimator,
+            "ema_decay": self.ema_decay,
+            "candidates": self.candidate_rule,
+            "fixed": self.fixed,
+            "trend_window": self.trend_window,
+            "evaluate_every": self.evaluate_every,
+            "evaluation_episodes": self.evaluation_episodes,
+        }
 
     def __repr__(self) -> str:
         return (
             f"SymmetrySearch({self.space!r}, current={self._current.name}, iteration={self._iteration}, "
             f"epsilon={self.epsilon}, estimator={self.estimator!r})"
         )
+
+    @property
+    def unstructured(self) -> bool:
+        """Whether the candidates ignore the lattice (``candidates`` is ``"subgroups"`` or ``"points"``).
+
+        >>> from symdesign.group import Dihedral
+        >>> from symdesign.lattice import SymmetrySpace
+        >>> SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), unstructured=True).candidate_rule
+        'subgroups'
+        """
+        return self.candidate_rule != "neighbours"
 
     @property
     def current(self) -> Point:
@@ -415,11 +543,21 @@ class SymmetrySearch:
         """
         return list(self._history)
 
+    def summary(self) -> SearchSummary:
+        """:func:`summarize` of :attr:`history`: distinct points, iterations held per point, switches.
+
+        >>> from symdesign.group import Dihedral
+        >>> from symdesign.lattice import SymmetrySpace
+        >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), fixed=True); _ = s.step(); s.summary().held
+        ((H_4, 2),)
+        """
+        return summarize(self._history)
+
     def candidates(self) -> tuple[Point, ...]:
         """The points :meth:`step` chooses from, sorted by :attr:`name`.
 
-        ``Neighbor(current)`` (the current point included); every point of the space when ``unstructured``;
-        ``(current,)`` when ``fixed``.
+        ``Neighbor(current)`` (the current point included); every subgroup for ``candidates="subgroups"``; every
+        point of the space for ``candidates="points"``; ``(current,)`` when ``fixed``.
 
         Examples
         --------
@@ -428,17 +566,21 @@ class SymmetrySearch:
         >>> G = Dihedral(4)
         >>> SymmetrySearch(SymmetrySpace(G, K=1), start=G.subgroup("K_0")).candidates()
         (H_4, H_{2,0}, K_0)
-        >>> len(SymmetrySearch(SymmetrySpace(G, K=3), unstructured=True).candidates())
+        >>> len(SymmetrySearch(SymmetrySpace(G, K=3), candidates="subgroups").candidates())
+        10
+        >>> len(SymmetrySearch(SymmetrySpace(G, K=3), candidates="points").candidates())
         40
         """
         if self.fixed:
             return (self._current,)
-        if self.unstructured:
+        if self.candidate_rule == "subgroups":
+            return _sorted_points(self.space.group.subgroups())
+        if self.candidate_rule == "points":
             return _sorted_points(self.space.points)
         return _sorted_points(self.space.neighbors(self._current))
 
     def report(self, point: Point, mean_reward: float) -> None:
-        """Update the value of ``point`` with the mean episode reward of a batch collected under it.
+        """Record the mean return of the complete episodes of a training batch collected under ``point``.
 
         Parameters
         ----------
@@ -457,11 +599,62 @@ class SymmetrySearch:
         """
         point = self.space.check_point(point, "point")
         r = _check_reward(mean_reward)
-        count, _, m = self._stats.get(point, (0, 0.0, 0.0))
-        self._stats[point] = (count + 1, r, ema_update(m, r, self.ema_decay))
+        count, _, m, mt = self._stats.get(point, (0, 0.0, 0.0, 0.0))
+        d = self.ema_decay
+        self._stats[point] = (count + 1, r, ema_update(m, r, d), ema_update(mt, float(self._iteration), d))
+        self._window = [*self._window, (self._iteration, point, r)][-self.trend_window:]
+        self._slope = trend_slope(self._window)
+
+    def evaluation_due(self) -> tuple[Point, ...]:
+        """The candidates the learner must evaluate now (``"neighbours"`` only), before :meth:`step`.
+
+        On an evaluation iteration (``iteration % evaluate_every == 0``) these are the candidates not yet evaluated
+        in it; otherwise, and for the other estimators or ``fixed``, none. The learner runs
+        :attr:`evaluation_episodes` complete episodes of its current policy under each, counts their steps in its
+        budget, and passes each mean return to :meth:`report_evaluation`.
+
+        Examples
+        --------
+        >>> from symdesign.group import Dihedral
+        >>> from symdesign.lattice import SymmetrySpace
+        >>> G = Dihedral(4)
+        >>> s = SymmetrySearch(SymmetrySpace(G, K=1), estimator="neighbours", start=G.subgroup("K_0"))
+        >>> s.evaluation_due()
+        (H_4, H_{2,0}, K_0)
+        >>> s.report_evaluation(G.trivial, 1.0); s.evaluation_due()
+        (H_{2,0}, K_0)
+        """
+        if self.estimator != "neighbours" or self.fixed or self._iteration % self.evaluate_every:
+            return ()
+        return tuple(p for p in self.candidates() if self._evaluations.get(p, (0, 0.0, 0.0, -1))[3] != self._iteration)
+
+    def report_evaluation(self, point: Point, mean_reward: float) -> None:
+        """Record a fresh evaluation of ``point`` under the current policy (``estimator="neighbours"``).
+
+        Parameters
+        ----------
+        point : Subgroup or Midpoint
+            A point of this search's space (usually one of :meth:`evaluation_due`).
+        mean_reward : float
+            The mean return of :attr:`evaluation_episodes` complete episodes (or another fresh estimate of it).
+
+        Examples
+        --------
+        >>> from symdesign.group import Dihedral
+        >>> from symdesign.lattice import SymmetrySpace
+        >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), estimator="neighbours")
+        >>> s.report_evaluation(s.current, 3.0); s.value(s.current)
+        3.0
+        """
+        if self.estimator != "neighbours":
+            raise ValueError(f"report_evaluation needs estimator='neighbours', not {self.estimator!r}")
+        point = self.space.check_point(point, "point")
+        r = _check_reward(mean_reward)
+        count, _, m, _ = self._evaluations.get(point, (0, 0.0, 0.0, 0))
+        self._evaluations[point] = (count + 1, r, ema_update(m, r, self.ema_decay), self._iteration)
 
     def value(self, point: Point) -> float | None:
-        """The current value of ``point`` under the estimator, ``None`` if it was never reported.
+        """The current value of ``point`` under the estimator, ``None`` if it was never valued.
 
         Examples
         --------
@@ -476,14 +669,22 @@ class SymmetrySearch:
         2.0
         """
         point = self.space.check_point(point, "point")
+        if self.estimator == "neighbours":
+            evaluation = self._evaluations.get(point)
+            return None if evaluation is None else ema_value(evaluation[2], evaluation[0], self.ema_decay)
         stats = self._stats.get(point)
         if stats is None:
             return None
-        count, latest, m = stats
-        return latest if self.estimator == "latest" else ema_value(m, count, self.ema_decay)
+        count, latest, m, mt = stats
+        if self.estimator == "latest":
+            return latest
+        mean = ema_value(m, count, self.ema_decay)
+        if self.estimator == "ema":
+            return mean
+        return trend_value(mean, ema_value(mt, count, self.ema_decay), self._slope, self._iteration)
 
     def visit_count(self, point: Point) -> int:
-        """How many rewards were reported for ``point``.
+        """How many training returns were reported for ``point``.
 
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
@@ -491,10 +692,10 @@ class SymmetrySearch:
         1
         """
         point = self.space.check_point(point, "point")
-        return self._stats.get(point, (0, 0.0, 0.0))[0]
+        return self._stats.get(point, (0,))[0]
 
     def best(self) -> Point | None:
-        """The reported point of highest value (first by name on ties), ``None`` before any report.
+        """The valued point of highest value (first by name on ties), ``None`` before any value.
 
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
@@ -502,13 +703,17 @@ class SymmetrySearch:
         >>> s.report(G.trivial, 1.0); s.report(G.subgroup("K_0"), 3.0); s.best()
         K_0
         """
-        visited = _sorted_points(list(self._stats))
+        valued = self._evaluations if self.estimator == "neighbours" else self._stats
+        visited = _sorted_points(list(valued))
         if not visited:
             return None
         return max(visited, key=lambda p: self.value(p))  # max keeps the first of equal values
 
     def step(self) -> Point:
         """Choose the next point epsilon-greedily among :meth:`candidates`, make it current, record it and return it.
+
+        With ``estimator="neighbours"`` every :meth:`evaluation_due` must be reported first (a ``RuntimeError``
+        otherwise), and between evaluation iterations the step keeps the current point.
 
         Examples
         --------
@@ -521,9 +726,17 @@ class SymmetrySearch:
         >>> s.step(), s.history[-1]
         (K_0, SearchRecord(iteration=1, point=K_0, value=2.0))
         """
-        candidates = self.candidates()
-        values = [self.value(p) for p in candidates]
-        index = epsilon_greedy(self._rng, values, self.epsilon)
+        due = self.evaluation_due()
+        if due:
+            raise RuntimeError(f"evaluations are due for {[p.name for p in due]}: report_evaluation them before step()")
+        if self.estimator == "neighbours" and self._iteration % self.evaluate_every:
+            candidates: tuple[Point, ...] = (self._current,)
+            values = [self.value(self._current)]
+            index = 0
+        else:
+            candidates = self.candidates()
+            values = [self.value(p) for p in candidates]
+            index = epsilon_greedy(self._rng, values, self.epsilon)
         self._current = candidates[index]
         self._iteration += 1
         self._history.append(SearchRecord(self._iteration, self._current, values[index]))
@@ -540,7 +753,9 @@ class SymmetrySearch:
         dict
             Keys ``format``, ``space`` (``n``, ``layout``, ``K``), ``settings``, ``start``, ``current``,
             ``iteration``, ``rng`` (``bit_generator.state``), ``stats`` (per point name: ``count``, ``latest``,
-            ``ema``, the uncorrected average) and ``history`` (``[iteration, name, value]`` rows).
+            ``ema`` and ``ema_iteration``, the uncorrected averages of the return and of its iteration),
+            ``evaluations`` (per point name: ``count``, ``latest``, ``ema``, ``iteration``), ``window``
+            (``[iteration, name, return]`` rows of the trend) and ``history`` (``[iteration, name, value]`` rows).
 
         Examples
         --------
@@ -549,27 +764,27 @@ class SymmetrySearch:
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=3)); s.report(s.current, 1.0); _ = s.step()
         >>> d = json.loads(json.dumps(s.state_dict()))
-        >>> d["space"], d["stats"]
-        ({'n': 4, 'layout': 'plus', 'K': 3}, {'H_4': {'count': 1, 'latest': 1.0, 'ema': 0.1}})
+        >>> d["space"], d["window"]
+        ({'n': 4, 'layout': 'plus', 'K': 3}, [[0, 'H_4', 1.0]])
+        >>> d["stats"]
+        {'H_4': {'count': 1, 'latest': 1.0, 'ema': 0.1, 'ema_iteration': 0.0}}
         """
+        def by_name(stats: dict[Point, tuple]) -> list[tuple[Point, tuple]]:
+            return sorted(stats.items(), key=lambda kv: kv[0].name)
+
         return {
             "format": _FORMAT,
             "space": {"n": self.space.group.n, "layout": self.space.group.layout, "K": self.space.K},
-            "settings": {
-                "epsilon": self.epsilon,
-                "estimator": self.estimator,
-                "ema_decay": self.ema_decay,
-                "unstructured": self.unstructured,
-                "fixed": self.fixed,
-            },
+            "settings": self._settings(),
             "start": self._start.name,
             "current": self._current.name,
             "iteration": self._iteration,
-            "rng": self._rng.bit_generator.state,
-            "stats": {
-                p.name: {"count": c, "latest": latest, "ema": m}
-                for p, (c, latest, m) in sorted(self._stats.items(), key=lambda kv: kv[0].name)
-            },
+            "rng": rng_state(self._rng),
+            "stats": {p.name: {"count": c, "latest": latest, "ema": m, "ema_iteration": mt}
+                      for p, (c, latest, m, mt) in by_name(self._stats)},
+            "evaluations": {p.name: {"count": c, "latest": latest, "ema": m, "iteration": i}
+                            for p, (c, latest, m, i) in by_name(self._evaluations)},
+            "window": [[t, p.name, r] for t, p, r in self._window],
             "history": [[rec.iteration, rec.point.name, rec.value] for rec in self._history],
         }
 
@@ -600,7 +815,8 @@ class SymmetrySearch:
     def load_state_dict(self, state: dict[str, Any]) -> None:
         """Restore a :meth:`state_dict` exactly (settings included): the search then continues as if uninterrupted.
 
-        The state must come from a search over an equal space (same ``n``, layout and ``K``).
+        The state must come from a search over an equal space (same ``n``, layout and ``K``); every field is
+        validated (a ``ValueError`` names the bad one) and a failed load leaves the search unchanged.
 
         Examples
         --------
@@ -621,25 +837,102 @@ class SymmetrySearch:
             ours = {"n": self.space.group.n, "layout": self.space.group.layout, "K": self.space.K}
             if dict(space) != ours:
                 raise ValueError(f"state_dict is for the space {space}, not this search's {ours}")
-            settings = state["settings"]
+            settings = {key: state["settings"][key] for key in self._settings()}
             parse = self.space.point
             start, current = parse(state["start"]), parse(state["current"])
-            iteration = state["iteration"]
-            if isinstance(iteration, bool) or not isinstance(iteration, int) or iteration < 0:
-                raise ValueError(f"state_dict['iteration'] must be an int >= 0, got {iteration!r}")
-            rng = _rng_from_state(state["rng"])
-            stats = {}
-            for name, s in state["stats"].items():
-                count = s["count"]
-                if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-                    raise ValueError(f"state_dict['stats'][{name!r}]['count'] must be an int >= 1, got {count!r}")
-                stats[parse(name)] = (count, _check_reward(s["latest"]), _check_reward(s["ema"]))
-            history = [SearchRecord(int(i), parse(name), None if v is None else float(v))
-                       for i, name, v in state["history"]]
-            self._configure(settings["epsilon"], settings["estimator"], settings["ema_decay"],
-                            settings["unstructured"], settings["fixed"])
+            iteration = check_int(state["iteration"], "state_dict['iteration']", low=0)
+            rng = rng_from_state(state["rng"], "state_dict['rng']")
+            stats = {parse(name): _load_stats(s, f"state_dict['stats'][{name!r}]", iteration)
+                     for name, s in state["stats"].items()}
+            evaluations = {parse(name): _load_evaluation(s, f"state_dict['evaluations'][{name!r}]", iteration)
+                           for name, s in state["evaluations"].items()}
+            history = _load_history(state["history"], parse, start, current, iteration)
+            window = _load_window(state["window"], parse, iteration)
+            probe = SymmetrySearch(self.space)
+            probe._configure(settings)
+            if len(window) > probe.trend_window:
+                raise ValueError(f"state_dict['window'] holds {len(window)} rows, more than trend_window = "
+                                 f"{probe.trend_window}")
         except KeyError as err:
             raise ValueError(f"state_dict is missing the key {err.args[0]!r}") from err
+        self._configure(settings)
         self._rng = rng
         self._start, self._current, self._iteration = start, current, iteration
-        self._stats, self._history = stats, history
+        self._stats, self._evaluations, self._history = stats, evaluations, history
+        self._window, self._slope = window, trend_slope(window)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# loading a state_dict: each helper validates one field and names it
+
+
+def _load_stats(s: Mapping[str, Any], name: str, iteration: int) -> tuple[int, float, float, float]:
+    """One point's training statistics from a state dict.
+
+    >>> _load_stats({"count": 1, "latest": 2.0, "ema": 0.2, "ema_iteration": 0.0}, "s", 0)
+    (1, 2.0, 0.2, 0.0)
+    """
+    return (check_int(s["count"], f"{name}['count']", low=1), check_real(s["latest"], f"{name}['latest']"),
+            check_real(s["ema"], f"{name}['ema']"),
+            check_real(s["ema_iteration"], f"{name}['ema_iteration']", low=0, high=iteration))
+
+
+def _load_evaluation(s: Mapping[str, Any], name: str, iteration: int) -> tuple[int, float, float, int]:
+    """One point's evaluation statistics from a state dict.
+
+    >>> _load_evaluation({"count": 1, "latest": 2.0, "ema": 0.2, "iteration": 0}, "e", 0)
+    (1, 2.0, 0.2, 0)
+    """
+    return (check_int(s["count"], f"{name}['count']", low=1), check_real(s["latest"], f"{name}['latest']"),
+            check_real(s["ema"], f"{name}['ema']"), check_int(s["iteration"], f"{name}['iteration']", low=0,
+                                                              high=iteration))
+
+
+def _load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, current: Point,
+                  iteration: int) -> list[SearchRecord]:
+    """The history from its state-dict rows: iterations ``0, 1, ..., iteration``, from ``start`` to ``current``.
+
+    >>> from symdesign.group import Dihedral
+    >>> from symdesign.lattice import SymmetrySpace
+    >>> S = SymmetrySpace(Dihedral(4), K=1); H = S.group.trivial
+    >>> _load_history([[0, "H_4", None]], S.point, H, H, 0)
+    [SearchRecord(iteration=0, point=H_4, value=None)]
+    """
+    if not isinstance(rows, (list, tuple)) or not rows:
+        raise ValueError("state_dict['history'] must be a non-empty list of [iteration, name, value] rows")
+    history = []
+    for i, row in enumerate(rows):
+        if not isinstance(row, (list, tuple)) or len(row) != 3:
+            raise ValueError(f"state_dict['history'][{i}] must be an [iteration, name, value] row, got {row!r}")
+        it, name, value = row
+        if check_int(it, f"state_dict['history'][{i}] iteration") != i:
+            raise ValueError(f"state_dict['history'][{i}] has iteration {it}; the history's iterations must be "
+                             f"0, 1, 2, ...")
+        value = None if value is None else check_real(value, f"state_dict['history'][{i}] value")
+        history.append(SearchRecord(i, parse(name), value))
+    if len(history) != iteration + 1:
+        raise ValueError(f"state_dict['history'] has {len(history)} rows; iteration = {iteration} needs "
+                         f"{iteration + 1}")
+    if history[0].point != start or history[-1].point != current:
+        raise ValueError("state_dict['history'] must run from state_dict['start'] to state_dict['current']")
+    return history
+
+
+def _load_window(rows: Sequence[Sequence[Any]], parse: Any, iteration: int) -> list[tuple[int, Point, float]]:
+    """The trend window from its state-dict rows: iterations non-decreasing, none after ``iteration``.
+
+    >>> from symdesign.group import Dihedral
+    >>> from symdesign.lattice import SymmetrySpace
+    >>> _load_window([[0, "H_4", 1.5]], SymmetrySpace(Dihedral(4), K=1).point, 0)
+    [(0, H_4, 1.5)]
+    """
+    if not isinstance(rows, (list, tuple)):
+        raise ValueError("state_dict['window'] must be a list of [iteration, name, return] rows")
+    window = []
+    for i, row in enumerate(rows):
+        if not isinstance(row, (list, tuple)) or len(row) != 3:
+            raise ValueError(f"state_dict['window'][{i}] must be an [iteration, name, return] row, got {row!r}")
+        low = window[-1][0] if window else 0
+        t = check_int(row[0], f"state_dict['window'][{i}] iteration", low=low, high=iteration)
+        window.append((t, parse(row[1]), check_real(row[2], f"state_dict['window'][{i}] return")))
+    return window
