@@ -7,6 +7,7 @@ nav:
   - Concepts: concepts.md
   - Symmetric designs: symmetric-designs.md
   - Adapters and search: adapters.md
+  - The symmetry search and its value estimators: search.md
   - MuJoCo pipeline: mujoco.md
   - Training and experiments: training.md
   - Architecture: architecture.md

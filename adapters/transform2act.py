@@ -83,6 +83,8 @@ class AttributeLayout:
     def width(self) -> int:
         """The number of attribute columns.
 
+        Examples
+        --------
         >>> AttributeLayout(vector=(0, 1)).width
         2
         """
@@ -136,6 +138,8 @@ class SymmetricAttributes:
     def sample(self, sample_shape: torch.Size | tuple[int, ...] = ()) -> torch.Tensor:
         """A symmetric sample of every attribute column (``vector_mode="raw"``: the raw vector columns).
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> d = SymmetricAttributes(torch.distributions.Normal(torch.zeros(2, 1), 1.0), b, AttributeLayout((0,)))
@@ -147,6 +151,8 @@ class SymmetricAttributes:
     def rsample(self, sample_shape: torch.Size | tuple[int, ...] = ()) -> torch.Tensor:
         """A reparameterised :meth:`sample`.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> SymmetricAttributes(torch.distributions.Normal(torch.zeros(2, 2), 1.0), b,
@@ -158,6 +164,8 @@ class SymmetricAttributes:
     def apply(self, value: torch.Tensor) -> torch.Tensor:
         """The attributes the design receives for a (sampled) ``value``: the identity except in raw vector mode.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> d = SymmetricAttributes(torch.distributions.Normal(torch.zeros(2, 2), 1.0), b,
@@ -172,6 +180,8 @@ class SymmetricAttributes:
     def log_prob(self, value: torch.Tensor) -> torch.Tensor:
         """Per-entry log-probability (shape of ``value``); summed per design it is the design's log-probability.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial)
         >>> base = torch.distributions.Normal(torch.zeros(2, 2), 1.0)
@@ -184,6 +194,8 @@ class SymmetricAttributes:
     def entropy(self) -> torch.Tensor:
         """Per-entry entropy, summing per design to the design's entropy.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
         >>> SymmetricAttributes(torch.distributions.Normal(torch.zeros(2, 1), 1.0), b,
@@ -214,6 +226,8 @@ class DesignDistributions:
     def split(self, per_node: torch.Tensor) -> list[torch.Tensor]:
         """Split a packed per-node tensor (nodes on axis 0) into one tensor per design.
 
+        Examples
+        --------
         >>> import torch, symdesign as sd
         >>> b = sd.DesignBatch([sd.DesignGraph(2), sd.DesignGraph(2)], sd.Dihedral(2).trivial)
         >>> [t.tolist() for t in DesignDistributions(None, None, b).split(torch.arange(4))]

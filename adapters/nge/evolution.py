@@ -265,6 +265,8 @@ class Evolution:
     def point(self) -> Point:
         """The point in force for the next generation's children.
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> from symdesign.adapters.nge import TargetFitness, random_population
         >>> Evolution(TargetFitness.radial(sd.Dihedral(2)), random_population(sd.Dihedral(2), 2)).point
@@ -276,6 +278,8 @@ class Evolution:
     def population(self) -> list[sd.DesignGraph]:
         """The current population (copies).
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> from symdesign.adapters.nge import TargetFitness, random_population
         >>> len(Evolution(TargetFitness.radial(sd.Dihedral(2)), random_population(sd.Dihedral(2), 3)).population)
@@ -287,6 +291,8 @@ class Evolution:
     def fitness(self) -> list[float | None]:
         """The population's fitness (``None``: failed or not evaluated yet).
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> from symdesign.adapters.nge import TargetFitness, random_population
         >>> Evolution(TargetFitness.radial(sd.Dihedral(2)), random_population(sd.Dihedral(2), 2)).fitness
@@ -298,6 +304,8 @@ class Evolution:
     def params(self) -> list[np.ndarray | None]:
         """The population's controller parameters as returned by ``evaluate`` (``None`` where none).
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> from symdesign.adapters.nge import TargetFitness, random_population
         >>> Evolution(TargetFitness.radial(sd.Dihedral(2)), random_population(sd.Dihedral(2), 2)).params
@@ -309,6 +317,8 @@ class Evolution:
     def generation(self) -> int:
         """The last completed generation (``-1`` before the initial evaluation).
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> from symdesign.adapters.nge import TargetFitness, random_population
         >>> Evolution(TargetFitness.radial(sd.Dihedral(2)), random_population(sd.Dihedral(2), 2)).generation
@@ -320,6 +330,8 @@ class Evolution:
     def evaluations(self) -> int:
         """Evaluations submitted so far.
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> from symdesign.adapters.nge import TargetFitness, random_population
         >>> Evolution(TargetFitness.radial(sd.Dihedral(2)), random_population(sd.Dihedral(2), 2)).evaluations
@@ -331,6 +343,8 @@ class Evolution:
     def history(self) -> list[dict[str, Any]]:
         """One JSON-ready record per completed generation (see :meth:`step`).
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> from symdesign.adapters.nge import TargetFitness, random_population
         >>> Evolution(TargetFitness.radial(sd.Dihedral(2)), random_population(sd.Dihedral(2), 2)).history
@@ -341,6 +355,8 @@ class Evolution:
     def best(self) -> tuple[sd.DesignGraph, float]:
         """The best design of the current population and its fitness.
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> from symdesign.adapters.nge import TargetFitness, random_population
         >>> evo = Evolution(TargetFitness.radial(sd.Dihedral(2)), random_population(sd.Dihedral(2), 2))

@@ -48,6 +48,8 @@ class TargetFitness:
         (``radius`` along the slot's direction, ``-drop`` per level in z) with scalars ``scalar``: symmetric under
         the whole group, inside the default bounds.
 
+        Examples
+        --------
         >>> import symdesign as sd
         >>> sd.stabilizer(TargetFitness.radial(sd.Dihedral(4)).target).name
         'H_{1,0}'

@@ -63,7 +63,7 @@ from typing import Any
 
 import numpy as np
 
-from .group import Dihedral
+from .group import group_from_key
 from .lattice import Point, SymmetrySpace
 from .validation import check_flag, check_int, check_real, check_seed, rng_from_state, rng_state
 
@@ -155,6 +155,8 @@ class SearchSummary:
 def _check_choice(value: object, name: str, choices: tuple[str, ...]) -> str:
     """Validate a name among ``choices``.
 
+    Examples
+    --------
     >>> _check_choice("ema", "estimator", ESTIMATORS)
     'ema'
     """
@@ -166,6 +168,8 @@ def _check_choice(value: object, name: str, choices: tuple[str, ...]) -> str:
 def _check_reward(mean_reward: object, name: str = "mean_reward") -> float:
     """Validate a reported mean return: a finite real number (a 0-d array or tensor is accepted).
 
+    Examples
+    --------
     >>> _check_reward(np.float32(1.5))
     1.5
     """
@@ -185,6 +189,8 @@ def _check_reward(mean_reward: object, name: str = "mean_reward") -> float:
 def _sorted_points(points: Sequence[Point] | frozenset[Point]) -> tuple[Point, ...]:
     """The points in the deterministic candidate order: by :attr:`name`.
 
+    Examples
+    --------
     >>> from symdesign.group import Dihedral
     >>> G = Dihedral(2)
     >>> _sorted_points([G.whole, G.trivial])
@@ -271,6 +277,8 @@ def trend_slope(window: Sequence[tuple[int, Point, float]]) -> float:
 def _centred_slope(ts: Sequence[np.ndarray], rs: Sequence[np.ndarray]) -> float | None:
     """``sum t r / sum t ** 2`` over centred iterations ``ts`` and returns ``rs``; ``None`` if ``sum t ** 2 == 0``.
 
+    Examples
+    --------
     >>> _centred_slope([np.array([-1.0, 1.0])], [np.array([-2.0, 2.0])])
     2.0
     """
@@ -492,6 +500,8 @@ class SymmetrySearch:
     def unstructured(self) -> bool:
         """Whether the candidates ignore the lattice (``candidates`` is ``"subgroups"`` or ``"points"``).
 
+        Examples
+        --------
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), unstructured=True).candidate_rule
@@ -503,6 +513,8 @@ class SymmetrySearch:
     def current(self) -> Point:
         """The current point: the one the learner should train on now.
 
+        Examples
+        --------
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> SymmetrySearch(SymmetrySpace(Dihedral(4), K=1)).current
@@ -514,6 +526,8 @@ class SymmetrySearch:
     def start(self) -> Point:
         """The start point (iteration 0 of the history).
 
+        Examples
+        --------
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> G = Dihedral(4); SymmetrySearch(SymmetrySpace(G, K=1), start=G.subgroup("K_0")).start
@@ -525,6 +539,8 @@ class SymmetrySearch:
     def iteration(self) -> int:
         """The number of :meth:`step` calls so far.
 
+        Examples
+        --------
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1)); _ = s.step(); s.iteration
@@ -536,6 +552,8 @@ class SymmetrySearch:
     def history(self) -> list[SearchRecord]:
         """The point chosen at each step with its value when chosen; the start is iteration 0. A copy.
 
+        Examples
+        --------
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1)); s.history
@@ -546,6 +564,8 @@ class SymmetrySearch:
     def summary(self) -> SearchSummary:
         """:func:`summarize` of :attr:`history`: distinct points, iterations held per point, switches.
 
+        Examples
+        --------
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), fixed=True); _ = s.step(); s.summary().held
@@ -686,6 +706,8 @@ class SymmetrySearch:
     def visit_count(self, point: Point) -> int:
         """How many training returns were reported for ``point``.
 
+        Examples
+        --------
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1)); s.report(s.current, 0.0); s.visit_count(s.current)
@@ -697,6 +719,8 @@ class SymmetrySearch:
     def best(self) -> Point | None:
         """The valued point of highest value (first by name on ties), ``None`` before any value.
 
+        Examples
+        --------
         >>> from symdesign.group import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> G = Dihedral(4); s = SymmetrySearch(SymmetrySpace(G, K=1))
@@ -765,7 +789,7 @@ class SymmetrySearch:
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=3)); s.report(s.current, 1.0); _ = s.step()
         >>> d = json.loads(json.dumps(s.state_dict()))
         >>> d["space"], d["window"]
-        ({'n': 4, 'layout': 'plus', 'K': 3}, [[0, 'H_4', 1.0]])
+        ({'group': {'family': 'dihedral', 'n': 4, 'layout': 'plus'}, 'K': 3}, [[0, 'H_4', 1.0]])
         >>> d["stats"]
         {'H_4': {'count': 1, 'latest': 1.0, 'ema': 0.1, 'ema_iteration': 0.0}}
         """
@@ -774,7 +798,7 @@ class SymmetrySearch:
 
         return {
             "format": _FORMAT,
-            "space": {"n": self.space.group.n, "layout": self.space.group.layout, "K": self.space.K},
+            "space": {"group": self.space.group.key, "K": self.space.K},
             "settings": self._settings(),
             "start": self._start.name,
             "current": self._current.name,
@@ -790,7 +814,7 @@ class SymmetrySearch:
 
     @classmethod
     def from_state_dict(cls, state: dict[str, Any]) -> SymmetrySearch:
-        """A search rebuilt from a :meth:`state_dict` alone: its space (``n``, layout, ``K``) is read from the state.
+        """A search rebuilt from a :meth:`state_dict` alone: its space (the group key and ``K``) is read from the state.
 
         Examples
         --------
@@ -805,7 +829,7 @@ class SymmetrySearch:
             raise ValueError("state must be a dict from state_dict() with a 'space' entry")
         space = state["space"]
         try:
-            group = Dihedral(space["n"], space["layout"])
+            group = group_from_key(space["group"], "state_dict['space']['group']")
             search = cls(SymmetrySpace(group, space["K"]))
         except KeyError as err:
             raise ValueError(f"state_dict['space'] is missing the key {err.args[0]!r}") from err
@@ -815,7 +839,7 @@ class SymmetrySearch:
     def load_state_dict(self, state: dict[str, Any]) -> None:
         """Restore a :meth:`state_dict` exactly (settings included): the search then continues as if uninterrupted.
 
-        The state must come from a search over an equal space (same ``n``, layout and ``K``); every field is
+        The state must come from a search over an equal space (same group and ``K``); every field is
         validated (a ``ValueError`` names the bad one) and a failed load leaves the search unchanged.
 
         Examples
@@ -834,7 +858,7 @@ class SymmetrySearch:
             if state["format"] != _FORMAT:
                 raise ValueError(f"state_dict format {state['format']!r} is not {_FORMAT!r}")
             space = state["space"]
-            ours = {"n": self.space.group.n, "layout": self.space.group.layout, "K": self.space.K}
+            ours = {"group": self.space.group.key, "K": self.space.K}
             if dict(space) != ours:
                 raise ValueError(f"state_dict is for the space {space}, not this search's {ours}")
             settings = {key: state["settings"][key] for key in self._settings()}
@@ -869,6 +893,8 @@ class SymmetrySearch:
 def _load_stats(s: Mapping[str, Any], name: str, iteration: int) -> tuple[int, float, float, float]:
     """One point's training statistics from a state dict.
 
+    Examples
+    --------
     >>> _load_stats({"count": 1, "latest": 2.0, "ema": 0.2, "ema_iteration": 0.0}, "s", 0)
     (1, 2.0, 0.2, 0.0)
     """
@@ -880,6 +906,8 @@ def _load_stats(s: Mapping[str, Any], name: str, iteration: int) -> tuple[int, f
 def _load_evaluation(s: Mapping[str, Any], name: str, iteration: int) -> tuple[int, float, float, int]:
     """One point's evaluation statistics from a state dict.
 
+    Examples
+    --------
     >>> _load_evaluation({"count": 1, "latest": 2.0, "ema": 0.2, "iteration": 0}, "e", 0)
     (1, 2.0, 0.2, 0)
     """
@@ -892,6 +920,8 @@ def _load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, curre
                   iteration: int) -> list[SearchRecord]:
     """The history from its state-dict rows: iterations ``0, 1, ..., iteration``, from ``start`` to ``current``.
 
+    Examples
+    --------
     >>> from symdesign.group import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> S = SymmetrySpace(Dihedral(4), K=1); H = S.group.trivial
@@ -921,6 +951,8 @@ def _load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, curre
 def _load_window(rows: Sequence[Sequence[Any]], parse: Any, iteration: int) -> list[tuple[int, Point, float]]:
     """The trend window from its state-dict rows: iterations non-decreasing, none after ``iteration``.
 
+    Examples
+    --------
     >>> from symdesign.group import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> _load_window([[0, "H_4", 1.5]], SymmetrySpace(Dihedral(4), K=1).point, 0)
