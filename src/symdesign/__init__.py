@@ -46,6 +46,7 @@ from .maps import (
     symmetrize_scalars,
     symmetrize_skeleton,
 )
+from .multispace import MultiPoint, MultiSymmetrySpace, multi_point_features
 from .search import SearchRecord, SymmetrySearch
 
 __version__ = "0.1.0"
@@ -61,6 +62,8 @@ __all__ = [
     "GroupElement",
     "Lattice",
     "Midpoint",
+    "MultiPoint",
+    "MultiSymmetrySpace",
     "Orbits",
     "Point",
     "SearchRecord",
@@ -75,6 +78,7 @@ __all__ = [
     "group_from_key",
     "is_subgroup",
     "is_symmetric",
+    "multi_point_features",
     "orbits",
     "point_endpoints",
     "point_from_dict",

@@ -63,8 +63,8 @@ from typing import Any
 
 import numpy as np
 
-from .group import group_from_key
 from .lattice import Point, SymmetrySpace
+from .multispace import space_from_key
 from .validation import check_flag, check_int, check_real, check_seed, rng_from_state, rng_state
 
 __all__ = [
@@ -829,8 +829,7 @@ class SymmetrySearch:
             raise ValueError("state must be a dict from state_dict() with a 'space' entry")
         space = state["space"]
         try:
-            group = group_from_key(space["group"], "state_dict['space']['group']")
-            search = cls(SymmetrySpace(group, space["K"]))
+            search = cls(space_from_key(space["group"], space["K"], "state_dict['space']['group']"))
         except KeyError as err:
             raise ValueError(f"state_dict['space'] is missing the key {err.args[0]!r}") from err
         search.load_state_dict(state)
