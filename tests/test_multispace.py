@@ -220,3 +220,9 @@ def test_renderings_show_the_joins():
     dot = S.to_dot()
     assert dot.count("subgraph cluster_") == 3 and dot.count("style=dashed") == 6
     assert dot.count(" -> ") == S.graph.number_of_edges()
+
+
+@pytest.mark.parametrize(("n", "m"), [(2, 4), (3, 6), (4, 6), (6, 9), (4, 8), (5, 7), (12, 8)])
+def test_joins_between_two_n_are_the_subgroups_of_dih_gcd(n, m):
+    S = sd.MultiSymmetrySpace((n, m), K=1)
+    assert len(S.joins) == len(sd.Dihedral(np.gcd(n, m)).subgroups())
