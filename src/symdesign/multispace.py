@@ -322,7 +322,8 @@ class MultiSymmetrySpace(SymmetrySpace):
     it unchanged): :attr:`points`, :attr:`graph`, :meth:`check_point`, :meth:`neighbors`, :meth:`point`,
     :meth:`to_text`, :meth:`to_dot`; its :attr:`group` is a :class:`DihedralUnion`. ``Neighbor(p)`` is the
     neighbourhood of ``p`` in its own ``Dih_n``'s space, plus, for a subgroup, every subgroup of another ``n`` with
-    the same matrix set (:meth:`joined`). A midpoint has no joins.
+    the same matrix set (:meth:`joined`). A midpoint has no joins. There is no single ``lattice``: each ``n``'s is
+    ``spaces[n].lattice``.
 
     Parameters
     ----------
