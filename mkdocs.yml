@@ -8,6 +8,7 @@ nav:
   - Symmetric designs: symmetric-designs.md
   - Adapters and search: adapters.md
   - The symmetry search and its value estimators: search.md
+  - One search over several n: multi-n.md
   - MuJoCo pipeline: mujoco.md
   - Training and experiments: training.md
   - Architecture: architecture.md
