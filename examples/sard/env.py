@@ -1,13 +1,36 @@
 """The base of the six tasks: one design compiled through the cache, simulated with MuJoCo, observed in the layout
-of :mod:`sard.observations`; and the settings common to all tasks.
+of :mod:`sard.observations`; and the episode rules common to all tasks (:class:`TaskConfig`).
 
-Common rules (DERL's where the paper is silent): timestep 0.005 s, frame skip 4 (``dt = 0.02`` s), episodes of
-1,000 steps (truncated), control cost ``w_c ||a||^2`` with ``w_c = 1e-3``, termination when the torso falls (its
-height above the ground below it drops under ``fall_fraction`` of its height at ``qpos0``) or leaves the arena
-(closer than 1 m to its edge), or when the simulation diverges (MuJoCo's ``BADQACC`` warning, after which it
-resets the state, or a joint speed above :data:`DIVERGED_QVEL`; the step then earns no task reward, only the
-control cost, and ``info["unstable"]`` is set). Resets add uniform noise of ``reset_noise`` to the hinge angles and
-velocities.
+Episode rules, as the published SARD code runs them (``design_opt/envs/derl_envs/``; sources in
+``docs/mujoco.md``), each a named field of :class:`TaskConfig` that switches it off:
+
+=====================  ========================================================================================
+frame skip             4 physics steps per control step (``dt = 0.04`` s at the default 0.01 s timestep)
+episode length         1,000 control steps, then truncated
+alive bonus            ``+0.01`` on every step that does not end the episode (``alive_bonus``)
+control cost           ``ctrl_cost * ||a||^2``, weight 0 (``ctrl_cost``; DERL's 1e-3)
+falling                torso height above the terrain cell under it ``<= 0.1 x`` its height at ``qpos0``
+                       (``fall_fraction``)
+torso touches floor    a contact between the torso geom and any ground geom (``torso_contact``; the published
+                       code checks only its first floor segment ``floor/0``, a bug: here every geom named
+                       ``"floor"``, plane or heightfield, counts)
+rotation               the running mean since the episode start of ``||L||``, the torso subtree's angular momentum
+                       about its centre of mass (kg m^2/s, sensor ``torso_angmom``), rounded to 0.01, ``>= 35``
+                       (``rotation_limit``)
+side edge              the torso within 1 m of the floor's side edge (``edge_margin``)
+reset noise            uniform ``+-0.1`` on every robot ``qpos`` and ``qvel``, the torso's free joint included
+                       (position, quaternion, then normalised, and its 6 velocities; ``reset_noise``,
+                       ``reset_noise_torso``)
+=====================  ========================================================================================
+
+Which task applies which termination is the task class's :attr:`SardEnv.terminations` (the published choice:
+Locomotion falling, floor and edge; EscapeBowl floor and rotation; the others falling, floor and rotation).
+A project safety net on top: when the simulation diverges (MuJoCo's ``BADQACC`` warning, after which it resets the
+state, or a joint speed above :data:`DIVERGED_QVEL`) the episode terminates, the step earns only the control cost,
+and ``info["unstable"]`` is set.
+
+Every reward term is reported in ``info`` under ``reward_<name>`` (gymnasium's convention): the task's terms,
+``reward_alive`` and ``reward_ctrl`` (negative); the step's reward is their sum.
 Terrain is regenerated per episode by writing ``model.hfield_data`` (each terrain env owns a copy of the cached
 model), never by recompiling. Goals and boxes are given in the torso frame.
 
@@ -33,7 +56,7 @@ import symdesign as sd
 
 from . import robots
 from .arenas import TaskArena
-from .observations import OBS_LIMIT, ObservationBuffers, edge_index, observation_space
+from .observations import OBS_LIMIT, ObservationBuffers, crop_offsets, edge_index, observation_space
 
 __all__ = ["DIVERGED_QVEL", "SardEnv", "TaskConfig"]
 
@@ -44,37 +67,50 @@ DIVERGED_QVEL = 100.0
 
 @dataclass(frozen=True)
 class TaskConfig:
-    """Settings common to all tasks (defaults: DERL's). ``crop``/``crop_spacing``: the heightfield crop grid.
+    """The episode rules common to all tasks (module docstring; defaults: the published SARD code's).
 
-    ``fall_fraction``: an episode terminates when the torso's height above the ground below it drops under this
-    fraction of its height at ``qpos0`` (the torso sphere cannot sink below its radius, so robots standing lower
-    than ``torso_radius / fall_fraction`` never count as fallen).
+    ``fall_fraction``, ``rotation_limit``, ``edge_margin``: ``None`` switches the rule off; ``torso_contact``:
+    ``False`` switches it off. ``crop``: the heightfield crop's extent ``(behind, ahead, side)`` in metres
+    (:func:`sard.observations.crop_offsets`). ``bounds``, ``build``: the robot builder's settings.
 
     Examples
     --------
-    >>> TaskConfig(crop=5).crop_spacing
-    0.25
+    >>> c = TaskConfig(); c.alive_bonus, c.ctrl_cost, c.fall_fraction, c.rotation_limit
+    (0.01, 0.0, 0.1, 35.0)
+    >>> TaskConfig(rotation_limit=None).rotation_limit is None
+    True
     """
 
     frame_skip: int = 4
     max_episode_steps: int = 1000
-    ctrl_cost: float = 1e-3
-    fall_fraction: float = 0.5
+    ctrl_cost: float = 0.0
+    alive_bonus: float = 0.01
+    fall_fraction: float | None = 0.1
+    torso_contact: bool = True
+    rotation_limit: float | None = 35.0
+    edge_margin: float | None = 1.0
     reset_noise: float = 0.1
-    crop: int = 9
-    crop_spacing: float = 0.25
+    reset_noise_torso: bool = True
+    crop: tuple[float, float, float] = (1.0, 4.0, 4.0)
     bounds: robots.AttributeBounds = field(default_factory=robots.AttributeBounds)
     build: robots.BuildConfig = field(default_factory=robots.BuildConfig)
 
     def __post_init__(self) -> None:
-        for name in ("frame_skip", "max_episode_steps", "crop"):
+        for name in ("frame_skip", "max_episode_steps"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"TaskConfig.{name} must be an int >= 1, got {v!r}")
-        for name in ("ctrl_cost", "fall_fraction", "reset_noise", "crop_spacing"):
+        for name in ("ctrl_cost", "alive_bonus", "reset_noise"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"TaskConfig.{name} must be >= 0, got {getattr(self, name)!r}")
-
+        for name in ("fall_fraction", "rotation_limit", "edge_margin"):
+            v = getattr(self, name)
+            if v is not None and not v >= 0:
+                raise ValueError(f"TaskConfig.{name} must be >= 0 or None (off), got {v!r}")
+        if not isinstance(self.torso_contact, bool):
+            raise ValueError(f"TaskConfig.torso_contact must be a bool, got {self.torso_contact!r}")
+        if len(self.crop) != 3 or not all(v > 0 for v in self.crop):
+            raise ValueError(f"TaskConfig.crop must be (behind, ahead, side) metres > 0, got {self.crop!r}")
 
 
 class SardEnv(gymnasium.Env):
@@ -102,9 +138,12 @@ class SardEnv(gymnasium.Env):
     ((3, 17), (16,), (2,))
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 50}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 25}
     task_dim: ClassVar[int] = 0
     uses_crop: ClassVar[bool] = False
+    #: The terminations this task applies (of ``"fall"``, ``"torso_contact"``, ``"rotation"``, ``"edge"``), each
+    #: switched off globally by its :class:`TaskConfig` field.
+    terminations: ClassVar[frozenset[str]] = frozenset({"fall", "torso_contact", "rotation"})
 
     def __init__(
         self,
@@ -124,15 +163,17 @@ class SardEnv(gymnasium.Env):
         self.config = config
         self.render_mode = render_mode
         self.cache = robots.default_cache if cache is None else cache
-        self.dt = config.build.timestep * config.frame_skip
-        self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.dt))}
         self.n = design.n if isinstance(design, sd.DesignGraph) else None
         self.arena = self.make_arena()
+        self._crop_points = crop_offsets(*config.crop, self.arena.resolution) if self.uses_crop else np.zeros((0, 2))
         self._buffers: ObservationBuffers | None = None
         self._renderer = None
         self.heights: np.ndarray | None = None
         self.design: sd.DesignGraph | None = None
         self._set_design(design)
+        self.dt = float(self.model.opt.timestep) * config.frame_skip
+        self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.dt))}
+        self._angmom_sum, self._angmom_count = 0.0, 0
 
     # ------------------------------------------------------------------ hooks
     def make_arena(self) -> TaskArena:
@@ -150,8 +191,9 @@ class SardEnv(gymnasium.Env):
         """The task part of ``"global"`` before the crop, in the torso frame."""
         return np.zeros(0)
 
-    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
-        """``(reward without control cost, terminated, info)`` from the torso position before and after a step."""
+    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[dict[str, float], bool, dict[str, Any]]:
+        """``(reward terms, terminated, info)`` from the torso position before and after a step; the terms (by
+        name, without ``reward_``) are summed into the reward and reported as ``info["reward_<name>"]``."""
         raise NotImplementedError
 
     # ----------------------------------------------------------------- design
@@ -168,7 +210,7 @@ class SardEnv(gymnasium.Env):
         self.model = copy.copy(robot.model) if self.arena.terrain else robot.model
         self.data = mujoco.MjData(self.model)
         N = len(design)
-        self.observation_space = observation_space(N, self.task_dim + (self.config.crop**2 if self.uses_crop else 0))
+        self.observation_space = observation_space(N, self.task_dim + len(self._crop_points))
         self.action_space = spaces.Box(-1.0, 1.0, (N,), np.float32)
         self._edges = edge_index(design)
         self._buffers = ObservationBuffers(1, N)
@@ -176,28 +218,20 @@ class SardEnv(gymnasium.Env):
         self._box = self.model.body("box").id if self.arena.box_size else -1
         self._box_qpos = int(self.model.jnt_qposadr[self.model.joint("box_root").id]) if self.arena.box_size else -1
         self._goal_mocap = int(self.model.body_mocapid[self.model.body("goal").id]) if self.arena.goal else -1
+        m = self.model
+        self._ground = np.array([g for g in range(m.ngeom) if m.geom(g).name == "floor"], dtype=np.intp)
+        free = int(m.body_jntadr[robot.torso_body])
+        self._torso_qpos, self._torso_dof = int(m.jnt_qposadr[free]), int(m.jnt_dofadr[free])
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
 
     # ---------------------------------------------------------------- terrain
     def ground_height(self, x: float, y: float) -> float:
-        """Terrain height (m) below ``(x, y)`` (nearest grid point); 0 on a plane."""
+        """Terrain height (m) below ``(x, y)`` (nearest cell); 0 on a plane."""
         if self.heights is None:
             return 0.0
-        nrow, ncol = self.arena.shape
-        res = self.arena.resolution
-        ix = min(max(round((x + self.arena.size[0] / 2) / res), 0), ncol - 1)
-        iy = min(max(round((y + self.arena.size[1] / 2) / res), 0), nrow - 1)
-        return float(self.heights[iy, ix])
-
-    def _lookup(self, xy: np.ndarray) -> np.ndarray:
-        """Nearest-grid terrain heights at points ``(K, 2)`` (outside the arena: the edge value)."""
-        nrow, ncol = self.arena.shape
-        sx, sy = self.arena.size
-        ix = np.clip(np.rint((xy[:, 0] + sx / 2) / self.arena.resolution), 0, ncol - 1).astype(np.intp)
-        iy = np.clip(np.rint((xy[:, 1] + sy / 2) / self.arena.resolution), 0, nrow - 1).astype(np.intp)
-        return self.heights[iy, ix]
+        return float(self.arena.lookup(self.heights, [x, y])[0])
 
     def set_heights(self, heights: np.ndarray) -> None:
         """Write a terrain ``(nrow, ncol)`` in metres into the model (and the render context, if open)."""
@@ -212,21 +246,24 @@ class SardEnv(gymnasium.Env):
             self._renderer.upload_hfield(hid)
 
     def _crop(self) -> np.ndarray:
-        k, s = self.config.crop, self.config.crop_spacing
-        g = (np.arange(k) - (k - 1) / 2) * s
-        gx, gy = np.meshgrid(g, g)
+        """The published egocentric crop: the offsets rotated by the torso's yaw, heights relative to the cell under
+        the torso."""
         R = self.data.xmat[self.robot.torso_body].reshape(3, 3)
         heading = R[:2, 0] / max(np.linalg.norm(R[:2, 0]), 1e-9)
-        pts = np.stack([gx.ravel(), gy.ravel()], axis=1)
         rot = np.array([[heading[0], -heading[1]], [heading[1], heading[0]]])
-        world = self.data.qpos[:2] + pts @ rot.T
-        return self._lookup(world) - self.data.qpos[2]
+        torso = self.data.xpos[self.robot.torso_body, :2]
+        heights = self.arena.lookup(self.heights, torso + self._crop_points @ rot.T)
+        return heights - self.arena.lookup(self.heights, torso)[0]
 
     # -------------------------------------------------------------------- api
     def torso_local(self, point: np.ndarray) -> np.ndarray:
         """A world point in the torso frame."""
         R = self.data.xmat[self.robot.torso_body].reshape(3, 3)
-        return (np.asarray(point) - self.data.qpos[:3]) @ R
+        return (np.asarray(point) - self.data.xpos[self.robot.torso_body]) @ R
+
+    def torso_position(self) -> np.ndarray:
+        """The torso's world position (its free joint's ``qpos``)."""
+        return self.data.qpos[self._torso_qpos : self._torso_qpos + 3].copy()
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[dict, dict]:
         """Start an episode; ``options={"design": D}`` first switches to design ``D`` (compiled once, cached)."""
@@ -246,15 +283,20 @@ class SardEnv(gymnasium.Env):
         mujoco.mj_resetData(m, d)
         self.reset_task()
         x, y = self.start_xy()
-        d.qpos[:2] = x, y
-        d.qpos[2] = self.robot.init_height + self.ground_height(x, y)
+        q, v = self._torso_qpos, self._torso_dof
+        d.qpos[q : q + 3] = x, y, self.robot.init_height + self.ground_height(x, y)
         noise = self.config.reset_noise
         if noise:
-            r = self.robot
-            d.qpos[r.qpos_adr] += self.np_random.uniform(-noise, noise, len(r.qpos_adr))
-            d.qvel[r.dof_adr] += self.np_random.uniform(-noise, noise, len(r.dof_adr))
+            r, rng = self.robot, self.np_random
+            qpos, dofs = r.qpos_adr, r.dof_adr
+            if self.config.reset_noise_torso:
+                qpos, dofs = np.r_[np.arange(q, q + 7), qpos], np.r_[np.arange(v, v + 6), dofs]
+            d.qpos[qpos] += rng.uniform(-noise, noise, len(qpos))
+            d.qvel[dofs] += rng.uniform(-noise, noise, len(dofs))
+            d.qpos[q + 3 : q + 7] /= np.linalg.norm(d.qpos[q + 3 : q + 7])
         mujoco.mj_forward(m, d)
         self._steps = 0
+        self._angmom_sum, self._angmom_count = 0.0, 0
 
     def step(self, action: Any) -> tuple[dict, float, bool, bool, dict]:
         reward, terminated, truncated, info = self.advance(action)
@@ -265,7 +307,7 @@ class SardEnv(gymnasium.Env):
         a = np.asarray(action, dtype=np.float64)
         if a.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
-        before = self.data.qpos[:3].copy()
+        before = self.torso_position()
         badqacc = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number
         self.data.ctrl[:] = a  # MuJoCo clamps controls to ctrlrange [-1, 1]; the control cost uses a as given
         mujoco.mj_step(self.model, self.data, self.config.frame_skip)
@@ -280,20 +322,50 @@ class SardEnv(gymnasium.Env):
         return reward, terminated, self._steps >= self.config.max_episode_steps, info
 
     def step_outcome(self, before: np.ndarray, action: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
-        """Reward (task reward less control cost), termination and info after the physics of one step."""
-        after = self.data.qpos[:3]
-        task, terminated, info = self.task_reward(before, after)
-        ctrl = self.config.ctrl_cost * float(action @ action)
-        x, y, z = after.tolist()
-        fallen = z - self.ground_height(x, y) < self.config.fall_fraction * self.robot.init_height
-        hx, hy = self.arena.size[0] / 2 - 1.0, self.arena.size[1] / 2 - 1.0
-        outside = abs(x) > hx or abs(y) > hy
-        info.update(reward_task=task, reward_ctrl=-ctrl, fallen=fallen, outside=outside)
-        return task - ctrl, bool(terminated or fallen or outside), info
+        """Reward (the sum of the terms), termination and info after the physics of one step."""
+        after = self.torso_position()
+        terms, task_done, info = self.task_reward(before, after)
+        ended = self.episode_rules(after)
+        terminated = bool(task_done or any(ended.values()))
+        done = terminated or self._steps >= self.config.max_episode_steps
+        terms = {**terms, "alive": 0.0 if done else self.config.alive_bonus,
+                 "ctrl": -self.config.ctrl_cost * float(action @ action)}
+        info.update({f"reward_{k}": float(v) for k, v in terms.items()}, **ended)
+        return float(sum(terms.values())), terminated, info
+
+    def episode_rules(self, torso: np.ndarray) -> dict[str, bool]:
+        """The terminations of :attr:`terminations` after a step, by name (``fallen``, ``torso_contact``,
+        ``rotation``, ``outside``); a rule not applied or switched off is ``False``."""
+        c, rules = self.config, self.terminations
+        out = dict(fallen=False, torso_contact=False, rotation=False, outside=False)
+        if "fall" in rules and c.fall_fraction is not None:
+            out["fallen"] = torso[2] - self.ground_height(*torso[:2]) <= c.fall_fraction * self.robot.init_height
+        if "torso_contact" in rules and c.torso_contact:
+            out["torso_contact"] = self.torso_touches_ground()
+        if c.rotation_limit is not None:
+            a = self.robot.angmom_adr
+            self._angmom_sum += float(np.linalg.norm(self.data.sensordata[a : a + 3]))
+            self._angmom_count += 1
+            if "rotation" in rules:
+                out["rotation"] = round(self._angmom_sum / self._angmom_count, 2) >= c.rotation_limit
+        if "edge" in rules and c.edge_margin is not None:
+            _, _, y0, y1 = self.arena.bounds
+            out["outside"] = min(torso[1] - y0, y1 - torso[1]) <= c.edge_margin
+        return {k: bool(v) for k, v in out.items()}
+
+    def torso_touches_ground(self) -> bool:
+        """Whether a contact of the last step joins the torso geom and a ground geom (every geom named
+        ``"floor"``)."""
+        n = self.data.ncon
+        if not n:
+            return False
+        pairs = self.data.contact.geom[:n]
+        torso = (pairs == self.robot.torso_geom).any(axis=1)
+        return bool((torso & np.isin(pairs, self._ground).any(axis=1)).any())
 
     def global_features(self, torso: np.ndarray) -> np.ndarray:
         """``"global"`` from the batched torso part (orientation and velocities)."""
-        q = self.data.qpos
+        q = self.torso_position()
         parts = [[q[2] - self.ground_height(q[0], q[1])], torso, self.task_inputs()]
         if self.uses_crop:
             parts.append(self._crop())

@@ -2,7 +2,18 @@
 "Handcrafted Robot").
 
 The importer reads the compiled source at ``qpos0`` and writes a design in the builder's conventions
-(:mod:`sard.robots`: normalised attributes, torso-frame offsets), with the bounds and build config that rebuild it.
+(:mod:`sard.robots`: normalised attributes, torso-frame offsets), with the bounds and build config that rebuild it
+through the design builder, or (``shipped=True``) that simulate the source file's own mechanism
+(:class:`sard.robots.MjcfSource`): the design then gives the graph structure and the observation's attribute
+columns, the file the physics. The handcrafted-Ant baseline trains the shipped Ant.
+
+What a design cannot express of gymnasium's Ant (so the rebuilt Ant is a different robot): the **vertical hip
+axes** (the hinge rule gives every limb a horizontal axis perpendicular to it); the **ankle ranges** ``[30, 70]``
+and ``[-70, -30]`` degrees, which are asymmetric and do not contain ``qpos0`` (a design's range is the symmetric
+``+-joint_range_deg`` for every joint); the ankle axes ``(+-1, 1, 0) / sqrt 2``, which the hinge rule reproduces only
+up to sign; the file's physics (density 5, so 0.91 kg; friction ``(1, 0.5, 0.5)``; geom margin 0.01; no joint
+stiffness; the torso's free joint without damping). Expressed exactly: the torso sphere, the fixed struts
+(``attach_radius``), limb lengths, radii, gears and the tree, so the design's stabilizer is the Ant's ``H_{1,0}``.
 """
 
 from __future__ import annotations
@@ -16,7 +27,7 @@ import numpy as np
 
 import symdesign as sd
 
-from .robots import AttributeBounds, BuildConfig, limb_geometry
+from .robots import AttributeBounds, BuildConfig, MjcfSource, limb_geometry
 
 __all__ = ["ImportedRobot", "ant_xml_path", "import_ant", "import_mjcf_robot"]
 
@@ -24,7 +35,8 @@ __all__ = ["ImportedRobot", "ant_xml_path", "import_ant", "import_mjcf_robot"]
 @dataclass(frozen=True)
 class ImportedRobot:
     """An existing robot as a design: the design (normalised attributes), and the bounds and build config that
-    rebuild it (``attach_radius``, ``torso_radius`` and ``layout`` taken from the source)."""
+    rebuild it (``attach_radius``, ``torso_radius`` and ``layout`` taken from the source, ``offset_z = "free"``),
+    or, with ``config.source`` set, that simulate the source as shipped."""
 
     design: sd.DesignGraph
     bounds: AttributeBounds
@@ -44,6 +56,7 @@ def import_mjcf_robot(
     bounds: AttributeBounds | None = None,
     config: BuildConfig | None = None,
     atol: float = 1e-6,
+    shipped: bool = False,
 ) -> ImportedRobot:
     """Turn an MJCF robot of hinged capsule limbs below a free torso into a design.
 
@@ -55,6 +68,8 @@ def import_mjcf_robot(
     torso and root joints become the struts of ``attach_radius``. Joint axes and ranges of the source are not
     attributes: the rebuilt robot follows this module's hinge rule. Attributes are rounded to 12 decimals, which
     removes the forward kinematics' rounding noise (a symmetric source gives an exactly symmetric design).
+    ``shipped=True`` sets ``config.source`` (:class:`sard.robots.MjcfSource`): environments then simulate the source
+    file's mechanism as shipped, with this design naming its nodes.
 
     Raises
     ------
@@ -143,7 +158,12 @@ def import_mjcf_robot(
         for c in children.get(b, []):
             address[c] = design.add_child(address[b])
             order.append(c)
-    config = dataclasses.replace(base, layout=layout, torso_radius=torso_radius, attach_radius=float(np.mean(radii)))
+    config = dataclasses.replace(base, layout=layout, torso_radius=torso_radius, attach_radius=float(np.mean(radii)),
+                                 offset_z="free")
+    if shipped:
+        body_of = {a: b for b, a in address.items()}
+        source = MjcfSource(os.fspath(path), tuple(int(body_of[a]) for a in design.nodes), model.body(t).name)
+        config = dataclasses.replace(config, source=source)
     limb_geometry(design, bounds, config)  # bounds check with named errors
     return ImportedRobot(design=design, bounds=bounds, config=config)
 
@@ -160,13 +180,16 @@ def _descends(model: mujoco.MjModel, b: int, ancestor: int) -> bool:
     return False
 
 
-def import_ant(bounds: AttributeBounds | None = None, config: BuildConfig | None = None) -> ImportedRobot:
-    """Gymnasium's Ant as a design: 4 root slots in the cross layout, two limbs per leg (hip, ankle).
+def import_ant(bounds: AttributeBounds | None = None, config: BuildConfig | None = None,
+               shipped: bool = True) -> ImportedRobot:
+    """Gymnasium's Ant as a design: 4 root slots in the cross layout, two limbs per leg (hip, ankle); by default
+    ``shipped``, so environments simulate gymnasium's ``ant.xml`` as shipped (the handcrafted baseline);
+    ``shipped=False`` rebuilds it through the design builder (module docstring: what that changes).
 
     Its geometry is fully symmetric, so its stabilizer is the whole ``Dih_4`` (``H_{1,0}``):
 
     >>> r = import_ant()
-    >>> sd.stabilizer(r.design, layout=r.config.layout, atol=0.0).name
-    'H_{1,0}'
+    >>> sd.stabilizer(r.design, layout=r.config.layout, atol=0.0).name, r.config.source.torso
+    ('H_{1,0}', 'torso')
     """
-    return import_mjcf_robot(ant_xml_path(), bounds=bounds, config=config)
+    return import_mjcf_robot(ant_xml_path(), bounds=bounds, config=config, shipped=shipped)

@@ -13,9 +13,10 @@ Observation (a ``Dict`` space, float32 but ``edge_index``; fixed per design; val
   stages see only those.
 * ``"global"`` ``(GLOBAL_DIM + task_dim,)``: torso height above the ground below it, torso orientation (rotation
   matrix, row-major, 9), torso linear and angular velocity in the torso frame (3 + 3), then the task inputs: the
-  goal (PointNav, Patrol) or box and goal (ManipulateBox) in the torso frame (3 each), and, where terrain matters,
-  an egocentric heightfield crop: ``crop x crop`` terrain heights relative to the torso, on a grid of
-  ``crop_spacing`` aligned with the torso's heading (row-major, x fastest).
+  goal relative to the torso (PointNav, Patrol: 3) or the box's 12 values (ManipulateBox), in the torso frame, and,
+  where terrain matters (LocomotionVariable, EscapeBowl), the published egocentric heightfield crop
+  (:func:`crop_offsets`: 1 m behind, 4 m ahead, 4 m to each side on a 30 x 47 grid, dense near the torso, rotated
+  by its yaw; heights relative to the terrain cell under the torso; row-major, x fastest: 1,410 values).
 * ``"edge_index"`` ``(2, N)`` int64: parent row (0 the torso) and child row of every limb, in node order.
 
 The vectorised env (:mod:`sard.vec_env`) pads these to ``max_nodes`` limbs and adds ``"node_mask"``
@@ -51,6 +52,7 @@ __all__ = [
     "feature_columns",
     "observation_space",
     "pad_observation",
+    "crop_offsets",
     "static_node_features",
 ]
 
@@ -81,6 +83,30 @@ DEPTH = NODE_FEATURES.index("depth")
 SCALARS = feature_columns("gear", "ext_start")
 OFFSET = feature_columns("offset_x", "offset_z")
 IS_TORSO = NODE_FEATURES.index("is_torso")
+
+
+def _non_uniform(end: int) -> np.ndarray:
+    """Integers in ``[0, end)`` with density falling off like ``-log(1 - u)`` (inverse transform sampling)."""
+    u = np.arange(end) / end
+    p = -np.log(1.0 - u)
+    return np.unique((p / p[-1] * end).astype(int))
+
+
+def crop_offsets(behind: float = 1.0, ahead: float = 4.0, side: float = 4.0, resolution: float = 0.1) -> np.ndarray:
+    """The heightfield crop's points ``(K, 2)`` in the torso's heading frame (x ahead), metres: the published
+    non-uniform grid (DERL ``wrappers/hfield.py::HfieldObs2D``), in cells of ``resolution``, dense near the torso.
+
+    >>> p = crop_offsets(); p.shape, sorted(set(p[:, 0].round(1)))[:4], p[:, 1].max()
+    ((1410, 2), [-1.0, -0.6, -0.5, -0.3], 4.0)
+    """
+    def axis(lo: float, hi: float) -> np.ndarray:
+        lo_c, hi_c = int(round(lo / resolution)), int(round(hi / resolution))
+        neg = -_non_uniform(lo_c)[::-1] if lo_c > 0 else np.zeros(0, dtype=int)
+        return np.unique(np.concatenate([neg, _non_uniform(hi_c)])) * resolution
+
+    x, y = axis(behind, ahead), axis(side, side)
+    gx, gy = np.meshgrid(x, y)
+    return np.stack([gx.ravel(), gy.ravel()], axis=1)
 
 
 def observation_space(n_nodes: int, task_dim: int) -> spaces.Dict:

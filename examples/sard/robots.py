@@ -26,15 +26,32 @@ to the torso frame at ``qpos0``.
 node's radius; a hinge at the joint; a motor with the node's gear (``ctrlrange [-1, 1]``); a touch sensor on a
 capsule site slightly larger than the limb.
 
+**Vertical offset.** With ``BuildConfig.offset_z = "sard"`` (the default, the published code's rule in
+Transform2Act/SARD ``xml_robot.py::Body.set_params``) the design's z component is ignored and every limb slopes down
+at ``atan(1/2)``: ``z = -|h| / 2``, ``h`` the horizontal part of the offset; a limb whose ``|h|`` is below
+``min_limb_length`` becomes the vertical stub ``(0, 0, -min_limb_length)`` (the published code picks
+``x = 0.001``, a direction that no rotation fixes; the stub keeps the rule equivariant). The rule depends on ``|h|``
+only, so it commutes with every ``M(g)``. ``offset_z = "free"`` keeps the z attribute (the more general space).
+
 **Hinge rule.** ``axis = normalize(cross(e_z, h))`` with ``h`` the horizontal part of the offset, or, for a vertical
 limb, the horizontal part of the joint position (so a vertical leg swings radially), or ``e_x`` if both vanish
 (a vertical limb on the torso's axis, the one case that is not equivariant). For an orthogonal ``Q = blockdiag(M,
-1)``, ``cross(e_z, Q h) = det(Q) Q cross(e_z, h)``: rotations carry axes onto axes, a mirror carries an axis onto
-the *negated* image. A hinge about ``-a`` at angle ``q`` is the hinge about ``a`` at ``-q``, and the joint range is
-symmetric, so the mirrored model is the same mechanism with the mirrored joints' angles and controls negated.
+1)``, ``cross(e_z, Q h) = det(Q) Q cross(e_z, h)``: a rotation carries the axis onto ``Q a``, a mirror onto
+``-Q a``. A hinge axis is a pseudo-vector, and ``det(Q) Q a`` is exactly how a pseudo-vector transforms, so the
+mirrored limb's hinge is the mirror image of the original's: **the mirror image of a motion has the same joint
+angles and the same controls on mirrored joints** (simulated in ``tests/mujoco/test_symmetry_dynamics.py``:
+equal controls keep a symmetric design's motion symmetric to 1e-9 m; negated controls break it by decimetres).
+
+**Physics.** :class:`BuildConfig`'s defaults are the published SARD template's (density 500, timestep 0.01 s with
+RK4, joint range +-60 degrees, damping, armature and stiffness 1, ``solimplimit (0, 0.99, 0.01)``, friction
+``(0.7, 0.1, 0.1)``, MuJoCo's pyramidal friction cone); ``docs/mujoco.md`` lists each with its source file.
 
 **Contacts.** Limbs touch the terrain and objects but not each other (``contype=1, conaffinity=0`` as in the Ant);
 parent-child pairs are also excluded explicitly, so :attr:`BuildConfig.self_collision` can switch the rest on.
+
+**Prebuilt robots.** A :class:`BuildConfig` with a ``source`` (:class:`MjcfSource`) simulates that MJCF file's
+mechanism as shipped (its own option, joints, ranges, gears, masses) in the task's arena; the design then only
+names the nodes (graph structure and observation rows); see :func:`sard.mjcf_import.import_ant`.
 """
 
 from __future__ import annotations
@@ -58,9 +75,11 @@ __all__ = [
     "AttributeBounds",
     "BuildConfig",
     "LimbGeometry",
+    "MjcfSource",
     "ModelCache",
     "RobotModel",
     "add_robot",
+    "add_torso_sensors",
     "address_name",
     "build_spec",
     "compile_design",
@@ -68,6 +87,8 @@ __all__ = [
     "design_digest",
     "limb_geometry",
     "model_symmetric_elements",
+    "sard_offsets",
+    "source_spec",
     "to_mjcf",
 ]
 
@@ -139,29 +160,64 @@ class AttributeBounds:
 
 
 @dataclass(frozen=True)
+class MjcfSource:
+    """A prebuilt robot: the MJCF file ``path`` whose mechanism is simulated as shipped.
+
+    ``bodies``: the source model's body id of each design node (node order); ``torso``: the torso body's name.
+    Hashable, so it is part of the compile cache key.
+
+    Examples
+    --------
+    >>> MjcfSource("ant.xml", (3, 4), "torso").bodies
+    (3, 4)
+    """
+
+    path: str
+    bodies: tuple[int, ...]
+    torso: str = "torso"
+
+
+@dataclass(frozen=True)
 class BuildConfig:
     """Everything of the built model that is not a design attribute.
 
     ``layout`` places the root slots (``"plus"``: slot 0 on +x; ``"cross"``: between the axes, like the Ant);
     ``attach_radius`` is the distance of root-slot joints from the torso centre (``None``: the torso radius; where it
-    is larger a rigid strut joins torso and joint). Physics defaults follow DERL/the Ant: timestep 0.005 s, joint
-    damping 1 and armature 1, density 5. ``clearance`` is the gap between the lowest point and the ground at
-    ``qpos0``.
+    is larger a rigid strut joins torso and joint). Physics defaults are the published SARD template's (module
+    docstring): density 500, timestep 0.01 s with RK4 (frame skip 4 in :class:`sard.env.TaskConfig`: a control
+    step of 0.04 s), joint range +-60 degrees, damping, armature and stiffness 1 (the spring pulls to ``qpos0``),
+    ``solimplimit`` (0, 0.99, 0.01), friction (0.7, 0.1, 0.1), the pyramidal friction ``cone`` (``"elliptic"``
+    keeps floor contact exactly mirror-symmetric; MuJoCo's pyramid has edges along the world axes).
+    ``offset_z``: ``"sard"`` (the limb slopes down at ``z = -|h|/2``, module docstring) or ``"free"`` (the design's
+    z). ``clearance`` is the gap between the lowest point and the ground at ``qpos0`` (0.2 m: the published
+    ``FLOOR_OFFSET``, which the reset noise of +-0.1 m on the torso height cannot push into the floor).
+    ``source``: a prebuilt MJCF robot (:class:`MjcfSource`), simulated with the file's own physics: the physics
+    fields here are then ignored (``layout``, ``torso_radius`` and ``attach_radius`` still describe its design).
+
+    Examples
+    --------
+    >>> c = BuildConfig(); c.density, c.timestep, c.integrator, c.joint_range_deg
+    (500.0, 0.01, 'rk4', 60.0)
     """
 
     layout: str = "plus"
     torso_radius: float = 0.25
     attach_radius: float | None = None
-    joint_range_deg: float = 30.0
-    density: float = 5.0
+    joint_range_deg: float = 60.0
+    density: float = 500.0
     damping: float = 1.0
     armature: float = 1.0
-    friction: tuple[float, float, float] = (1.0, 0.5, 0.5)
-    timestep: float = 0.005
-    integrator: str = "implicitfast"
+    stiffness: float = 1.0
+    solimplimit: tuple[float, float, float] = (0.0, 0.99, 0.01)
+    friction: tuple[float, float, float] = (0.7, 0.1, 0.1)
+    timestep: float = 0.01
+    integrator: str = "rk4"
+    cone: str = "pyramidal"
+    offset_z: str = "sard"
     min_limb_length: float = 1e-3
-    clearance: float = 0.05
+    clearance: float = 0.2
     self_collision: bool = False
+    source: MjcfSource | None = None
 
     def __post_init__(self) -> None:
         if self.layout not in ("plus", "cross"):
@@ -170,9 +226,16 @@ class BuildConfig:
             raise ValueError(
                 f"BuildConfig.integrator must be euler, rk4, implicit or implicitfast, got {self.integrator!r}"
             )
+        if self.cone not in ("pyramidal", "elliptic"):
+            raise ValueError(f"BuildConfig.cone must be 'pyramidal' or 'elliptic', got {self.cone!r}")
+        if self.offset_z not in ("sard", "free"):
+            raise ValueError(f"BuildConfig.offset_z must be 'sard' or 'free', got {self.offset_z!r}")
         for name in ("torso_radius", "density", "timestep", "min_limb_length"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"BuildConfig.{name} must be > 0, got {getattr(self, name)!r}")
+        for name in ("damping", "armature", "stiffness", "clearance"):
+            if not getattr(self, name) >= 0:
+                raise ValueError(f"BuildConfig.{name} must be >= 0, got {getattr(self, name)!r}")
         if not 0 < self.joint_range_deg <= 180:
             raise ValueError(f"BuildConfig.joint_range_deg must be in (0, 180], got {self.joint_range_deg!r}")
         if self.attach_radius is not None and not self.attach_radius >= 0:
@@ -182,6 +245,21 @@ class BuildConfig:
     def attach(self) -> float:
         """The root-slot joint distance from the torso centre."""
         return self.torso_radius if self.attach_radius is None else self.attach_radius
+
+
+def sard_offsets(offset: Any, min_length: float = 1e-3) -> np.ndarray:
+    """The published vertical-offset rule on physical offsets ``(N, 3)``: ``z = -|h| / 2`` (``h = (x, y)``); a limb
+    with ``|h| < min_length`` becomes ``(0, 0, -min_length)``.
+
+    >>> sard_offsets([[0.4, 0.0, 0.3], [0.0, 0.0, -0.5]])
+    array([[ 0.4  ,  0.   , -0.2  ],
+           [ 0.   ,  0.   , -0.001]])
+    """
+    out = np.array(offset, dtype=np.float64)
+    r = np.linalg.norm(out[:, :2], axis=1)
+    out[:, 2] = -0.5 * r
+    out[r < min_length] = (0.0, 0.0, -min_length)
+    return out
 
 
 def address_name(address: tuple[int, ...]) -> str:
@@ -278,6 +356,8 @@ def limb_geometry(
     >>> import symdesign as sd
     >>> D = sd.DesignGraph(2, scalar_dim=3); D.set_attributes(vectors=[[0.4, 0, 0], [-0.4, 0, 0]])
     >>> g = limb_geometry(D)
+    >>> g.offset[:, 2]
+    array([-0.1, -0.1])
     >>> g.joint[:, 0], g.offset[:, 0], g.axis
     (array([ 0.25, -0.25]), array([ 0.2, -0.2]), array([[ 0.,  1.,  0.],
            [ 0., -1.,  0.]]))
@@ -296,6 +376,8 @@ def limb_geometry(
     _check_normalised(z, ("offset_x", "offset_y", "offset_z")[: z.shape[1]], "vector", nodes)
     phys = bounds.scalars_to_physical(s)
     offset = bounds.vectors_to_physical(z)
+    if config.offset_z == "sard":
+        offset = sard_offsets(offset, config.min_limb_length)
     length = np.linalg.norm(offset, axis=1)
     short = length < config.min_limb_length
     if short.any():
@@ -340,6 +422,7 @@ _INTEGRATORS = {
     "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
     "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
 }
+_CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
 def build_spec(
@@ -348,7 +431,8 @@ def build_spec(
     config: BuildConfig | None = None,
     arena: Arena | None = None,
 ) -> mujoco.MjSpec:
-    """The ``MjSpec`` of a design's robot in an arena (default: a 150 m flat floor); not compiled.
+    """The ``MjSpec`` of a design's robot in an arena (default: a 150 m flat floor); not compiled. With
+    ``config.source`` set, the prebuilt robot's (:func:`source_spec`).
 
     Element names: body ``torso`` (free joint ``root``, geom ``torso_geom``, site ``imu``), per node with address
     ``a``: body/geom/joint/actuator/site/sensor ``limb_a``/``limb_geom_a``/``joint_a``/``motor_a``/``touch_site_a``/
@@ -367,11 +451,14 @@ def build_spec(
     bounds = AttributeBounds() if bounds is None else bounds
     config = BuildConfig() if config is None else config
     geo = limb_geometry(design, bounds, config)
+    if config.source is not None:
+        return source_spec(config.source, len(geo.addresses), arena)
     spec = mujoco.MjSpec()
     spec.modelname = "symdesign_robot"
     spec.compiler.degree = False
     spec.option.timestep = config.timestep
     spec.option.integrator = _INTEGRATORS[config.integrator]
+    spec.option.cone = _CONES[config.cone]
     add_robot(spec, geo, config)  # first: the torso's free joint is qpos[0:7], qvel[0:6]
     (FlatArena() if arena is None else arena).add_to(spec)
     return spec
@@ -407,6 +494,7 @@ def add_robot(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig) -> No
         body.add_joint(
             name=f"joint_{name}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=geo.axis[i], range=[lo, hi],
             limited=mujoco.mjtLimited.mjLIMITED_TRUE, damping=config.damping, armature=config.armature,
+            stiffness=config.stiffness, solimp_limit=[*config.solimplimit, 0.5, 2.0],
         )
         fromto = [*(start[i] - geo.joint[i]), *(end[i] - geo.joint[i])]
         body.add_geom(
@@ -430,11 +518,20 @@ def add_robot(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig) -> No
             name=f"touch_{name}", type=mujoco.mjtSensor.mjSENS_TOUCH, objtype=mujoco.mjtObj.mjOBJ_SITE,
             objname=f"touch_site_{name}",
         )
+    add_torso_sensors(spec, "torso")
+
+
+def add_torso_sensors(spec: mujoco.MjSpec, torso: str) -> None:
+    """The torso's sensors: accelerometer, gyro and velocimeter on its site ``imu`` (``torso_accel``,
+    ``torso_gyro``, ``torso_vel``) and the angular momentum of its subtree about the subtree's centre of mass
+    (``torso_angmom``, the published rotation rule's input)."""
     for kind, sensor in (("accel", "mjSENS_ACCELEROMETER"), ("gyro", "mjSENS_GYRO"), ("vel", "mjSENS_VELOCIMETER")):
         spec.add_sensor(
             name=f"torso_{kind}", type=getattr(mujoco.mjtSensor, sensor), objtype=mujoco.mjtObj.mjOBJ_SITE,
             objname="imu",
         )
+    spec.add_sensor(name="torso_angmom", type=mujoco.mjtSensor.mjSENS_SUBTREEANGMOM, objtype=mujoco.mjtObj.mjOBJ_BODY,
+                    objname=torso)
 
 
 @dataclass(frozen=True)
@@ -443,7 +540,8 @@ class RobotModel:
     index arrays in node order.
 
     ``limb_body``, ``qpos_adr``, ``dof_adr``, ``touch_adr``: per node; ``ctrl[i]`` drives node ``i``;
-    ``imu_adr``: start of the 9 IMU values (accelerometer, gyro, velocimeter); ``init_height``: torso height at
+    ``imu_adr``: start of the 9 IMU values (accelerometer, gyro, velocimeter); ``angmom_adr``: start of the torso
+    subtree's angular momentum (3); ``torso_geom``: the torso's geom id; ``init_height``: torso height at
     ``qpos0``; ``key``: the cache key.
     """
 
@@ -457,6 +555,8 @@ class RobotModel:
     dof_adr: np.ndarray
     touch_adr: np.ndarray
     imu_adr: int
+    angmom_adr: int
+    torso_geom: int
     init_height: float
     key: tuple = field(repr=False)
 
@@ -471,26 +571,84 @@ def design_digest(design: sd.DesignGraph) -> str:
     return hashlib.sha1(design.to_json().encode()).hexdigest()
 
 
+def _sensor_adr(model: mujoco.MjModel, name: str) -> int:
+    return int(model.sensor_adr[model.sensor(name).id])
+
+
 def _compile(design: sd.DesignGraph, bounds: AttributeBounds, config: BuildConfig, arena: Arena | None, key: tuple):
-    spec = build_spec(design, bounds, config, arena)
-    model = spec.compile()
     geo = limb_geometry(design, bounds, config)
-    names = [address_name(a) for a in geo.addresses]
-    joints = [model.joint(f"joint_{s}").id for s in names]
+    model = build_spec(design, bounds, config, arena).compile()
+    if config.source is None:
+        torso = "torso"
+        bodies = [model.body(f"limb_{address_name(a)}").id for a in geo.addresses]
+        touch = [f"touch_{address_name(a)}" for a in geo.addresses]
+    else:
+        torso, bodies = config.source.torso, list(config.source.bodies)
+        touch = [f"touch_{i}" for i in range(len(bodies))]
+    joints = [int(model.body_jntadr[b]) for b in bodies]
     return RobotModel(
         model=model,
         n=design.n,
         config=config,
         geometry=geo,
-        torso_body=model.body("torso").id,
-        limb_body=np.array([model.body(f"limb_{s}").id for s in names], dtype=np.intp),
+        torso_body=model.body(torso).id,
+        limb_body=np.array(bodies, dtype=np.intp),
         qpos_adr=model.jnt_qposadr[joints].astype(np.intp),
         dof_adr=model.jnt_dofadr[joints].astype(np.intp),
-        touch_adr=np.array([model.sensor_adr[model.sensor(f"touch_{s}").id] for s in names], dtype=np.intp),
-        imu_adr=int(model.sensor_adr[model.sensor("torso_accel").id]),
-        init_height=float(model.body_pos[model.body("torso").id][2]),
+        touch_adr=np.array([_sensor_adr(model, s) for s in touch], dtype=np.intp),
+        imu_adr=_sensor_adr(model, "torso_accel"),
+        angmom_adr=_sensor_adr(model, "torso_angmom"),
+        torso_geom=int(model.body_geomadr[model.body(torso).id]),
+        init_height=float(model.body_pos[model.body(torso).id][2]),
         key=key,
     )
+
+
+def source_spec(source: MjcfSource, n_nodes: int, arena: Arena | None = None) -> mujoco.MjSpec:
+    """The ``MjSpec`` of a prebuilt MJCF robot in an arena: the file as shipped (option, defaults, bodies, joints,
+    gears) less its world geoms and lights (the arena brings its floor), with the actuators reordered to node order
+    (``ctrl[i]`` drives node ``i``'s first hinge), a touch sensor ``touch_i`` per node on a capsule site over the
+    node body's first geom, and the torso sensors of :func:`add_torso_sensors` on a site ``imu`` at the torso centre.
+
+    Examples
+    --------
+    >>> from sard.mjcf_import import import_ant
+    >>> m = source_spec(import_ant().config.source, 8).compile()
+    >>> m.nu, m.opt.timestep, m.actuator(0).name
+    (8, 0.01, 'motor_0')
+    """
+    if len(source.bodies) != n_nodes:
+        raise ValueError(f"the MJCF source names {len(source.bodies)} node bodies, the design has {n_nodes} nodes")
+    spec = mujoco.MjSpec.from_file(source.path)
+    for el in [*spec.worldbody.geoms, *spec.worldbody.lights]:
+        spec.delete(el)
+    for tex in list(spec.textures):
+        if tex.type == mujoco.mjtTexture.mjTEXTURE_SKYBOX:
+            spec.delete(tex)
+    bodies = spec.worldbody.find_all(mujoco.mjtObj.mjOBJ_BODY)  # compiled body ids 1, 2, ... in this order
+    actuators = {a.target: a for a in spec.actuators}
+    specs = []
+    for i, b in enumerate(source.bodies):
+        body = bodies[b - 1]
+        joint = body.joints[0].name
+        a = actuators.pop(joint)
+        specs.append((joint, a.gear[0], list(a.ctrlrange), a.ctrllimited))
+        geom = body.geoms[0]
+        body.add_site(name=f"touch_site_{i}", type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=list(geom.fromto),
+                      size=[geom.size[0] * 1.1, 0, 0], rgba=[0, 0, 0, 0])
+        spec.add_sensor(name=f"touch_{i}", type=mujoco.mjtSensor.mjSENS_TOUCH, objtype=mujoco.mjtObj.mjOBJ_SITE,
+                        objname=f"touch_site_{i}")
+    if actuators:
+        raise ValueError(f"the MJCF source has actuators on joints of no design node: {sorted(actuators)}")
+    for a in list(spec.actuators):
+        spec.delete(a)
+    for i, (joint, gear, ctrlrange, limited) in enumerate(specs):
+        spec.add_actuator(name=f"motor_{i}", target=joint, trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                          gear=[gear, 0, 0, 0, 0, 0], ctrlrange=ctrlrange, ctrllimited=limited)
+    spec.body(source.torso).add_site(name="imu", size=[0.01, 0, 0])
+    add_torso_sensors(spec, source.torso)
+    (FlatArena() if arena is None else arena).add_to(spec)
+    return spec
 
 
 class ModelCache:

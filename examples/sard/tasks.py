@@ -1,35 +1,27 @@
-"""The paper's six tasks (appendix "Details of the Tasks", adapted from DERL) as gymnasium 1.x environments.
+"""The paper's six tasks as the published SARD code runs them (``design_opt/cfg/derl_configs/eval/*.yml`` and
+DERL's task files, vendored by SARD), as gymnasium 1.x environments.
 
 Registered ids (``gymnasium.make(id, design=D, ...)``): ``symdesign/LocomotionFlat-v0``,
 ``symdesign/LocomotionVariable-v0``, ``symdesign/EscapeBowl-v0``, ``symdesign/PointNav-v0``,
 ``symdesign/Patrol-v0``, ``symdesign/ManipulateBox-v0``; :func:`make_task` takes the short names of
 :data:`TASKS`.
 
-Common rules, observations and actions: :mod:`sard.env` (the base :class:`~sard.env.SardEnv`) and
-:mod:`sard.observations`; arenas and terrain: :mod:`sard.arenas`.
-
-Rewards, with ``a`` the action and per-step differences over one env step:
-
-* LocomotionFlat (150 x 150 m, start at the -x end), LocomotionVariable (100 x 100 m, hills/steps/rubble along +x):
-  ``r = w_x (x_t - x_{t-1}) / dt - w_c ||a||^2``, ``w_x = 1`` (DERL's forward velocity).
-* EscapeBowl (30 x 30 m bowl of radius 10 m with small hills, start at the centre):
-  ``r = w_d (d_t - d_{t-1}) - w_c ||a||^2``, ``d`` the horizontal distance from the start, ``w_d = 1``; escaping the
-  bowl (``d > bowl_radius``) terminates.
-* PointNav (100 x 100 m, start at the centre, goal uniform over the arena less 5 m margins):
-  ``r = w_ag (g_{t-1} - g_t) - w_c ||a||^2``, ``g`` the horizontal distance to the goal, ``w_ag = 100``.
-* Patrol (targets at ``x = +-5`` m): PointNav's reward plus ``10`` when within 0.5 m of the goal, which then flips.
-* ManipulateBox (60 x 40 m variable terrain, 0.2 m cube): ``r = w_ao (o_{t-1} - o_t) + w_og (b_{t-1} - b_t) -
-  w_c ||a||^2``, ``o`` the agent-box and ``b`` the box-goal horizontal distances, ``w_ao = w_og = 100`` (DERL's
-  form; the weights are this module's choice). The box starts 2-4 m ahead of the agent, the goal 4-8 m beyond it.
+The episode rules (1,000 steps, alive bonus, control cost, the terminations and which task applies which), the
+observation and the actions are :mod:`sard.env`'s and :mod:`sard.observations`'; arenas and terrain
+:mod:`sard.arenas`. Each task's class docstring tables its reward terms (reported in ``info`` as
+``reward_<name>``, with ``reward_alive`` and ``reward_ctrl`` of every task), terminations and task observation.
+Distances use the torso body's position, horizontal unless stated; per-step differences are over one control step
+(``dt = 0.04`` s). The world's ground is at ``z = 0`` (the published floors' top is at ``z = 1``).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium
+import mujoco
 import numpy as np
 
 import symdesign as sd
@@ -60,199 +52,309 @@ def _horizontal(a: np.ndarray, b: np.ndarray) -> float:
     return math.hypot(float(a[0] - b[0]), float(a[1] - b[1]))
 
 
+def _corridor(x_range: tuple[float, float], half_width: float, **kwargs: Any) -> TaskArena:
+    x0, x1 = x_range
+    return TaskArena((x1 - x0, 2 * half_width), center=((x0 + x1) / 2, 0.0), **kwargs)
+
+
 @dataclass(frozen=True)
 class LocomotionParams:
-    """``arena``: size (m); ``forward_weight``: ``w_x``."""
+    """The walled corridor ``x_range`` x ``[-half_width, half_width]`` (published ``locomotion_ft.yml``: terrain
+    size (75, 75), ``START_FLAT 3``); ``forward_weight``: ``w_x``."""
 
-    arena: tuple[float, float] = (150.0, 150.0)
+    x_range: tuple[float, float] = (-3.0, 147.0)
+    half_width: float = 75.0
+    walls: bool = True
     forward_weight: float = 1.0
 
 
 class LocomotionFlatEnv(SardEnv):
-    """Locomotion on Flat Terrain: start 2 m from the -x end of a 150 m square, reward the +x velocity."""
+    """Locomotion on Flat Terrain: walk along +x of a flat walled corridor, starting at the origin.
+
+    ==================  ================================================================================
+    reward term         ``forward = w_x (x_t - x_{t-1}) / dt``, ``w_x = 1``
+    terminations        falling, torso touches the floor, within 1 m of a side edge (``|y| >= 74``)
+    task observation    none
+    arena               flat, x in [-3, 147], y in [-75, 75], walls 0.5 m outside
+    ==================  ================================================================================
+    """
+
+    terminations: ClassVar[frozenset[str]] = frozenset({"fall", "torso_contact", "edge"})
 
     def __init__(self, design: sd.DesignGraph, params: LocomotionParams | None = None, **kwargs: Any) -> None:
         self.params = LocomotionParams() if params is None else params
         super().__init__(design, **kwargs)
 
     def make_arena(self) -> TaskArena:
-        return TaskArena(self.params.arena)
+        p = self.params
+        return _corridor(p.x_range, p.half_width, walls=p.walls)
 
-    def start_xy(self) -> np.ndarray:
-        return np.array([-self.params.arena[0] / 2 + 2.0, 0.0])
-
-    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
+    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[dict[str, float], bool, dict[str, Any]]:
         vx = float(after[0] - before[0]) / self.dt
-        return self.params.forward_weight * vx, False, {"x_velocity": vx}
+        return {"forward": self.params.forward_weight * vx}, False, {"x_velocity": vx}
 
 
 @dataclass(frozen=True)
 class LocomotionVariableParams:
-    """``arena``: size (m); ``forward_weight``: ``w_x``; ``terrain``: the hills/steps/rubble generator's settings."""
+    """The walled corridor (published ``locomotion_vt.yml``: terrain size (50, 50), ``START_FLAT 3``), its
+    heightfield ``resolution`` and the terrain generator's settings; ``forward_weight``: ``w_x``."""
 
-    arena: tuple[float, float] = (100.0, 100.0)
+    x_range: tuple[float, float] = (-3.0, 97.0)
+    half_width: float = 50.0
+    walls: bool = True
+    resolution: float = 0.1
     forward_weight: float = 1.0
     terrain: VariableTerrainParams = field(default_factory=VariableTerrainParams)
 
 
-class LocomotionVariableEnv(SardEnv):
-    """Locomotion on Variable Terrain: a new hills/steps/rubble heightfield every episode, reward the +x velocity;
-    observes an egocentric heightfield crop."""
+class LocomotionVariableEnv(LocomotionFlatEnv):
+    """Locomotion on Variable Terrain: as LocomotionFlat on a new hills/steps/rubble heightfield every episode.
+
+    ==================  ================================================================================
+    reward term         ``forward = w_x (x_t - x_{t-1}) / dt``, ``w_x = 1``
+    terminations        falling, torso touches the terrain, within 1 m of a side edge (``|y| >= 49``)
+    task observation    the heightfield crop (1,410 heights, :func:`sard.observations.crop_offsets`)
+    arena               x in [-3, 97], y in [-50, 50], walls; 6 m flat start, then flat segments of 2, 4 or 6 m
+                        between hills (8 or 16 m, 0.6-1.2 m high), steps (24 or 32 m, 0.2 m each, up to 0.6 m)
+                        and rubble (8 or 16 m, ridges 0.2-0.3 m), heights every 0.1 m
+    ==================  ================================================================================
+    """
 
     uses_crop = True
 
-    def __init__(self, design: sd.DesignGraph, params: LocomotionVariableParams | None = None, **kwargs: Any) -> None:
+    def __init__(self, design: sd.DesignGraph, params: LocomotionVariableParams | None = None,
+                 **kwargs: Any) -> None:
         self.params = LocomotionVariableParams() if params is None else params
-        super().__init__(design, **kwargs)
+        SardEnv.__init__(self, design, **kwargs)
 
     def make_arena(self) -> TaskArena:
-        return TaskArena(self.params.arena, terrain=True)
-
-    def start_xy(self) -> np.ndarray:
-        return np.array([-self.params.arena[0] / 2 + 2.0, 0.0])
+        p = self.params
+        return _corridor(p.x_range, p.half_width, walls=p.walls, terrain=True, resolution=p.resolution)
 
     def reset_task(self) -> None:
         self.set_heights(variable_terrain(self.np_random, self.arena, self.params.terrain))
 
-    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
-        vx = float(after[0] - before[0]) / self.dt
-        return self.params.forward_weight * vx, False, {"x_velocity": vx}
-
 
 @dataclass(frozen=True)
 class EscapeBowlParams:
-    """A bowl ``depth * (r / radius)^2`` (``r <= radius``, flat beyond) with ``hills`` random bumps of height
-    ``hill_height`` and width ``hill_sigma`` in the ring ``[0.3, 1] * radius`` (:func:`sard.arenas.bowl_terrain`);
-    ``distance_weight``: ``w_d``; escaping means ``radius`` from the start."""
+    """The bowl (published ``escape.yml``, DERL ``modules/bowl.py``): ``size`` m square at ``resolution``,
+    ``max_z``, bump range and grid (:func:`sard.arenas.bowl_terrain`); escaping is ``escape_distance`` from the
+    centre, paid ``escape_bonus``; ``distance_weight``: ``w_d``."""
 
-    arena: tuple[float, float] = (30.0, 30.0)
-    radius: float = 10.0
-    depth: float = 1.0
-    hills: int = 40
-    hill_height: tuple[float, float] = (0.1, 0.4)
-    hill_sigma: tuple[float, float] = (0.4, 1.0)
+    size: float = 100.0
+    resolution: float = 0.1
+    max_z: float = 1.3
+    bumps: tuple[float, float] = (0.15, 1.0)
+    bump_grid: int = 50
+    escape_distance: float = 42.0
+    escape_bonus: float = 100.0
     distance_weight: float = 1.0
 
 
 class EscapeBowlEnv(SardEnv):
-    """Escape Bowl: start at the centre of a hilly bowl; reward the growth of the distance from the start;
-    escaping (distance > radius) terminates."""
+    """Escape Bowl: start at the centre of a bumpy bowl and get away from it.
+
+    ==================  ================================================================================
+    reward terms        ``distance = w_d (d_t - d_{t-1})``, ``d = ||(x, y)||`` (metres per step, not per second:
+                        the published form), ``w_d = 1``; ``escape = 100`` on the step ``d >= 42``
+    terminations        torso touches the terrain, rotation, escape (``d >= 42``); no falling rule (published)
+    task observation    the heightfield crop (1,410 heights)
+    arena               100 x 100 m heightfield at 0.1 m, no walls: a ring rising to its rim at 25 m and falling
+                        to 0 at 50 m, 1.3 m times bumps uniform in [0.15, 1] on a 2 m grid
+    ==================  ================================================================================
+    """
 
     uses_crop = True
+    terminations: ClassVar[frozenset[str]] = frozenset({"torso_contact", "rotation"})
 
     def __init__(self, design: sd.DesignGraph, params: EscapeBowlParams | None = None, **kwargs: Any) -> None:
         self.params = EscapeBowlParams() if params is None else params
         super().__init__(design, **kwargs)
 
     def make_arena(self) -> TaskArena:
-        return TaskArena(self.params.arena, terrain=True)
+        p = self.params
+        return TaskArena((p.size, p.size), terrain=True, resolution=p.resolution, max_height=1.5 * p.max_z)
 
     def reset_task(self) -> None:
         p = self.params
-        self.set_heights(bowl_terrain(self.np_random, self.arena, p.radius, p.depth, p.hills, p.hill_height,
-                                      p.hill_sigma))
+        self.set_heights(bowl_terrain(self.np_random, self.arena, p.max_z, p.bumps, p.bump_grid))
 
-    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
+    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[dict[str, float], bool, dict[str, Any]]:
+        p = self.params
         d0, d1 = _horizontal(before, np.zeros(2)), _horizontal(after, np.zeros(2))
-        return self.params.distance_weight * (d1 - d0), d1 > self.params.radius, {"distance": d1}
+        escaped = d1 >= p.escape_distance
+        terms = {"distance": p.distance_weight * (d1 - d0), "escape": p.escape_bonus if escaped else 0.0}
+        return terms, escaped, {"distance": d1, "escaped": escaped}
 
 
 class _GoalEnv(SardEnv):
-    """A task with a goal on the ground, observed in the torso frame."""
+    """A task with a goal, observed relative to the torso in its frame (3-D)."""
 
     task_dim = 3
 
-    def make_arena(self) -> TaskArena:
-        return TaskArena(self.params.arena, goal=True)
-
     def set_goal(self, xy: Any) -> None:
-        """Move the goal (and its marker) to ``(x, y)`` on the ground."""
+        """Move the goal (and its marker) to ``(x, y)``, ``goal_height`` above the ground."""
         x, y = np.asarray(xy, dtype=np.float64)
-        self.goal = np.array([x, y, self.ground_height(x, y)])
+        self.goal = np.array([x, y, self.ground_height(x, y) + self.params.goal_height])
         self.data.mocap_pos[self._goal_mocap] = self.goal
 
     def task_inputs(self) -> np.ndarray:
         return self.torso_local(self.goal)
 
+    def reach_terms(self, before: np.ndarray, after: np.ndarray) -> tuple[dict[str, float], float]:
+        """The published ``ReachReward``: ``goal = w_ag (g_{t-1} - g_t)``, ``reach = bonus`` if ``g_t <= radius``."""
+        p = self.params
+        g0, g1 = _horizontal(before, self.goal), _horizontal(after, self.goal)
+        return {"goal": p.goal_weight * (g0 - g1), "reach": p.bonus if g1 <= p.radius else 0.0}, g1
+
 
 @dataclass(frozen=True)
 class PointNavParams:
-    """``goal_weight``: ``w_ag``; goals uniform over the arena less ``margin``."""
+    """The walled square (published ``point_nav.yml``: terrain size (50, 50), ``CENTER_FLAT 50``), the start (its
+    centre), goals on a ``grid`` m lattice at least ``goal_margin`` (x, y) from the floor's edges, the reward
+    weight ``w_ag``, the ``bonus`` within ``radius``."""
 
-    arena: tuple[float, float] = (100.0, 100.0)
+    x_range: tuple[float, float] = (0.0, 100.0)
+    half_width: float = 50.0
+    walls: bool = True
+    start: tuple[float, float] = (50.0, 0.0)
+    goal_margin: tuple[float, float] = (6.5, 10.5)
+    grid: float = 0.1
+    goal_height: float = 0.11
     goal_weight: float = 100.0
-    margin: float = 5.0
+    bonus: float = 10.0
+    radius: float = 0.5
 
 
 class PointNavEnv(_GoalEnv):
-    """Point Navigation: reach a random goal; reward the decrease of the distance to it (``w_ag = 100``)."""
+    """Point Navigation: reach a random goal; a new goal every episode.
+
+    ==================  ================================================================================
+    reward terms        ``goal = w_ag (g_{t-1} - g_t)``, ``g`` the horizontal torso-goal distance, ``w_ag = 100``;
+                        ``reach = 10`` on every step with ``g_t <= 0.5`` (no termination on success)
+    terminations        falling, torso touches the floor, rotation
+    task observation    goal minus torso position in the torso frame (3)
+    arena               flat 100 x 100 m (x in [0, 100]), walls; start at the centre (50, 0); goal uniform on the
+                        0.1 m lattice, x in [6.5, 93.4], y in [-39.5, 39.4]
+    ==================  ================================================================================
+    """
 
     def __init__(self, design: sd.DesignGraph, params: PointNavParams | None = None, **kwargs: Any) -> None:
         self.params = PointNavParams() if params is None else params
         super().__init__(design, **kwargs)
 
-    def reset_task(self) -> None:
-        half = np.asarray(self.params.arena) / 2 - self.params.margin
-        self.set_goal(self.np_random.uniform(-half, half))
+    def make_arena(self) -> TaskArena:
+        p = self.params
+        return _corridor(p.x_range, p.half_width, walls=p.walls, goal=True)
 
-    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
-        g0, g1 = _horizontal(before, self.goal), _horizontal(after, self.goal)
-        return self.params.goal_weight * (g0 - g1), False, {"goal_distance": g1}
+    def start_xy(self) -> np.ndarray:
+        return np.array(self.params.start)
+
+    def reset_task(self) -> None:
+        p, (x0, x1, y0, y1) = self.params, self.arena.bounds
+        (mx, my), g = p.goal_margin, p.grid
+        col = self.np_random.integers(round(mx / g), round((x1 - x0 - mx) / g))
+        row = self.np_random.integers(round(my / g), round((y1 - y0 - my) / g))
+        self.set_goal([x0 + col * g, y0 + row * g])
+
+    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[dict[str, float], bool, dict[str, Any]]:
+        terms, g1 = self.reach_terms(before, after)
+        return terms, False, {"goal_distance": g1, "reached": bool(terms["reach"])}
 
 
 @dataclass(frozen=True)
 class PatrolParams:
-    """Targets at ``x = +-half_distance``; ``bonus`` within ``radius`` of the goal, which then flips."""
+    """The floor (published ``patrol.yml``: a 60 x 60 m box, no walls), the start, targets at
+    ``(+-half_distance, 0)``; PointNav's reward weight and bonus."""
 
-    arena: tuple[float, float] = (30.0, 30.0)
-    goal_weight: float = 100.0
+    size: float = 60.0
+    start: tuple[float, float] = (-5.0, 0.0)
     half_distance: float = 5.0
-    radius: float = 0.5
+    goal_height: float = 0.11
+    goal_weight: float = 100.0
     bonus: float = 10.0
+    radius: float = 0.5
 
 
 class PatrolEnv(_GoalEnv):
-    """Patrol: run back and forth between ``(+-5, 0)``; PointNav's reward plus 10 at each reached goal, which
-    then flips to the other target (the first goal's side is random)."""
+    """Patrol: run back and forth between ``(+5, 0)`` and ``(-5, 0)``, starting at ``(-5, 0)`` with the goal
+    ``(+5, 0)``; within 0.5 m the goal switches to the other target (the step is paid against the goal it reached).
+
+    ==================  ================================================================================
+    reward terms        ``goal = w_ag (g_{t-1} - g_t)`` toward the current goal, ``w_ag = 100``;
+                        ``reach = 10`` on the step ``g_t <= 0.5`` (the goal then switches)
+    terminations        falling, torso touches the floor, rotation
+    task observation    goal minus torso position in the torso frame (3)
+    arena               flat 60 x 60 m centred on the origin, no walls
+    ==================  ================================================================================
+    """
 
     def __init__(self, design: sd.DesignGraph, params: PatrolParams | None = None, **kwargs: Any) -> None:
         self.params = PatrolParams() if params is None else params
         super().__init__(design, **kwargs)
 
-    def reset_task(self) -> None:
-        sign = 1.0 if self.np_random.random() < 0.5 else -1.0
-        self.set_goal([sign * self.params.half_distance, 0.0])
+    def make_arena(self) -> TaskArena:
+        return TaskArena((self.params.size, self.params.size), goal=True)
 
-    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
-        g0, g1 = _horizontal(before, self.goal), _horizontal(after, self.goal)
-        reward = self.params.goal_weight * (g0 - g1)
-        reached = g1 < self.params.radius
+    def start_xy(self) -> np.ndarray:
+        return np.array(self.params.start)
+
+    def reset_task(self) -> None:
+        self.set_goal([self.params.half_distance, 0.0])
+
+    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[dict[str, float], bool, dict[str, Any]]:
+        terms, g1 = self.reach_terms(before, after)
+        reached = bool(terms["reach"])
         if reached:
-            reward += self.params.bonus
             self.set_goal([-self.goal[0], 0.0])
-        return reward, False, {"goal_distance": g1, "reached": bool(reached)}
+        return terms, False, {"goal_distance": g1, "reached": reached}
 
 
 @dataclass(frozen=True)
 class ManipulateBoxParams:
-    """Arena, box (side, mass), placement ranges ahead of the agent and the weights ``w_ao``, ``w_og``."""
+    """The walled corridor (published ``manipulation_box.yml``: terrain size (15, 15), ``START_FLAT 2``, flat), the
+    box (side, mass; published ``BOX_SIDE 0.2`` is the half-size), its placement (``x = min(k, box_x_max)``,
+    ``k`` an integer in ``box_x``'s half-open range; ``y`` on the 0.1 m lattice in ``[-box_y, box_y)``), the
+    goal's (``x = goal_x``; ``y`` in ``[-goal_y, goal_y)``), the weights of the reach and push terms, the bonus
+    and the success radius."""
 
-    arena: tuple[float, float] = (60.0, 40.0)
-    box_size: float = 0.2
-    box_mass: float = 0.5
-    box_ahead: tuple[float, float] = (2.0, 4.0)
-    goal_ahead: tuple[float, float] = (4.0, 8.0)
-    lateral: float = 2.0
-    agent_weight: float = 100.0
-    goal_weight: float = 100.0
-    terrain: VariableTerrainParams = field(default_factory=VariableTerrainParams)
+    x_range: tuple[float, float] = (-2.0, 28.0)
+    half_width: float = 15.0
+    walls: bool = True
+    box_size: float = 0.4
+    box_mass: float = 1.0
+    box_x: tuple[int, int] = (15, 25)
+    box_x_max: float = 21.8
+    box_y: float = 4.8
+    goal_x: float = 21.5
+    goal_y: float = 4.5
+    goal_height: float = 0.11
+    reach_weight: float = 100.0
+    push_weight: float = 100.0
+    bonus: float = 10.0
+    radius: float = 0.5
 
 
 class ManipulateBoxEnv(SardEnv):
-    """Manipulate Box: push a 0.2 m cube to a goal on variable terrain; observes box and goal in the torso frame."""
+    """Manipulate Box: reach a 0.4 m cube, then push it to a goal (the published staging).
 
-    task_dim = 6
-    uses_crop = True
+    ==================  ================================================================================
+    reward terms        ``reach = w_ao (o_{t-1} - o_t)`` every step, ``o`` the smallest 3-D distance between the
+                        robot's points (torso centre, every limb capsule's centre and ends) and the box's face
+                        centres, ``w_ao = 100``; ``reach_bonus = 10`` once, on the first step ``o_t <= 0.5``
+                        (the box is then reached); once reached (from that step on): ``push = w_og (b_{t-1} -
+                        b_t)``, ``b`` the horizontal box-goal distance, ``w_og = 100``, and ``push_bonus = 10``
+                        on every step ``b_t <= 0.5`` (no termination on success)
+    terminations        falling, torso touches the floor, rotation
+    task observation    12, each row in the torso frame: box minus torso position, box minus torso linear
+                        velocity, the box's angular velocity (its free joint's, box-local: the published quirk),
+                        goal minus torso position
+    arena               flat corridor x in [-2, 28], y in [-15, 15], walls; box at x in {15, ..., 21, 21.8},
+                        y in [-4.8, 4.7] (0.1 m lattice), dropped from 0.1 m; goal at x = 21.5, y in [-4.5, 4.4]
+    ==================  ================================================================================
+    """
+
+    task_dim = 12
 
     def __init__(self, design: sd.DesignGraph, params: ManipulateBoxParams | None = None, **kwargs: Any) -> None:
         self.params = ManipulateBoxParams() if params is None else params
@@ -260,39 +362,80 @@ class ManipulateBoxEnv(SardEnv):
 
     def make_arena(self) -> TaskArena:
         p = self.params
-        return TaskArena(p.arena, terrain=True, goal=True, box_size=p.box_size, box_mass=p.box_mass)
-
-    def start_xy(self) -> np.ndarray:
-        return np.array([-self.params.arena[0] / 2 + 2.0, 0.0])
+        return _corridor(p.x_range, p.half_width, walls=p.walls, goal=True, box_size=p.box_size,
+                         box_mass=p.box_mass)
 
     def reset_task(self) -> None:
         p, rng = self.params, self.np_random
-        self.set_heights(variable_terrain(rng, self.arena, p.terrain))
-        start = self.start_xy()
-        box = start + [rng.uniform(*p.box_ahead), rng.uniform(-p.lateral, p.lateral)]
-        goal = box + [rng.uniform(*p.goal_ahead), rng.uniform(-p.lateral, p.lateral)]
+        box = np.array([min(float(rng.integers(*p.box_x)), p.box_x_max), rng.integers(-10 * p.box_y,
+                                                                                          10 * p.box_y) / 10])
         q = self._box_qpos
-        self.data.qpos[q : q + 3] = [*box, self.ground_height(*box) + p.box_size / 2 + 0.01]
+        self.data.qpos[q : q + 3] = [*box, self.ground_height(*box) + p.box_size / 2 + 0.1]
         self.data.qpos[q + 3 : q + 7] = [1.0, 0.0, 0.0, 0.0]
-        self.goal = np.array([*goal, self.ground_height(*goal)])
+        gx, gy = p.goal_x, rng.integers(-10 * p.goal_y, 10 * p.goal_y) / 10
+        self.goal = np.array([gx, gy, self.ground_height(gx, gy) + p.goal_height])
         self.data.mocap_pos[self._goal_mocap] = self.goal
-        self._box_before = self.data.qpos[q : q + 3].copy()
+        m = self.model
+        subtree = {self.robot.torso_body}
+        for b in range(self.robot.torso_body + 1, m.nbody):
+            if m.body_parentid[b] in subtree:
+                subtree.add(b)
+        self._agent_geoms = np.array([g for g in range(m.ngeom) if m.geom_bodyid[g] in subtree], dtype=np.intp)
+        self.reached = False
+
+    def reset_state(self, options: dict[str, Any] | None = None) -> None:
+        super().reset_state(options)
+        self._o, self._b = self.distances()
 
     def box_position(self) -> np.ndarray:
         """The box centre (world)."""
         return self.data.qpos[self._box_qpos : self._box_qpos + 3].copy()
 
-    def task_inputs(self) -> np.ndarray:
-        return np.concatenate([self.torso_local(self.box_position()), self.torso_local(self.goal)])
+    def agent_points(self) -> np.ndarray:
+        """The robot's points ``(K, 3)`` (world): every robot geom's centre and, for capsules, its two ends."""
+        d, g = self.data, self._agent_geoms
+        centre, axis = d.geom_xpos[g], d.geom_xmat[g].reshape(-1, 3, 3)[:, :, 2]
+        capsule = self.model.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE
+        half = np.where(capsule, self.model.geom_size[g, 1], 0.0)[:, None]
+        return np.concatenate([centre, centre + half * axis, centre - half * axis])
 
-    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
-        box0, box1 = self._box_before, self.box_position()
-        o0, o1 = _horizontal(before, box0), _horizontal(after, box1)
-        b0, b1 = _horizontal(box0, self.goal), _horizontal(box1, self.goal)
-        self._box_before = box1
+    def box_faces(self) -> np.ndarray:
+        """The box's six face centres ``(6, 3)`` (world)."""
+        h = self.params.box_size / 2
+        R = self.data.xmat[self._box].reshape(3, 3)
+        return self.data.xpos[self._box] + np.concatenate([R.T, -R.T]) * h
+
+    def distances(self) -> tuple[float, float]:
+        """``(o, b)``: the robot-box distance (closest robot point to closest face centre, 3-D) and the horizontal
+        box-goal distance, at the current kinematics."""
+        diff = self.agent_points()[:, None] - self.box_faces()[None]
+        return float(np.sqrt((diff**2).sum(-1)).min()), _horizontal(self.data.xpos[self._box], self.goal)
+
+    def task_inputs(self) -> np.ndarray:
+        q, d, t = self._box_qpos, self.data, self._torso_dof
+        dof = int(self.model.jnt_dofadr[self.model.joint("box_root").id])
+        R = d.xmat[self.robot.torso_body].reshape(3, 3)
+        return np.concatenate([
+            self.torso_local(d.qpos[q : q + 3]),
+            (d.qvel[dof : dof + 3] - d.qvel[t : t + 3]) @ R,
+            d.qvel[dof + 3 : dof + 6] @ R,
+            self.torso_local(self.goal),
+        ])
+
+    def task_reward(self, before: np.ndarray, after: np.ndarray) -> tuple[dict[str, float], bool, dict[str, Any]]:
         p = self.params
-        reward = p.agent_weight * (o0 - o1) + p.goal_weight * (b0 - b1)
-        return reward, False, {"box_distance": o1, "goal_distance": b1}
+        mujoco.mj_kinematics(self.model, self.data)
+        o1, b1 = self.distances()
+        o0, b0 = self._o, self._b
+        self._o, self._b = o1, b1
+        terms = {"reach": p.reach_weight * (o0 - o1), "reach_bonus": 0.0, "push": 0.0, "push_bonus": 0.0}
+        if not self.reached and o1 <= p.radius:
+            self.reached = True
+            terms["reach_bonus"] = p.bonus
+        if self.reached:
+            terms["push"] = p.push_weight * (b0 - b1)
+            terms["push_bonus"] = p.bonus if b1 <= p.radius else 0.0
+        return terms, False, {"box_distance": o1, "goal_distance": b1, "reached_box": self.reached}
 
 
 TASKS: dict[str, type[SardEnv]] = {

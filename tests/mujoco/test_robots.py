@@ -57,7 +57,7 @@ def test_mirror_flips_hinge_axis_and_rotation_carries_it():
 def test_vertical_limb_swings_radially():
     D = sd.DesignGraph(2, 3)
     D.set_attributes(vectors=[[0.0, 0.0, -1.0], [0.0, 0.0, -1.0]])
-    geo = robots.limb_geometry(D)
+    geo = robots.limb_geometry(D, config=robots.BuildConfig(offset_z="free"))
     np.testing.assert_allclose(geo.axis, [[0, 1, 0], [0, -1, 0]], atol=1e-12)
 
 
@@ -72,10 +72,19 @@ def test_attributes_map_to_bounds_and_model(quad_design):
     np.testing.assert_allclose(m.actuator_gear[:, 0], bounds.gear[1])
     geoms = [m.geom(f"limb_geom_{robots.address_name(a)}").id for a in D.nodes]
     np.testing.assert_allclose(m.geom_size[geoms, 0], bounds.radius[0])
-    # capsule half-length = (|offset| + ext_start) / 2
-    length = np.linalg.norm(bounds.vectors_to_physical(D.vectors), axis=1) + np.mean(bounds.ext_start)
+    # capsule half-length = (|offset| + ext_start) / 2, the offset's z from the published rule z = -|xy| / 2
+    offset = robots.sard_offsets(bounds.vectors_to_physical(D.vectors))
+    np.testing.assert_allclose(robot.geometry.offset, offset)
+    length = np.linalg.norm(offset, axis=1) + np.mean(bounds.ext_start)
     np.testing.assert_allclose(m.geom_size[geoms, 1], length / 2)
-    np.testing.assert_allclose(m.jnt_range[robot.qpos_adr - 6], np.deg2rad([-30.0, 30.0]) * np.ones((8, 1)))
+    np.testing.assert_allclose(m.jnt_range[robot.qpos_adr - 6], np.deg2rad([-60.0, 60.0]) * np.ones((8, 1)))
+    # the published template's physics
+    assert (m.opt.timestep, m.opt.integrator) == (0.01, mujoco.mjtIntegrator.mjINT_RK4)
+    np.testing.assert_allclose(m.jnt_stiffness[1:], 1.0)
+    np.testing.assert_allclose(m.dof_damping[6:], 1.0)
+    np.testing.assert_allclose(m.geom_friction[geoms], [[0.7, 0.1, 0.1]] * 8)
+    torso = m.body("torso").id
+    assert m.body_mass[torso] == pytest.approx(500.0 * 4 / 3 * np.pi * 0.25**3)
     # lowest point is `clearance` above the floor at qpos0
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
@@ -108,7 +117,9 @@ def test_bad_inputs_raise_clear_errors(quad_design):
     zero = quad_design.copy()
     zero.set_node((3,), vectors=[0.0, 0.0, 0.0])
     with pytest.raises(ValueError, match=r"node \(3,\).*shorter than"):
-        robots.limb_geometry(zero)
+        robots.limb_geometry(zero, config=robots.BuildConfig(offset_z="free"))
+    # the published z rule turns a limb without horizontal extent into a vertical stub (an equivariant choice)
+    np.testing.assert_allclose(robots.limb_geometry(zero).offset[3], [0.0, 0.0, -1e-3])
     with pytest.raises(ValueError, match="layout"):
         robots.BuildConfig(layout="star")
     with pytest.raises(ValueError, match="symmetric about 0"):
@@ -147,7 +158,9 @@ def test_ant_import_symmetry_and_random_walk():
     np.testing.assert_allclose(offsets[[0, 4]], [[0.2, 0.2, 0], [0.4, 0.4, 0]], atol=1e-12)
     np.testing.assert_allclose(ant.bounds.scalars_to_physical(ant.design.scalars)[0], [150.0, 0.08, 0.0], atol=1e-9)
     assert sd.stabilizer(ant.design, layout="cross", atol=0.0).name == "H_{1,0}"
-    robot = robots.compile_design(ant.design, ant.bounds, ant.config, cache=robots.ModelCache())
+    rebuilt = mjcf_import.import_ant(shipped=False)
+    assert rebuilt.design.to_dict() == ant.design.to_dict() and rebuilt.config.source is None
+    robot = robots.compile_design(rebuilt.design, rebuilt.bounds, rebuilt.config, cache=robots.ModelCache())
     assert len(robots.model_symmetric_elements(robot)) == 8
     m, d = robot.model, mujoco.MjData(robot.model)
     rng = np.random.default_rng(0)

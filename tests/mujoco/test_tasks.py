@@ -45,94 +45,177 @@ def test_seeded_resets_reproduce(name, quad_design):
 
 
 def _pushed(env, velocity, action):
-    """One step with the torso's linear velocity set to ``velocity``: (reward, info, qpos before, qpos after)."""
+    """One step with the torso's linear velocity set to ``velocity``: (reward, info, position before, after)."""
     env.data.qvel[:3] = velocity
-    before = env.data.qpos[:3].copy()
+    before = env.torso_position()
     _, reward, terminated, truncated, info = env.step(action)
-    return reward, info, before, env.data.qpos[:3].copy()
+    info["done"] = terminated or truncated
+    return reward, info, before, env.torso_position()
 
 
 def _action(env, value=0.5):
     return np.full(env.action_space.shape, value, dtype=np.float32)
 
 
+def _check_sum(env, reward, info, a):
+    """The reward is the sum of the ``reward_*`` terms; alive and control terms follow their rules."""
+    terms = {k: v for k, v in info.items() if k.startswith("reward_")}
+    assert reward == pytest.approx(sum(terms.values()), rel=1e-12, abs=1e-12)
+    assert info["reward_alive"] == (0.0 if info["done"] else env.config.alive_bonus)
+    assert info["reward_ctrl"] == pytest.approx(-env.config.ctrl_cost * float(a.astype(np.float64) @ a))
+
+
+CTRL = sard_env.TaskConfig(ctrl_cost=1e-3, torso_contact=False, fall_fraction=None, rotation_limit=None)
+
+
 def test_locomotion_rewards_forward_velocity(quad_design):
     for cls in (tasks.LocomotionFlatEnv, tasks.LocomotionVariableEnv):
-        env = cls(quad_design, max_episode_steps=50)
+        env = cls(quad_design, config=CTRL, max_episode_steps=50)
         env.reset(seed=0)
         a = _action(env)
         reward, info, x0, x1 = _pushed(env, [2.0, 0.0, 0.0], a)
-        assert x1[0] - x0[0] > 0.01
-        expected = (x1[0] - x0[0]) / env.dt - 1e-3 * float(a.astype(np.float64) @ a)
+        assert x1[0] - x0[0] > 0.01 and not info["done"]
+        assert info["reward_forward"] == pytest.approx((x1[0] - x0[0]) / env.dt, rel=1e-9)
+        expected = (x1[0] - x0[0]) / env.dt + 0.01 - 1e-3 * float(a.astype(np.float64) @ a)
         assert reward == pytest.approx(expected, rel=1e-9)
         assert info["reward_ctrl"] == pytest.approx(-1e-3 * 0.25 * len(quad_design))
+        _check_sum(env, reward, info, a)
 
 
 def test_escape_bowl_reward_and_escape(quad_design):
-    env = tasks.EscapeBowlEnv(quad_design, max_episode_steps=50)
+    env = tasks.EscapeBowlEnv(quad_design, config=CTRL, max_episode_steps=50)
     env.reset(seed=0)
     a = _action(env, 0.0)
     reward, info, p0, p1 = _pushed(env, [1.5, 1.0, 0.0], a)
-    assert reward == pytest.approx(np.hypot(*p1[:2]) - np.hypot(*p0[:2]), rel=1e-9)
-    assert reward > 0
-    env.data.qpos[:2] = [env.params.radius + 0.5, 0.0]
-    env.data.qpos[2] = env.robot.init_height + env.ground_height(env.params.radius + 0.5, 0.0)
-    _, _, terminated, _, info = env.step(a)
-    assert terminated and info["distance"] > env.params.radius
+    assert info["reward_distance"] == pytest.approx(np.hypot(*p1[:2]) - np.hypot(*p0[:2]), rel=1e-9)
+    assert reward == pytest.approx(np.hypot(*p1[:2]) - np.hypot(*p0[:2]) + 0.01, rel=1e-9) and reward > 0
+    _check_sum(env, reward, info, a)
+    # just inside 42 m: no escape; pushed across it: done with +100
+    x = 41.9
+    env.data.qpos[:3] = [x, 0.0, env.robot.init_height + env.ground_height(x, 0.0)]
+    env.data.qvel[:] = 0.0
+    reward, info, p0, p1 = _pushed(env, [3.0, 0.0, 0.0], a)
+    assert p0[0] < 42.0 <= np.hypot(*p1[:2])
+    assert info["escaped"] and info["reward_escape"] == 100.0 and info["done"]
+    assert reward == pytest.approx(100.0 + np.hypot(*p1[:2]) - np.hypot(*p0[:2]), rel=1e-9)
+    _check_sum(env, reward, info, a)
 
 
 def test_point_nav_reward(quad_design):
-    env = tasks.PointNavEnv(quad_design, max_episode_steps=50)
+    env = tasks.PointNavEnv(quad_design, config=CTRL, max_episode_steps=50)
     env.reset(seed=0)
-    env.set_goal(env.data.qpos[:2] + [10.0, 0.0])
+    assert np.allclose(env.start_xy(), [50.0, 0.0])
+    env.set_goal(env.torso_position()[:2] + [10.0, 0.0])
     a = _action(env)
     reward, info, p0, p1 = _pushed(env, [2.0, 0.0, 0.0], a)
     g = env.goal
-    expected = 100 * (np.hypot(*(p0[:2] - g[:2])) - np.hypot(*(p1[:2] - g[:2]))) - 1e-3 * float(a @ a)
-    assert reward == pytest.approx(expected, rel=1e-9) and reward > 0
+    expected = 100 * (np.hypot(*(p0[:2] - g[:2])) - np.hypot(*(p1[:2] - g[:2]))) - 1e-3 * float(a @ a) + 0.01
+    assert reward == pytest.approx(expected, rel=1e-9) and reward > 0 and info["reward_reach"] == 0.0
+    _check_sum(env, reward, info, a)
     obs = env._observe()
     np.testing.assert_allclose(obs["global"][16:19], env.torso_local(g), rtol=1e-5, atol=1e-5)
+    # +10 on every step within 0.5 m, no termination
+    for _ in range(2):
+        env.set_goal(env.torso_position()[:2] + [0.1, 0.0])
+        reward, info, p0, p1 = _pushed(env, [0.0, 0.0, 0.0], a)
+        d0, d1 = np.hypot(*(p0[:2] - env.goal[:2])), np.hypot(*(p1[:2] - env.goal[:2]))
+        assert info["reward_reach"] == 10.0 and not info["done"]
+        assert info["reward_goal"] == pytest.approx(100 * (d0 - d1), rel=1e-9)
+        _check_sum(env, reward, info, a)
+    # goals on the published 0.1 m lattice, x in [6.5, 93.4], y in [-39.5, 39.4]
+    goals = np.array([(env.reset(seed=s), env.goal[:2].copy())[1] for s in range(30)])
+    assert goals[:, 0].min() >= 6.5 - 1e-9 and goals[:, 0].max() <= 93.4 + 1e-9
+    assert np.abs(goals[:, 1]).max() <= 39.5 + 1e-9
+    np.testing.assert_allclose(goals * 10, np.round(goals * 10), atol=1e-6)
 
 
 def test_patrol_bonus_and_flip(quad_design):
-    env = tasks.PatrolEnv(quad_design, max_episode_steps=50)
+    env = tasks.PatrolEnv(quad_design, config=CTRL, max_episode_steps=50)
     env.reset(seed=0)
-    x = env.data.qpos[0]
-    env.goal[:] = [x + 0.2, env.data.qpos[1], 0.0]
+    assert np.allclose(env.start_xy(), [-5.0, 0.0]) and np.allclose(env.goal[:2], [5.0, 0.0])
+    x = env.torso_position()[0]
+    env.goal[:] = [x + 0.2, env.torso_position()[1], 0.0]
     a = _action(env, 0.0)
     reward, info, p0, p1 = _pushed(env, [0.0, 0.0, 0.0], a)
     g = np.array([x + 0.2, p0[1]])
-    expected = 100 * (np.hypot(*(p0[:2] - g)) - np.hypot(*(p1[:2] - g))) + 10.0
+    expected = 100 * (np.hypot(*(p0[:2] - g)) - np.hypot(*(p1[:2] - g))) + 10.0 + 0.01
     assert info["reached"] and reward == pytest.approx(expected, rel=1e-9)
+    _check_sum(env, reward, info, a)
     assert env.goal[0] == pytest.approx(-(x + 0.2))
     env.reset(seed=1)
-    assert abs(env.goal[0]) == 5.0 and env.goal[1] == 0.0
+    assert env.goal[0] == 5.0 and env.goal[1] == 0.0
 
 
 def test_manipulate_box_reward(quad_design):
-    env = tasks.ManipulateBoxEnv(quad_design, max_episode_steps=50)
-    env.reset(seed=0)
-    box0, goal = env.box_position(), env.goal.copy()
-    assert 2.0 <= box0[0] - env.start_xy()[0] <= 4.0 and 4.0 <= goal[0] - box0[0] <= 8.0
-    q = env.model.jnt_dofadr[env.model.joint("box_root").id]
-    env.data.qvel[q : q + 3] = [2.0, 0.0, 0.0]
+    env = tasks.ManipulateBoxEnv(quad_design, config=CTRL, max_episode_steps=50)
+    boxes = []
+    for seed in range(20):
+        env.reset(seed=seed)
+        boxes.append(env.box_position())
+        assert env.goal[0] == 21.5 and abs(env.goal[1]) <= 4.5
+    boxes = np.array(boxes)
+    assert set(np.round(boxes[:, 0], 6)) <= {15.0, 16.0, 17.0, 18.0, 19.0, 20.0, 21.0, 21.8}
+    assert np.abs(boxes[:, 1]).max() <= 4.8 and env.params.box_size == 0.4
+    assert env.model.body_mass[env.model.body("box").id] == pytest.approx(1.0)
     a = _action(env, 0.0)
-    reward, info, p0, p1 = _pushed(env, [0.0, 0.0, 0.0], a)
-    box1 = env.box_position()
-    o = np.hypot(*(p0[:2] - box0[:2])) - np.hypot(*(p1[:2] - box1[:2]))
-    b = np.hypot(*(box0[:2] - goal[:2])) - np.hypot(*(box1[:2] - goal[:2]))
-    assert reward == pytest.approx(100 * o + 100 * b, rel=1e-9) and b > 0
-    np.testing.assert_allclose(env._observe()["global"][16:19], env.torso_local(box1), rtol=1e-5, atol=1e-5)
+    # reach stage: only the reach term until the robot is within 0.5 m of a box face
+    o_before = env.distances()[0]
+    reward, info, *_ = _pushed(env, [0.0, 0.0, 0.0], a)
+    assert not info["reached_box"] and info["reward_push"] == 0.0 and info["reward_reach_bonus"] == 0.0
+    assert info["reward_reach"] == pytest.approx(100 * (o_before - info["box_distance"]), rel=1e-9, abs=1e-9)
+    _check_sum(env, reward, info, a)
+    # the box next to the torso: the +10 once, and pushing pays from that step on
+    q = env._box_qpos
+    t = env.torso_position()
+    env.data.qpos[q : q + 3] = [t[0] + 0.6, t[1], 0.2]
+    dof = env.model.jnt_dofadr[env.model.joint("box_root").id]
+    env.data.qvel[dof : dof + 3] = [2.0, 0.0, 0.0]
+    mujoco.mj_kinematics(env.model, env.data)
+    o0, b0 = env.distances()
+    env._o, env._b = o0, b0
+    reward, info, *_ = _pushed(env, [0.0, 0.0, 0.0], a)
+    assert info["reached_box"] and info["reward_reach_bonus"] == 10.0
+    assert info["reward_reach"] == pytest.approx(100 * (o0 - info["box_distance"]), rel=1e-9, abs=1e-9)
+    assert info["reward_push"] == pytest.approx(100 * (b0 - info["goal_distance"]), rel=1e-9) and b0 > info[
+        "goal_distance"]
+    _check_sum(env, reward, info, a)
+    reward, info, *_ = _pushed(env, [0.0, 0.0, 0.0], a)
+    assert info["reward_reach_bonus"] == 0.0  # once only
+    # the box within 0.5 m of the goal: +10 every step
+    env.data.qpos[q : q + 3] = [env.goal[0] + 0.2, env.goal[1], 0.2]
+    env.data.qvel[dof : dof + 6] = 0.0
+    mujoco.mj_kinematics(env.model, env.data)
+    env._o, env._b = env.distances()
+    for _ in range(2):
+        reward, info, *_ = _pushed(env, [0.0, 0.0, 0.0], a)
+        assert info["reward_push_bonus"] == 10.0
+        _check_sum(env, reward, info, a)
+    obs = env._observe()
+    np.testing.assert_allclose(obs["global"][16:19], env.torso_local(env.box_position()), rtol=1e-5, atol=1e-5)
+    assert obs["global"].shape == (16 + 12,)
 
 
 def test_falling_terminates(quad_design):
-    env = tasks.LocomotionFlatEnv(quad_design, config=sard_env.TaskConfig(fall_fraction=0.7), max_episode_steps=50)
+    config = sard_env.TaskConfig(fall_fraction=0.7, torso_contact=False)
+    env = tasks.LocomotionFlatEnv(quad_design, config=config, max_episode_steps=50)
     env.reset(seed=0)
     assert 0.7 * env.robot.init_height > 0.27
     env.data.qpos[3:7] = [0.0, 1.0, 0.0, 0.0]  # upside down: the torso lies on its back, low
     env.data.qpos[2] = 0.26
     _, _, terminated, truncated, info = env.step(_action(env, 0.0))
     assert terminated and info["fallen"] and not truncated
+
+
+def test_a_diverged_simulation_earns_no_task_reward() -> None:
+    D = sd.DesignGraph(4, 3, 3)
+    D.set_attributes(vectors=[[0.6, 0.0, -0.5], [0.0, 0.6, -0.5], [-0.6, 0.0, -0.5], [0.0, -0.6, -0.5]])
+    env = tasks.make_task("LocomotionFlat", D, config=sard_env.TaskConfig(ctrl_cost=1e-3))
+    env.reset(seed=0)
+    _, reward, terminated, _, info = env.step(np.zeros(4))
+    assert not info["unstable"] and not terminated
+    env.data.qvel[:] = 10 * sard_env.DIVERGED_QVEL  # a blown-up state
+    _, reward, terminated, _, info = env.step(np.full(4, 0.5))
+    assert info["unstable"] and terminated and reward == info["reward_ctrl"] == -1e-3 * 4 * 0.25
 
 
 def test_truncation_after_max_steps(quad_design):
@@ -144,7 +227,8 @@ def test_truncation_after_max_steps(quad_design):
 
 def test_terrain_regenerates_without_recompiling(quad_design):
     cache = robots.ModelCache()
-    env = tasks.LocomotionVariableEnv(quad_design, max_episode_steps=5, cache=cache)
+    env = tasks.LocomotionVariableEnv(quad_design, config=sard_env.TaskConfig(reset_noise=0.0), max_episode_steps=5,
+                                      cache=cache)
     env.reset(seed=0)
     first = env.model.hfield_data.copy()
     env.reset(seed=1)
@@ -152,22 +236,29 @@ def test_terrain_regenerates_without_recompiling(quad_design):
     assert env.model is not cache.get(quad_design, env.config.bounds, env.config.build, env.arena).model
     assert np.all(cache.get(quad_design, env.config.bounds, env.config.build, env.arena).model.hfield_data == 0)
     h = env.heights
-    assert h.max() > 0.2 and h[:, : int(4 / env.arena.resolution)].max() == 0.0  # flat start, then obstacles
+    assert h.max() > 0.2 and h[:, : int(6 / env.arena.resolution)].max() == 0.0  # flat start, then obstacles
     obs, _ = env.reset(seed=1)
     crop = obs["global"][16:]
-    assert crop.shape == (81,) and np.all(crop < 0)  # the terrain is below the torso at the start
+    # the published crop: 30 x 47 heights relative to the cell under the torso, flat at the start
+    assert crop.shape == (1410,) and np.all(crop == 0)
+    env.set_heights(np.where(np.arange(h.shape[1]) > 35, 0.3, 0.0)[None].repeat(h.shape[0], 0))  # a ledge at x=0.5
+    crop = env._observe()["global"][16:].reshape(47, 30)
+    x = np.unique(observations.crop_offsets()[:, 0])
+    t = env.torso_position()[0]
+    assert np.all(crop[:, t + x < 0.45] == 0) and np.all(crop[:, t + x > 0.55] == pytest.approx(0.3))
 
 
 def test_observation_layout(quad_design):
     env = tasks.LocomotionFlatEnv(quad_design, config=sard_env.TaskConfig(reset_noise=0.0))
     obs, _ = env.reset(seed=0)
+    assert env.dt == pytest.approx(0.04)
     nodes, glob = obs["nodes"], obs["global"]
     geo = env.robot.geometry
     assert nodes.shape == (9, observations.NODE_DIM) and nodes[0, 16] == 1 and np.all(nodes[1:, 16] == 0)
     np.testing.assert_allclose(nodes[1:, 2:5], geo.joint, atol=1e-6)
     np.testing.assert_allclose(nodes[1:, 9], geo.depth)
     np.testing.assert_allclose(nodes[1:, 10:13], quad_design.scalars, atol=1e-6)
-    np.testing.assert_allclose(nodes[1:, 13:16], quad_design.vectors, atol=1e-6)
+    np.testing.assert_allclose(nodes[1:, 13:16], quad_design.vectors, atol=1e-6)  # the attributes as designed
     np.testing.assert_array_equal(obs["edge_index"], [[0, 0, 0, 0, 1, 2, 3, 4], [1, 2, 3, 4, 5, 6, 7, 8]])
     assert glob[0] == pytest.approx(env.robot.init_height, abs=1e-6)
     np.testing.assert_allclose(glob[1:10], np.eye(3).ravel(), atol=1e-6)
