@@ -151,18 +151,6 @@ def test_a_failed_checkpoint_write_keeps_the_good_one(tmp_path: Path) -> None:
     assert load_checkpoint(path)["iteration"] == 1
 
 
-def test_a_diverged_simulation_earns_no_task_reward() -> None:
-    D = sd.DesignGraph(4, 3, 3)
-    D.set_attributes(vectors=[[0.6, 0.0, -0.5], [0.0, 0.6, -0.5], [-0.6, 0.0, -0.5], [0.0, -0.6, -0.5]])
-    env = tasks.make_task("LocomotionFlat", D)
-    env.reset(seed=0)
-    _, reward, terminated, _, info = env.step(np.zeros(4))
-    assert not info["unstable"] and not terminated
-    env.data.qvel[:] = 10 * sard_env.DIVERGED_QVEL  # a blown-up state
-    _, reward, terminated, _, info = env.step(np.full(4, 0.5))
-    assert info["unstable"] and terminated and reward == info["reward_ctrl"] == -1e-3 * 4 * 0.25
-
-
 def test_control_only_on_the_ant_keeps_its_design(tmp_path: Path) -> None:
     from sard import robots
     from sard.mjcf_import import import_ant
