@@ -269,8 +269,8 @@ def cubic_upsample(values: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
     return weights(values.shape[0], shape[0]) @ values @ weights(values.shape[1], shape[1]).T
 
 
-def bowl_terrain(rng: np.random.Generator, arena: TaskArena, max_z: float = 1.3, bumps: tuple[float, float] = (0.15, 1.0),
-                 bump_grid: int = 50) -> np.ndarray:
+def bowl_terrain(rng: np.random.Generator, arena: TaskArena, max_z: float = 1.3,
+                 bumps: tuple[float, float] = (0.15, 1.0), bump_grid: int = 50) -> np.ndarray:
     """Heights ``(nrow, ncol)`` of the published escape bowl (DERL ``modules/bowl.py``): with ``X, Y`` in
     ``[-1, 1]`` over the arena and ``rho = clip(|(X, Y)|, 0.04, 1)``, ``h = b * (1 - cos(2 pi rho)) / 2 * max_z``:
     a ring rising to its rim at half the arena's half-width and falling back to 0 at the edge, ``b`` uniform in

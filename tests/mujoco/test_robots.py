@@ -89,7 +89,8 @@ def test_attributes_map_to_bounds_and_model(quad_design):
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
     ends = d.geom_xpos[geoms][:, 2] - np.abs(d.geom_xmat[geoms].reshape(-1, 3, 3)[:, 2, 2]) * m.geom_size[geoms, 1]
-    assert np.min(ends - m.geom_size[geoms, 0]) == pytest.approx(robots.BuildConfig().clearance)
+    lowest = min(np.min(ends - m.geom_size[geoms, 0]), d.xpos[torso][2] - 0.25)  # here the torso is lowest
+    assert lowest == pytest.approx(robots.BuildConfig().clearance)
 
 
 def test_bad_inputs_raise_clear_errors(quad_design):

@@ -10,6 +10,7 @@ gymnasium = pytest.importorskip("gymnasium")
 
 from gymnasium.vector import AutoresetMode  # noqa: E402
 
+from sard import env as sard_env  # noqa: E402
 from sard import tasks, vec_env  # noqa: E402
 
 
@@ -40,7 +41,8 @@ def test_matches_single_envs_with_padding(quad_design, random_design):
 
 
 def test_next_step_autoreset(quad_design):
-    venv = vec_env.SardVectorEnv("LocomotionFlat", [quad_design] * 2, max_episode_steps=2)
+    config = sard_env.TaskConfig(reset_noise_torso=False)  # the torso starts at its height at qpos0
+    venv = vec_env.SardVectorEnv("LocomotionFlat", [quad_design] * 2, max_episode_steps=2, config=config)
     first, _ = venv.reset(seed=0)
     zero = np.zeros(venv.action_space.shape, dtype=np.float32)
     for _ in range(2):

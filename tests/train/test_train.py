@@ -6,12 +6,10 @@ import json
 import math
 from pathlib import Path
 
-import numpy as np
 import pytest
 import torch
 
 import symdesign as sd
-from sard import env as sard_env
 from sard import tasks
 from sard.config import TrainConfig, load_toml, save_toml
 from sard.train import _TIMING_KEYS, load_checkpoint, main, save_checkpoint, train
