@@ -240,12 +240,20 @@ class TrainConfig:
 
     @classmethod
     def cpu(cls, **overrides: Any) -> TrainConfig:
-        """The small CPU default (the plain ``TrainConfig()``).
+        """The small CPU default (the plain ``TrainConfig()``). Its departures from the paper (:meth:`paper`), each
+        for speed on a 2-core CPU (``docs/training.md``, "The CPU preset"): ``timesteps`` 600k (50M),
+        ``max_episode_steps`` 200 (1,000: shorter episodes let every environment finish one inside a batch of
+        8,192), ``batch_size`` 8,192 (50,000), ``epochs`` 2 (10), ``gamma`` 0.99 (0.995: matched to the shorter
+        horizon), ``lr_policy`` / ``lr_value`` 3e-4 / 1e-3 (5e-5 / 3e-4: fewer, smaller updates). The task
+        physics and episode rules are the paper's in both presets.
 
         >>> TrainConfig.cpu() == TrainConfig()
         True
         """
-        return cls(**overrides)
+        departures: dict[str, Any] = dict(timesteps=600_000, max_episode_steps=200, batch_size=8192, epochs=2,
+                                          gamma=0.99, lr_policy=3e-4, lr_value=1e-3)
+        departures.update(overrides)
+        return cls(**departures)
 
     def to_dict(self) -> dict[str, Any]:
         """The fields as a plain dict (tuples as lists), as saved in ``config.toml`` and checkpoints.
