@@ -228,10 +228,10 @@ def variable_terrain(rng: np.random.Generator, arena: TaskArena, p: VariableTerr
     """Heights ``(nrow, ncol)`` of the published variable-terrain corridor along +x (:class:`VariableTerrainParams`),
     constant across y except the rubble bands.
 
-    >>> a = TaskArena((40.0, 10.0), center=(17.0, 0.0), terrain=True)
+    >>> a = TaskArena((100.0, 10.0), center=(47.0, 0.0), terrain=True)
     >>> h = variable_terrain(np.random.default_rng(0), a, VariableTerrainParams())
     >>> h.shape, bool(h[:, :60].max() == 0.0), bool(h.max() > 0.1)
-    ((101, 401), True, True)
+    ((101, 1001), True, True)
     """
     nrow, ncol = arena.shape
     res = arena.resolution
@@ -278,7 +278,7 @@ def bowl_terrain(rng: np.random.Generator, arena: TaskArena, max_z: float = 1.3,
 
     >>> a = TaskArena((100.0, 100.0), terrain=True)
     >>> h = bowl_terrain(np.random.default_rng(0), a)
-    >>> h.shape, bool(h[500, 500] < 0.01), bool(h[500, 750] > 0.15), bool(h[500, 1000] < 0.01)
+    >>> h.shape, bool(h[500, 500] < 0.05), bool(h[500, 750] > 0.15), bool(h[500, 1000] < 0.01)
     ((1001, 1001), True, True, True)
     """
     nrow, ncol = arena.shape

@@ -131,7 +131,9 @@ class CountingGaitFitness(GaitFitness):
     Examples
     --------
     >>> D = sd.DesignGraph(4, scalar_dim=3, vector_dim=3)
-    >>> D.set_attributes(vectors=0.6 * np.column_stack([sd.Dihedral(4).slot_vectors(), -np.ones(4)]))
+    >>> for j in range(4): _ = D.add_child(D.add_child((j,)))  # legs long enough to stand (no early termination)
+    >>> out = np.column_stack([sd.Dihedral(4).slot_vectors(), np.zeros(4)])
+    >>> D.set_attributes(vectors=np.vstack([0.3 * out, out, out]))
     >>> fitness = CountingGaitFitness(steps=10, iterations=1)
     >>> _ = fitness(D, None); fitness.counter
     [20]

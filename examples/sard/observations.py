@@ -96,7 +96,7 @@ def crop_offsets(behind: float = 1.0, ahead: float = 4.0, side: float = 4.0, res
     """The heightfield crop's points ``(K, 2)`` in the torso's heading frame (x ahead), metres: the published
     non-uniform grid (DERL ``wrappers/hfield.py::HfieldObs2D``), in cells of ``resolution``, dense near the torso.
 
-    >>> p = crop_offsets(); p.shape, sorted(set(p[:, 0].round(1)))[:4], p[:, 1].max()
+    >>> p = crop_offsets(); p.shape, sorted(set(p[:, 0].round(1).tolist()))[:4], float(p[:, 1].max())
     ((1410, 2), [-1.0, -0.6, -0.5, -0.3], 4.0)
     """
     def axis(lo: float, hi: float) -> np.ndarray:
