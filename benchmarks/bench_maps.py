@@ -13,7 +13,6 @@ from _timing import timeit
 
 import symdesign as sd
 from symdesign import testing
-from symdesign.maps import _orbits_cached
 
 torch.set_num_threads(1)
 
@@ -84,7 +83,8 @@ def main() -> None:
     batch = sd.DesignBatch(designs, points)
     zr = rng.normal(size=(batch.num_nodes, 3))
     zrt = torch.tensor(zr)
-    idx, idxt = batch.lower.rep, torch.as_tensor(batch.lower.rep)
+    idx = batch.representatives
+    idxt = torch.as_tensor(idx)
     t_gather_np = timeit(lambda: np.take(zr, idx, axis=0))
     t_ragged_np = timeit(lambda: batch.project_vectors(zr))
     t_gather_t = timeit(lambda: zrt.index_select(0, idxt))
@@ -98,7 +98,7 @@ def main() -> None:
     print(f"  packing the batch (orbits cached): {t_pack * 1e3:.1f} ms")
 
     key = D.skeleton_key
-    t_pre = timeit(lambda: _orbits_cached.__wrapped__(key, H))
+    t_pre = timeit(lambda: sd.maps.orbits_of_skeleton(key, H))
     t_hit = timeit(lambda: sd.orbits(D, H), number=100)
     print(f"orbits precomputation, {N} nodes, Dih_8: {t_pre * 1e3:.3f} ms uncached, {t_hit * 1e6:.1f} us cached")
 

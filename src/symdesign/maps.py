@@ -17,6 +17,7 @@ closed under ``G'`` (``docs/concepts.md``, "Maps at a midpoint").
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
@@ -36,6 +37,7 @@ __all__ = [
     "image_table",
     "SkeletonClosureError",
     "orbits",
+    "orbits_of_skeleton",
     "project_vectors",
     "symmetrize_scalars",
     "symmetrize_skeleton",
@@ -143,8 +145,17 @@ def image_table(skeleton_key: tuple, perms: np.ndarray) -> np.ndarray:
     return table[perms[:, slot], pid[None, :]]
 
 
-@lru_cache(maxsize=4096)
-def _orbits_cached(skeleton_key: tuple, subgroup: FiniteSubgroup) -> Orbits:
+def orbits_of_skeleton(skeleton_key: tuple, subgroup: FiniteSubgroup) -> Orbits:
+    """The orbits of ``subgroup`` on a skeleton given by its key, computed afresh (:func:`orbits` caches).
+
+    Raises :class:`SkeletonClosureError` if the skeleton is not closed under ``subgroup``.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> orbits_of_skeleton(sd.DesignGraph(4).skeleton_key, sd.Dihedral(4).subgroup("H_1")).sizes
+    array([4])
+    """
     nodes: tuple[Address, ...] = skeleton_key[1:]
     N = len(nodes)
     elem = subgroup.element_indices
@@ -168,6 +179,9 @@ def _orbits_cached(skeleton_key: tuple, subgroup: FiniteSubgroup) -> Orbits:
         subgroup, _frozen(images), _frozen(rep), _frozen(orbit_id.reshape(-1)), _frozen(reps), _frozen(sizes),
         _frozen(B), _frozen(C),
     )
+
+
+_orbits_cached = lru_cache(maxsize=4096)(orbits_of_skeleton)
 
 
 def _check_design(design: object, group: Any, name: str = "design") -> DesignGraph:
@@ -242,68 +256,139 @@ class BatchEntry(NamedTuple):
 
 
 # ------------------------------------------------------------------------------------------ the plan
-class _Coefficients(NamedTuple):
-    """One side's kernel data for one backend: ``B_u`` and ``C_v`` entry-wise, ``1/|orbit|`` per node, and the
-    orbit and representative index of every node (numpy: ``B`` and ``inv`` in orbit-sorted node order)."""
+class _Shape(NamedTuple):
+    """The orbits of one design that share a stabilizer: ``nodes[o, i]`` is member ``i`` of orbit ``o``, members
+    ordered by the first group element that carries the representative there, so that every orbit of the shape has
+    the same per-member matrices ``B`` and ``C``."""
 
-    b00: Any
-    b01: Any
-    b10: Any
-    b11: Any
-    inv: Any
-    c00: Any
-    c01: Any
-    c10: Any
-    c11: Any
-    orbit_id: Any
-    rep: Any
+    key: tuple
+    nodes: np.ndarray  # (n_orbits, m) local node indices
+    reps: np.ndarray  # (n_orbits,) each orbit's representative (local index)
+    B: np.ndarray  # (m, 2, 2)
+    C: np.ndarray  # (m, 2, 2)
+    fixed_dim: int  # dimension of the stabilizer's fixed plane (0, 1 or 2)
+
+
+@lru_cache(maxsize=4096)
+def _shapes(skeleton_key: tuple, subgroup: FiniteSubgroup) -> tuple[_Shape, ...]:
+    orb = _orbits_cached(skeleton_key, subgroup)
+    N = len(orb.rep)
+    if not N:
+        return ()
+    first = np.argmax(orb.images[:, orb.rep] == np.arange(N)[None, :], axis=0)  # first g with g rep(v) = v
+    stab = (orb.images[:, orb.reps] == orb.reps[None, :]).T  # (n_orbits, |H|)
+    keys, shape_of_orbit = np.unique(stab, axis=0, return_inverse=True)
+    shape_of_orbit = shape_of_orbit.reshape(-1)
+    order = np.lexsort((first, orb.orbit_id, shape_of_orbit[orb.orbit_id]))
+    M = subgroup.group.matrices(2)[subgroup.element_indices]
+    out, pos = [], 0
+    for s, key in enumerate(keys):
+        n_orb = int((shape_of_orbit == s).sum())
+        m = len(subgroup.element_indices) // int(key.sum())
+        nodes = order[pos: pos + n_orb * m].reshape(n_orb, m)
+        pos += n_orb * m
+        fixed = int(round(float(np.trace(M[key].mean(axis=0)))))
+        reps = orb.rep[nodes[:, 0]]
+        out.append(_Shape((subgroup, key.tobytes()), nodes, reps, orb.B[nodes[0]], orb.C[nodes[0]], fixed))
+    return tuple(out)
+
+
+def _stage_matrices(B: np.ndarray, C: np.ndarray, width: int) -> tuple[np.ndarray, np.ndarray]:
+    """``(m * width, width)`` and ``(width, m * width)`` matrices: the orbit sum ``y = z_flat @ Bm`` and the
+    broadcast ``out_flat = y @ Cm`` for width-2 vectors or width-3 vectors (the third coordinate: the mean)."""
+    m = len(B)
+    Bm = np.zeros((m, width, width))
+    Cm = np.zeros((width, m, width))
+    Bm[:, :2, :2] = B.transpose(0, 2, 1)
+    Cm[:2, :, :2] = C.transpose(2, 0, 1)
+    if width == 3:
+        Bm[:, 2, 2] = 1.0 / m
+        Cm[2, :, 2] = 1.0
+    return Bm.reshape(m * width, width), Cm.reshape(width, m * width)
+
+
+class _Block(NamedTuple):
+    """Orbits of one shape over the whole batch: rows ``start:stop`` of the plan order, ``m`` members each."""
+
+    start: int
+    stop: int
+    m: int
+    B: np.ndarray
+    C: np.ndarray
+    fixed_dim: int
 
 
 class _Side:
-    """Concatenated orbit arrays of one side (lower or upper group) over a packed batch of designs."""
+    """One side (lower or upper group) of a packed batch as a plan: the nodes reordered so that every orbit is
+    contiguous and orbits of one shape form one block; ``Pi`` is then one gather, two small matrix products per
+    block and one gather back, with no loop over orbits or designs."""
 
-    def __init__(self, parts: Sequence[Orbits], offsets: np.ndarray) -> None:
-        orb_off = np.cumsum([0] + [p.n_orbits for p in parts])
-        self.rep = np.concatenate([p.rep + o for p, o in zip(parts, offsets)]).astype(np.intp)
-        self.orbit_id = np.concatenate([p.orbit_id + o for p, o in zip(parts, orb_off)]).astype(np.intp)
-        self.n_orbits = int(orb_off[-1])
-        self.sizes = np.concatenate([p.sizes for p in parts]).astype(np.float64)
-        self.B = np.concatenate([p.B for p in parts])
-        self.C = np.concatenate([p.C for p in parts])
-        self.sort = np.argsort(self.orbit_id, kind="stable")
-        self.starts = np.concatenate([[0], np.cumsum(np.bincount(self.orbit_id, minlength=self.n_orbits))[:-1]])
-        self._cache: dict[Any, _Coefficients] = {}
+    def __init__(self, entries: Sequence[BatchEntry], offsets: np.ndarray, upper: bool) -> None:
+        by_entry: dict[BatchEntry, list[int]] = {}
+        for i, e in enumerate(entries):
+            by_entry.setdefault(e, []).append(i)
+        groups: dict[tuple, list[tuple[np.ndarray, np.ndarray]]] = {}
+        meta: dict[tuple, _Shape] = {}
+        for e, which in by_entry.items():
+            off = offsets[:-1][np.array(which)]
+            for shape in _shapes(e.skeleton_key, e.upper if upper else e.lower):
+                nodes = (shape.nodes[None] + off[:, None, None]).reshape(-1, shape.nodes.shape[1])
+                groups.setdefault(shape.key, []).append((nodes, (shape.reps[None] + off[:, None]).reshape(-1)))
+                meta.setdefault(shape.key, shape)
+        perm, reps, blocks, pos = [], [], [], 0
+        for key, parts in groups.items():
+            nodes = np.concatenate([p[0] for p in parts])
+            perm.append(nodes.reshape(-1))
+            reps.append(np.concatenate([p[1] for p in parts]))
+            sh = meta[key]
+            blocks.append(_Block(pos, pos + nodes.size, nodes.shape[1], sh.B, sh.C, sh.fixed_dim))
+            pos += nodes.size
+        N = int(offsets[-1])
+        self.perm = np.concatenate(perm).astype(np.intp) if perm else np.zeros(0, dtype=np.intp)
+        self.inv = np.empty(N, dtype=np.intp)
+        self.inv[self.perm] = np.arange(N)
+        self.orbit_reps = np.concatenate(reps).astype(np.intp) if reps else np.zeros(0, dtype=np.intp)
+        self.blocks = tuple(blocks)
+        self.rep = np.empty(N, dtype=np.intp)
+        self.rep[self.perm] = np.repeat(self.orbit_reps, np.concatenate(
+            [np.full((b.stop - b.start) // b.m, b.m) for b in blocks]) if blocks else np.zeros(0, dtype=np.intp))
+        self.n_orbits = len(self.orbit_reps)
+        self._cache: dict[Any, Any] = {}
+        self._local = threading.local()
 
-    def numpy(self, dtype: np.dtype) -> _Coefficients:
-        """Coefficients for the numpy kernel: stage 1 (B, and 1/|O| for z and scalars) in orbit-sorted node
-        order, stage 2 (C) in node order."""
-        key = ("np", np.dtype(dtype))
+    def matrices(self, width: int, kind: str, device: Any = None, dtype: Any = None) -> list[tuple[Any, Any]]:
+        """Per block, the two stage matrices for ``width`` (numpy, or torch on ``device``)."""
+        key = (width, kind, str(device), dtype)
         if key not in self._cache:
-            Bs = self.B[self.sort].astype(dtype)
-            inv = (1.0 / self.sizes)[self.orbit_id].astype(dtype)
-            C = self.C.astype(dtype)
-            coefs = (Bs[:, 0, 0], Bs[:, 0, 1], Bs[:, 1, 0], Bs[:, 1, 1], inv[self.sort],
-                     C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1])
-            # contiguous: strided is slower
-            self._cache[key] = _Coefficients(*(np.ascontiguousarray(a) for a in coefs), self.orbit_id, self.rep)
+            mats = [_stage_matrices(b.B, b.C, width) for b in self.blocks]
+            if kind == "torch":
+                import torch
+
+                mats = [(torch.as_tensor(Bm, dtype=dtype, device=device), torch.as_tensor(Cm, dtype=dtype,
+                                                                                          device=device))
+                        for Bm, Cm in mats]
+            else:
+                mats = [(Bm.astype(dtype), Cm.astype(dtype)) for Bm, Cm in mats]
+            self._cache[key] = mats
         return self._cache[key]
 
-    def torch(self, device: Any, dtype: Any) -> _Coefficients:
-        """Coefficients and indices for the torch kernel, on ``device``."""
+    def scratch(self, shape: tuple[int, ...], dtype: np.dtype) -> np.ndarray:
+        """A work array of this thread, kept between calls: a fresh large temporary costs page faults that
+        dominate the numpy kernels."""
+        key = (tuple(shape), np.dtype(dtype))
+        store = self._local.__dict__.setdefault("arrays", {})
+        if key not in store:
+            store.clear()
+            store[key] = np.empty(shape, dtype=dtype)
+        return store[key]
+
+    def index(self, name: str, device: Any) -> Any:
+        """An index array of the plan (``perm``, ``inv``, ``rep``, ``orbit_reps``) as a torch tensor on device."""
         import torch
 
-        key = ("torch", str(device), dtype)
+        key = (name, str(device))
         if key not in self._cache:
-            def t(a: np.ndarray) -> Any:
-                return torch.as_tensor(np.ascontiguousarray(a), dtype=dtype, device=device)
-
-            inv = (1.0 / self.sizes)[self.orbit_id]
-            self._cache[key] = _Coefficients(
-                t(self.B[:, 0, 0]), t(self.B[:, 0, 1]), t(self.B[:, 1, 0]), t(self.B[:, 1, 1]), t(inv),
-                t(self.C[:, 0, 0]), t(self.C[:, 0, 1]), t(self.C[:, 1, 0]), t(self.C[:, 1, 1]),
-                torch.as_tensor(self.orbit_id, device=device),
-                torch.as_tensor(self.rep, device=device),
-            )
+            self._cache[key] = torch.as_tensor(getattr(self, name), device=device)
         return self._cache[key]
 
 
@@ -378,10 +463,10 @@ class DesignBatch:
         sizes = [len(e.skeleton_key) - 1 for e in entries]
         self.offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp)
         self.num_nodes = int(self.offsets[-1])
-        self.lower = _Side([e.lower_orbits() for e in entries], self.offsets[:-1])
+        self.lower = _Side(entries, self.offsets, upper=False)
         self.has_midpoints = any(e.t != 0 for e in entries)
         if self.has_midpoints:
-            self.upper = _Side([e.upper_orbits() for e in entries], self.offsets[:-1])
+            self.upper = _Side(entries, self.offsets, upper=True)
             self.t = np.repeat(np.array([float(e.t) for e in entries]), sizes)
         else:
             self.upper = self.lower
@@ -591,64 +676,53 @@ def _check_actions(a: Any, num_nodes: int, num_actions: int | None) -> Any:
 def _take(x: Any, index: np.ndarray, axis: int, side: _Side) -> Any:
     if _kind(x) == "numpy":
         return np.take(x, index, axis=axis)
-    return x.index_select(x.ndim + axis, side.torch(x.device, _float_dtype(x)).rep)
-
-
-def _float_dtype(x: Any) -> Any:
-    import torch
-
-    return x.dtype if x.is_floating_point() else torch.float64
-
-
-def _matvec_inplace(v: np.ndarray, a00: np.ndarray, a01: np.ndarray, a10: np.ndarray, a11: np.ndarray) -> None:
-    """``(x, y) <- A_n (x, y)`` per node ``n`` for the first two columns of ``v``, in place."""
-    x, y = v[..., 0], v[..., 1]
-    tmp = x * a10
-    x *= a00
-    x += a01 * y
-    y *= a11
-    y += tmp
+    return x.index_select(x.ndim + axis, side.index("rep", x.device))
 
 
 def _project_side(side: _Side, z: Any) -> Any:
-    """``Pi_G`` of one side: ``out_v = C_v sum_{u in orbit(v)} B_u z_u`` (the z-coordinate: the orbit mean)."""
+    """``Pi_G`` of one side: per block of orbits of one shape, ``out = (z_orbit @ Bm) @ Cm`` on the orbit's
+    members laid side by side (``y = z_orbit @ Bm`` is ``sum_u B_u z_u``)."""
     if _numel(z) == 0:
         return z * 1
+    width = z.shape[-1]
+    lead = z.shape[:-2]
     if _kind(z) == "numpy":
-        b00, b01, b10, b11, inv, c00, c01, c10, c11, _, _ = side.numpy(z.dtype)
-        w = np.take(z, side.sort, axis=-2)  # an orbit-contiguous copy, transformed in place (few temporaries)
-        _matvec_inplace(w, b00, b01, b10, b11)
-        if w.shape[-1] == 3:
-            w[..., 2] *= inv
-        out = np.take(np.add.reduceat(w, side.starts, axis=-2), side.orbit_id, axis=-2)
-        _matvec_inplace(out, c00, c01, c10, c11)
-        return out
+        zs = np.take(z, side.perm, axis=-2, out=side.scratch(z.shape, z.dtype))  # in plan order, then in place
+        for b, (Bm, Cm) in zip(side.blocks, side.matrices(width, "numpy", dtype=z.dtype)):
+            seg = zs[..., b.start:b.stop, :].reshape(*lead, -1, b.m * width)  # a view: written in place
+            np.matmul(seg @ Bm, Cm, out=seg)
+        return np.take(zs, side.inv, axis=-2)
+    parts = []
+    zs = z.index_select(z.ndim - 2, side.index("perm", z.device))
+    for b, (Bm, Cm) in zip(side.blocks, side.matrices(width, "torch", z.device, z.dtype)):
+        seg = zs[..., b.start:b.stop, :].reshape(*lead, -1, b.m * width)
+        parts.append(((seg @ Bm) @ Cm).reshape(*lead, -1, width))
+    return _cat(parts, z.ndim - 2).index_select(z.ndim - 2, side.index("inv", z.device))
+
+
+def _cat(parts: list[Any], dim: int) -> Any:
     import torch
 
-    b00, b01, b10, b11, inv, c00, c01, c10, c11, oid, _ = side.torch(z.device, z.dtype)
-    x, y = z[..., 0], z[..., 1]
-    parts = [b00 * x + b01 * y, b10 * x + b11 * y] + ([inv * z[..., 2]] if z.shape[-1] == 3 else [])
-    w = torch.stack(parts, dim=-1)
-    g = w.new_zeros((*w.shape[:-2], side.n_orbits, w.shape[-1])).index_add(w.ndim - 2, oid, w)
-    g = g.index_select(w.ndim - 2, oid)
-    gx, gy = g[..., 0], g[..., 1]
-    out = [c00 * gx + c01 * gy, c10 * gx + c11 * gy] + ([g[..., 2]] if z.shape[-1] == 3 else [])
-    return torch.stack(out, dim=-1)
+    return parts[0] if len(parts) == 1 else torch.cat(parts, dim=dim)
 
 
 def _mean_side(side: _Side, s: Any) -> Any:
     """The orbit mean of one side, for every column of ``s``."""
     if _numel(s) == 0:
         return s * 1
-    if _kind(s) == "numpy":
-        w = np.take(s, side.sort, axis=-2)
-        w *= side.numpy(s.dtype).inv[:, None]
-        return np.take(np.add.reduceat(w, side.starts, axis=-2), side.orbit_id, axis=-2)
-    coefs = side.torch(s.device, s.dtype)
-    inv, oid = coefs.inv, coefs.orbit_id
-    w = s * inv[:, None]
-    tot = w.new_zeros((*s.shape[:-2], side.n_orbits, s.shape[-1])).index_add(s.ndim - 2, oid, w)
-    return tot.index_select(s.ndim - 2, oid)
+    lead, width = s.shape[:-2], s.shape[-1]
+    numpy = _kind(s) == "numpy"
+    ss = np.take(s, side.perm, axis=-2) if numpy else s.index_select(s.ndim - 2, side.index("perm", s.device))
+    parts = []
+    for b in side.blocks:
+        seg = ss[..., b.start:b.stop, :].reshape(*lead, -1, b.m, width)
+        mean = seg.mean(axis=-2, keepdims=True) if numpy else seg.mean(dim=-2, keepdim=True)
+        parts.append(mean.repeat(b.m, axis=-2) if numpy else mean.expand(seg.shape))
+    if numpy:
+        out = np.concatenate([p.reshape(*lead, -1, width) for p in parts], axis=-2)
+        return np.take(out, side.inv, axis=-2)
+    out = _cat([p.reshape(*lead, -1, width) for p in parts], s.ndim - 2)
+    return out.index_select(s.ndim - 2, side.index("inv", s.device))
 
 
 # ------------------------------------------------------------------------------------ public maps
