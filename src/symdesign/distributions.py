@@ -38,8 +38,7 @@ True
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from functools import lru_cache
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
@@ -48,7 +47,7 @@ from torch.distributions import Categorical, Normal
 
 from .maps import BatchEntry, DesignBatch
 
-__all__ = ["SymmetricCategorical", "SymmetricNormal"]
+__all__ = ["SymmetricCategorical", "SymmetricNormal", "as_plain"]
 
 _LOG_2PI = math.log(2 * math.pi)
 
@@ -76,6 +75,55 @@ def _rep_tensors(batch: DesignBatch, device: torch.device) -> tuple[torch.Tensor
     return batch.memo(("rep", str(device)), build)
 
 
+def as_plain(base: Categorical | Normal) -> Categorical | Normal:
+    """``base`` as a plain torch ``Categorical`` (from its logits) or ``Normal`` (from loc and scale).
+
+    A subclass (Transform2Act's ``Categorical`` and ``DiagGaussian``) is rebuilt from its parameters, after a
+    check that its ``log_prob`` at the mode is the rebuilt one's, per node or summed over the last axis (with or
+    without a kept axis). A subclass that fails (a mixture, a clipped or tempered density) is refused with a
+    ``ValueError`` that says so: the symmetric wrappers score with the rebuilt base and would be wrong.
+
+    Examples
+    --------
+    >>> import torch
+    >>> class Summed(torch.distributions.Normal):          # Transform2Act's DiagGaussian: sums over columns
+    ...     def log_prob(self, value):
+    ...         return super().log_prob(value).sum(1, keepdim=True)
+    >>> type(as_plain(Summed(torch.zeros(3, 2), torch.ones(3, 2)))).__name__
+    'Normal'
+    >>> class Tempered(torch.distributions.Categorical):
+    ...     def log_prob(self, value):
+    ...         return 0.5 * super().log_prob(value)
+    >>> as_plain(Tempered(logits=torch.randn(3, 3)))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: base is a Tempered, a Categorical subclass whose log_prob is not that of Categorical(logits=...) ...
+    """
+    if isinstance(base, Categorical):
+        cls, plain = Categorical, (lambda: Categorical(logits=base.logits))
+    elif isinstance(base, Normal):
+        cls, plain = Normal, (lambda: Normal(*torch.broadcast_tensors(base.loc, base.scale)))
+    else:
+        raise TypeError(f"base must be a torch.distributions.Categorical or Normal, got {type(base).__name__}")
+    if type(base) is cls:
+        return base
+    rebuilt = plain()
+    with torch.no_grad():
+        probe = rebuilt.probs.argmax(-1) if cls is Categorical else rebuilt.loc
+        ours, theirs = rebuilt.log_prob(probe), base.log_prob(probe)
+        candidates = [ours, ours.unsqueeze(-1)] if cls is Categorical else [ours, ours.sum(-1), ours.sum(-1, True)]
+        ok = any(c.shape == theirs.shape and torch.allclose(c, theirs, atol=1e-6) for c in candidates)
+    if not ok:
+        params = "logits=..." if cls is Categorical else "loc, scale"
+        raise ValueError(
+            f"base is a {type(base).__name__}, a {cls.__name__} subclass whose log_prob is not that of "
+            f"{cls.__name__}({params}) (per node, or summed over columns): it may mix in another distribution "
+            f"(e.g. Transform2Act's uniform_prob > 0) or change the density, and the symmetric wrapper, which "
+            f"samples and scores the rebuilt {cls.__name__}, would be wrong; pass a plain {cls.__name__}"
+        )
+    return rebuilt
+
+
 # ------------------------------------------------------------------------------------------ skeleton
 class SymmetricCategorical:
     """A per-node ``Categorical`` whose samples are orbit-constant; log-probs and entropy count each orbit once.
@@ -101,6 +149,7 @@ class SymmetricCategorical:
     def __init__(self, base: Categorical, batch: DesignBatch) -> None:
         if not isinstance(base, Categorical):
             raise TypeError(f"base must be a torch.distributions.Categorical, got {type(base).__name__}")
+        base = as_plain(base)
         self.batch = _check_batch(batch)
         if len(base.batch_shape) < 1:
             raise ValueError("base must have a batch shape (..., N) with one categorical per node")
@@ -164,135 +213,17 @@ class SymmetricCategorical:
         """
         return self.base.probs.argmax(-1).index_select(-1, self.rep)
 
+    def mean_sample(self) -> torch.Tensor:
+        """:meth:`mode` under Transform2Act's name (its evaluation calls ``mean_sample()``).
 
-# --------------------------------------------------------------------------------- push-forward data
-@dataclass(frozen=True)
-class _Blocks:
-    """Per-block data of the push-forward Gaussian for one design (numpy), padded to ``(K, L)``.
-
-    A block is one orbit of the upper group; its coordinates are those of the lower group's orbits inside it, in
-    an orthonormal basis of the symmetric subspace: ``c_j = a_j . y_{r_j}`` for the applied action ``y`` and
-    ``c_j = sum_u h_{j,u} . x_u`` for the base sample ``x``.
-    """
-
-    nodes: np.ndarray  # (nb, L) node index, -1 = padding
-    H: np.ndarray  # (nb, K, L, d)
-    coord_rep: np.ndarray  # (nb, K) node index whose applied value gives coordinate j (0 for padding)
-    A: np.ndarray  # (nb, K, d)
-    kmask: np.ndarray  # (nb, K) bool
-    block_rep: np.ndarray  # (nb,) representative (smallest) node of the block
-
-
-def _fixed_basis(P: np.ndarray) -> np.ndarray:
-    """Orthonormal basis (columns) of the range of a symmetric projector ``P``."""
-    w, V = np.linalg.eigh(P)
-    return V[:, w > 0.5]
-
-
-@lru_cache(maxsize=4096)
-def _design_blocks(entry: BatchEntry, vector: bool) -> _Blocks:
-    """Blocks for one design at one point; ``vector`` picks M (2-D vectors) or the trivial representation."""
-    lo, t = entry.lower, entry.t
-    Olo, Ohi = entry.lower_orbits(), entry.upper_orbits()
-    d = 2 if vector else 1
-    tf = float(t)
-    if vector:
-        M_lo = lo.group.matrices(2)[lo.element_indices]
-        B_lo, B_hi, C_hi = Olo.B, Ohi.B, Ohi.C
-    else:
-        M_lo = np.ones((lo.order, 1, 1))
-        B_lo = (1.0 / Olo.sizes[Olo.orbit_id])[:, None, None]
-        B_hi = (1.0 / Ohi.sizes[Ohi.orbit_id])[:, None, None]
-        C_hi = np.ones((len(Ohi.rep), 1, 1))
-    blocks = []
-    lo_members = Olo.members()
-    for hi_members in Ohi.members():
-        coords, rows = [], []
-        lo_ids = sorted(set(Olo.orbit_id[hi_members].tolist()))
-        for o in lo_ids:
-            r = int(Olo.reps[o])
-            stab = M_lo[Olo.images[:, r] == r]
-            U = _fixed_basis(stab.mean(axis=0))
-            size = len(lo_members[o])
-            in_o = np.isin(hi_members, lo_members[o])
-            for i in range(U.shape[1]):
-                a = math.sqrt(size) * U[:, i]
-                coeff = (1 - tf) * in_o[:, None, None] * B_lo[hi_members] + tf * C_hi[r] @ B_hi[hi_members]
-                rows.append(np.einsum("a,lab->lb", a, coeff))
-                coords.append((r, a))
-        blocks.append((hi_members, coords, rows))
-    K = max((len(c) for _, c, _ in blocks), default=1)
-    L = max((len(m) for m, _, _ in blocks), default=1)
-    nb = len(blocks)
-    nodes = np.full((nb, L), -1, dtype=np.intp)
-    H = np.zeros((nb, K, L, d))
-    coord_rep = np.zeros((nb, K), dtype=np.intp)
-    A = np.zeros((nb, K, d))
-    kmask = np.zeros((nb, K), dtype=bool)
-    block_rep = np.zeros(nb, dtype=np.intp)
-    for b, (members, coords, rows) in enumerate(blocks):
-        nodes[b, : len(members)] = members
-        block_rep[b] = members.min()
-        for j, ((r, a), row) in enumerate(zip(coords, rows)):
-            H[b, j, : len(members)] = row
-            coord_rep[b, j] = r
-            A[b, j] = a
-            kmask[b, j] = True
-    return _Blocks(nodes, H, coord_rep, A, kmask, block_rep)
-
-
-def _pad(a: np.ndarray, shape: tuple[int, ...], fill: Any) -> np.ndarray:
-    out = np.full(shape, fill, dtype=a.dtype)
-    out[tuple(slice(0, s) for s in a.shape)] = a
-    return out
-
-
-def _batch_blocks(batch: DesignBatch, vector: bool, device: torch.device, dtype: torch.dtype) -> list[dict[str, Any]]:
-    """The packed blocks of every design of ``batch`` as tensors on ``device``, in groups of equal coordinate count
-    (1, 2, or more: closed forms for the first two), each padded only to its own sizes; cached on the batch."""
-    return batch.memo(("blocks", vector, str(device), dtype), lambda: _pack_blocks(batch, vector, device, dtype))
-
-
-def _pack_blocks(batch: DesignBatch, vector: bool, device: torch.device, dtype: torch.dtype) -> list[dict[str, Any]]:
-    parts = [_design_blocks(e, vector) for e in batch.entries]
-    K = max(p.H.shape[1] for p in parts)
-    L = max(p.H.shape[2] for p in parts)
-    d = parts[0].H.shape[3]
-    nodes, H, coord_rep, A, kmask, block_rep = [], [], [], [], [], []
-    for p, off in zip(parts, batch.offsets[:-1]):
-        nb = len(p.block_rep)
-        padded = _pad(p.nodes, (nb, L), -1)
-        nodes.append(np.where(padded >= 0, padded + off, -1))
-        H.append(_pad(p.H, (nb, K, L, d), 0.0))
-        coord_rep.append(_pad(p.coord_rep, (nb, K), 0) + off)
-        A.append(_pad(p.A, (nb, K, d), 0.0))
-        kmask.append(_pad(p.kmask, (nb, K), False))
-        block_rep.append(p.block_rep + off)
-    nodes_np, H_np, kmask_np = np.concatenate(nodes), np.concatenate(H), np.concatenate(kmask)
-    coord_np, A_np, brep_np = np.concatenate(coord_rep), np.concatenate(A), np.concatenate(block_rep)
-    k_all = kmask_np.sum(1)
-    groups = []
-    for rows in (np.flatnonzero(k_all == 1), np.flatnonzero(k_all == 2), np.flatnonzero(k_all > 2)):
-        if not len(rows):
-            continue
-        Kg = int(k_all[rows].max())
-        Lg = int((nodes_np[rows] >= 0).sum(1).max())
-        g_nodes = nodes_np[rows, :Lg]
-        g = {
-            "nodes": torch.as_tensor(np.maximum(g_nodes, 0), device=device),
-            "H_flat": torch.as_tensor(H_np[rows, :Kg, :Lg].reshape(len(rows), Kg, Lg * d), dtype=dtype,
-                                      device=device),
-            "lmask_flat": torch.as_tensor(np.repeat(g_nodes >= 0, d, axis=1), dtype=dtype, device=device),
-            "coord_rep": torch.as_tensor(coord_np[rows, :Kg], device=device),
-            "A": torch.as_tensor(A_np[rows, :Kg], dtype=dtype, device=device),
-            "kmask": torch.as_tensor(kmask_np[rows, :Kg], device=device),
-            "block_rep": torch.as_tensor(brep_np[rows], device=device),
-            "k": torch.as_tensor(k_all[rows], dtype=dtype, device=device),
-            "d": d,
-        }
-        g["pad_eye"] = torch.diag_embed((~g["kmask"]).to(dtype))
-        groups.append(g)
-    return groups
+        Examples
+        --------
+        >>> import torch, symdesign as sd
+        >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
+        >>> SymmetricCategorical(torch.distributions.Categorical(logits=torch.zeros(2, 3)), b).mean_sample()
+        tensor([0, 0])
+        """
+        return self.mode()
 
 
 # -------------------------------------------------------------------------------------- continuous
@@ -309,7 +240,7 @@ class SymmetricNormal:
         Vectors transform by ``M(g)`` (3-D: ``blockdiag(M, 1)``); scalars are invariant.
     mode : {"pushforward", "representative", "raw"}
         ``"pushforward"``: sample ``Pi(x)`` (vectors) or the orbit mean (scalars) of a base sample ``x``, scored by
-        the exact push-forward density. ``"representative"`` (scalars only): copy each representative's draw,
+        the exact push-forward density (kept as ``map_mode``). ``"representative"`` (scalars only): copy each representative's draw,
         scored at the representatives. ``"raw"`` (vectors only): sample and score the base sample; the environment
         applies :meth:`apply` of it.
     validate_args : bool, optional
@@ -334,6 +265,7 @@ class SymmetricNormal:
                  validate_args: bool | None = None) -> None:
         if not isinstance(base, Normal):
             raise TypeError(f"base must be a torch.distributions.Normal, got {type(base).__name__}")
+        base = as_plain(base)
         self.batch = _check_batch(batch)
         if kind not in ("vector", "scalar"):
             raise ValueError(f"kind must be 'vector' or 'scalar', got {kind!r}")
@@ -345,7 +277,7 @@ class SymmetricNormal:
         _check_nodes(base.batch_shape[-2], batch, "base")
         if kind == "vector" and base.batch_shape[-1] not in (2, 3):
             raise ValueError(f"vector attributes must have width 2 or 3, got {base.batch_shape[-1]}")
-        self.base, self.kind, self.mode = base, kind, mode
+        self.base, self.kind, self.map_mode = base, kind, mode
         self.validate = torch.distributions.Distribution._validate_args if validate_args is None else validate_args
         self.rep, self.is_rep = _rep_tensors(batch, base.loc.device)
 
@@ -364,7 +296,7 @@ class SymmetricNormal:
         """
         if self.kind == "vector":
             return self.batch.project_vectors(x)
-        if self.mode == "representative":
+        if self.map_mode == "representative":
             return x.index_select(-2, self.rep)
         return self.batch.symmetrize_scalars(x, mode="mean")
 
@@ -394,7 +326,35 @@ class SymmetricNormal:
         torch.Size([2, 2])
         """
         x = self.base.rsample(torch.Size(sample_shape))
-        return x if self.mode == "raw" else self.apply(x)
+        return x if self.map_mode == "raw" else self.apply(x)
+
+    def mode(self) -> torch.Tensor:
+        """The symmetric mean action (the mode of the applied action's density): ``Pi(loc)`` or the orbit mean of
+        ``loc`` (push-forward), each representative's ``loc`` copied (representative), ``loc`` itself (raw: apply
+        :meth:`apply` before the environment, as for samples).
+
+        Examples
+        --------
+        >>> import torch, symdesign as sd
+        >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
+        >>> SymmetricNormal(torch.distributions.Normal(torch.tensor([[1.0], [3.0]]), 1.0), b, kind="scalar").mode()
+        tensor([[2.],
+                [2.]])
+        """
+        loc = torch.broadcast_tensors(self.base.loc, self.base.scale)[0]
+        return loc if self.map_mode == "raw" else self.apply(loc)
+
+    def mean_sample(self) -> torch.Tensor:
+        """:meth:`mode` under Transform2Act's name.
+
+        Examples
+        --------
+        >>> import torch, symdesign as sd
+        >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
+        >>> SymmetricNormal(torch.distributions.Normal(torch.ones(2, 2), 1.0), b).mean_sample().shape
+        torch.Size([2, 2])
+        """
+        return self.mode()
 
     # ----------------------------------------------------------------------------------- densities
     def log_prob(self, value: torch.Tensor) -> torch.Tensor:
@@ -413,9 +373,9 @@ class SymmetricNormal:
         -0.91894
         """
         value = torch.as_tensor(value, dtype=self.base.loc.dtype, device=self.base.loc.device)
-        if self.mode == "raw":
+        if self.map_mode == "raw":
             return self.base.log_prob(value)
-        if self.mode == "representative":
+        if self.map_mode == "representative":
             lp = self.base.log_prob(value)
             consistent = (value == value.index_select(-2, self.rep)).all(-1)
             bad = torch.zeros_like(lp[..., 0]).index_add(-1, self.rep, (~consistent).to(lp.dtype)) > 0
@@ -434,78 +394,103 @@ class SymmetricNormal:
         >>> torch.allclose(d.entropy().sum(), d.base.entropy().sum())
         True
         """
-        if self.mode == "raw":
+        if self.map_mode == "raw":
             return self.base.entropy()
-        if self.mode == "representative":
+        if self.map_mode == "representative":
             ent = self.base.entropy()
             return torch.where(self.is_rep[:, None], ent, torch.zeros_like(ent))
         return self._pushforward(None, entropy=True)
 
     def _pushforward(self, value: torch.Tensor | None, entropy: bool) -> torch.Tensor:
-        loc, scale = self.base.loc, self.base.scale
-        loc, scale = torch.broadcast_tensors(loc, scale)
-        D = loc.shape[-1]
-        parts = []  # (columns, vector?) groups with one push-forward each
-        if self.kind == "vector":
-            parts.append((slice(0, 2), True))
-            if D == 3:
-                parts.append((slice(2, 3), False))
+        """Exact log-density (or entropy) of the applied action, per orbit of the lower group, at its
+        representative.
+
+        At a subgroup point each orbit's symmetric coordinates ``c = sqrt(m) U^T y_r`` are Gaussian with the
+        mean and covariance of the orbit sum ``y_r`` (:meth:`DesignBatch.orbit_sums`); orbits are independent.
+        At a midpoint the applied map is ``Q P_lo`` with ``Q = (1 - t) I + t P_hi`` on the range of ``P_lo``, so
+        ``log p(y) = log p_lo(Q^-1 y) - (k_lo - k_hi) log(1 - t)``, ``Q^-1 y = (y - t P_hi y) / (1 - t)``, with
+        ``k`` the dimensions of the symmetric subspaces (the entropy gains ``(k_lo - k_hi) log(1 - t)``).
+        """
+        batch = self.batch
+        loc, scale = torch.broadcast_tensors(self.base.loc, self.base.scale)
+        kind = self.kind
+        N, D = loc.shape[-2], loc.shape[-1]
+        lo = _orbit_tensors(batch, False, kind, D, loc)
+        cov = batch.orbit_sums(scale * scale, kind=kind, variance=True)
+        log_m, k_lo, two, one = lo["log_m"], lo["k"], lo["two"], lo["one"]
+        if kind == "vector":
+            s00, s01, s11 = cov[..., 0], cov[..., 1], cov[..., 2]
+            det = torch.where(two, s00 * s11 - s01 * s01, torch.ones_like(s00))
+            tr = torch.where(two | one, s00 + s11, torch.ones_like(s00))
+            logdet = torch.where(two, 2 * log_m + torch.log(det), torch.where(one, log_m + torch.log(tr),
+                                                                                  torch.zeros_like(s00)))
+            scalar_cov = cov[..., 3:]
         else:
-            parts.extend((slice(c, c + 1), False) for c in range(D))
-        N = loc.shape[-2]
-        total = None
-        for cols, vector in parts:
-            for blocks in _batch_blocks(self.batch, vector, loc.device, loc.dtype):
-                lp = _block_log_prob(blocks, loc[..., cols], scale[..., cols],
-                                     None if value is None else value[..., cols], entropy)
-                if total is None:
-                    total = lp.new_zeros((*lp.shape[:-1], N))
-                total = total.index_add(total.ndim - 1, blocks["block_rep"], lp)
-        shape = (*total.shape, D)
+            logdet = torch.zeros_like(cov[..., 0])
+            scalar_cov = cov
+        logdet = logdet + (log_m[..., None] + torch.log(scalar_cov)).sum(-1)
+        if entropy:
+            orbit_terms = 0.5 * logdet + 0.5 * k_lo * (1 + _LOG_2PI)
+        else:
+            u = value
+            if batch.has_midpoints:
+                t = self._t(loc)
+                u = (value - t * _upper_map(batch, value, kind)) / (1 - t)
+            diff = u.index_select(-2, lo["reps"]) - batch.orbit_sums(loc, kind=kind)
+            if kind == "vector":
+                d0, d1 = diff[..., 0], diff[..., 1]
+                quad = torch.where(two, (s11 * d0 * d0 - 2 * s01 * d0 * d1 + s00 * d1 * d1) / det,
+                                   torch.where(one, (d0 * d0 + d1 * d1) / tr, torch.zeros_like(d0)))
+                scalar_diff = diff[..., 2:]
+            else:
+                quad, scalar_diff = torch.zeros_like(diff[..., 0]), diff
+            quad = quad + (scalar_diff * scalar_diff / scalar_cov).sum(-1)
+            orbit_terms = -0.5 * (quad + logdet + k_lo * _LOG_2PI)
+        lead = orbit_terms.shape[:-1]
+        total = orbit_terms.new_zeros((*lead, N)).index_add(-1, lo["reps"], orbit_terms)
+        if batch.has_midpoints:  # the Jacobian of Q: -(k_lo - k_hi) log(1 - t), per orbit on each side
+            hi = _orbit_tensors(batch, True, kind, D, loc)
+            sign = 1.0 if entropy else -1.0
+            total = total.index_add(-1, lo["reps"], (sign * lo["k_log1mt"]).expand(*lead, -1))
+            total = total.index_add(-1, hi["reps"], (-sign * hi["k_log1mt"]).expand(*lead, -1))
         if value is not None and self.validate:  # the applied action must lie in the symmetric subspace
-            ref, v = self.batch.at_lower(), value.detach()
-            back = ref.project_vectors(v) if self.kind == "vector" else ref.symmetrize_scalars(v, mode="mean")
+            ref, v = batch.at_lower(), value.detach()
+            back = ref.project_vectors(v) if kind == "vector" else ref.symmetrize_scalars(v, mode="mean")
             tol = 1e-4 if loc.dtype == torch.float32 else 1e-8
             bad = (back - v).abs().amax(-1) > tol * (1 + v.abs().amax(-1))
             off = torch.zeros_like(total).index_add(total.ndim - 1, self.rep, bad.to(total.dtype)) > 0
             total = torch.where(off & self.is_rep, torch.full_like(total, -math.inf), total)
-        return torch.cat([total[..., None], total.new_zeros(shape)[..., 1:]], dim=-1)
+        return torch.cat([total[..., None], total.new_zeros((*total.shape, D - 1))], dim=-1)
+
+    def _t(self, like: torch.Tensor) -> torch.Tensor:
+        """The fraction ``t`` of every node's point, shape ``(N, 1)``."""
+        return self.batch.memo(("t_col", str(like.device), like.dtype), lambda: torch.as_tensor(
+            self.batch.t, dtype=like.dtype, device=like.device)[:, None])
 
 
-def _block_log_prob(blocks: dict[str, Any], loc: torch.Tensor, scale: torch.Tensor, value: torch.Tensor | None,
-                    entropy: bool) -> torch.Tensor:
-    """Log-density (or entropy) of each block's coordinates ``c ~ N(H mu, H diag(sigma^2) H^T)``.
+def _orbit_tensors(batch: DesignBatch, upper: bool, kind: str, width: int, like: torch.Tensor) -> dict[str, Any]:
+    """Per orbit of one side, on ``like``'s device (memoised on the batch): representatives, ``log m``, masks of
+    fixed-plane dimension 2 and 1, the number ``k`` of free coordinates (the fixed plane's dimension, plus one
+    for a 3-D vector's third coordinate, or one per scalar column) and ``k log(1 - t)``."""
+    def build() -> dict[str, Any]:
+        table = batch.orbit_table(upper)
+        k = table.fixed_dims + (width - 2) if kind == "vector" else np.full(len(table.reps), width)
+        t = np.array([float(e.t) for e in batch.entries])[table.design]
 
-    Blocks of one or two coordinates (every block at a subgroup point) use closed forms; larger blocks (at
-    midpoints) a batched Cholesky factorisation."""
-    nodes, Hf, kmask, d = blocks["nodes"], blocks["H_flat"], blocks["kmask"], blocks["d"]
-    nb, K = kmask.shape
-    L = nodes.shape[1]
-    flat = nodes.reshape(-1)
-    var = (scale**2).index_select(-2, flat).reshape(*scale.shape[:-2], nb, L * d) * blocks["lmask_flat"]
-    cov = (Hf * var[..., None, :]) @ Hf.transpose(-1, -2) + blocks["pad_eye"]  # (..., nb, K, K)
-    k = blocks["k"]
-    if K == 1:
-        logdet = torch.log(cov[..., 0, 0])
-    elif K == 2:
-        a, b, c = cov[..., 0, 0], cov[..., 0, 1], cov[..., 1, 1]
-        det = a * c - b * b
-        logdet = torch.log(det)
-    else:
-        chol = torch.linalg.cholesky(cov)
-        logdet = 2 * torch.log(torch.diagonal(chol, dim1=-2, dim2=-1)).sum(-1)
-    if entropy:
-        return 0.5 * logdet + 0.5 * k * (1 + _LOG_2PI)
-    mu = loc.index_select(-2, flat).reshape(*loc.shape[:-2], nb, L * d, 1)
-    mean = (Hf @ mu)[..., 0]  # (..., nb, K)
-    rep = blocks["coord_rep"]
-    y = value.index_select(-2, rep.reshape(-1)).reshape(*value.shape[:-2], nb, K, d)
-    diff = ((blocks["A"] * y).sum(-1) - mean) * kmask
-    if K == 1:
-        quad = diff[..., 0] ** 2 / cov[..., 0, 0]
-    elif K == 2:
-        x0, x1 = diff[..., 0], diff[..., 1]
-        quad = (c * x0 * x0 - 2 * b * x0 * x1 + a * x1 * x1) / det
-    else:
-        quad = (torch.linalg.solve_triangular(chol, diff[..., None], upper=False)[..., 0] ** 2).sum(-1)
-    return -0.5 * quad - 0.5 * logdet - 0.5 * k * _LOG_2PI
+        def real(a: np.ndarray) -> torch.Tensor:
+            return torch.as_tensor(np.array(a, dtype=np.float64), dtype=like.dtype, device=like.device)
+
+        return {"reps": torch.as_tensor(np.array(table.reps), device=like.device),
+                "log_m": real(np.log(table.sizes)), "k": real(k), "k_log1mt": real(k * np.log1p(-t)),
+                "two": torch.as_tensor(table.fixed_dims == 2, device=like.device),
+                "one": torch.as_tensor(table.fixed_dims == 1, device=like.device)}
+
+    return batch.memo(("orbit_tensors", upper, kind, width, str(like.device), like.dtype), build)
+
+
+def _upper_map(batch: DesignBatch, value: torch.Tensor, kind: str) -> torch.Tensor:
+    """``P_hi(value)``: the map of the upper groups alone."""
+    hi = batch.memo("at_upper", lambda: DesignBatch.from_entries(
+        [BatchEntry(e.skeleton_key, e.upper, e.upper, Fraction(0)) for e in batch.entries]))
+    return hi.project_vectors(value, check_finite=False) if kind == "vector" else hi.symmetrize_scalars(
+        value, mode="mean", check_finite=False)

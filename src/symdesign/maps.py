@@ -33,6 +33,7 @@ from .lattice import Midpoint, Point, point_endpoints
 __all__ = [
     "BatchEntry",
     "DesignBatch",
+    "OrbitTable",
     "Orbits",
     "image_table",
     "SkeletonClosureError",
@@ -255,6 +256,36 @@ class BatchEntry(NamedTuple):
         return _orbits_cached(self.skeleton_key, self.upper)
 
 
+class OrbitTable(NamedTuple):
+    """The orbits of a :class:`DesignBatch` (one side: lower or upper groups), in the order of
+    :meth:`DesignBatch.orbit_sums`; numpy arrays of length ``n_orbits``.
+
+    Attributes
+    ----------
+    reps : ndarray
+        Each orbit's representative, as a packed node index.
+    sizes : ndarray
+        Orbit sizes ``m``.
+    fixed_dims : ndarray
+        Dimension (0, 1 or 2) of the plane fixed by the representative's stabilizer: the free coordinates of a
+        symmetric 2-D vector on the orbit.
+    design : ndarray
+        The design (batch position) each orbit belongs to.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> table = DesignBatch([sd.DesignGraph(4)], sd.Dihedral(4).subgroup("K_0")).orbit_table()
+    >>> sorted(zip(table.reps.tolist(), table.sizes.tolist(), table.fixed_dims.tolist()))
+    [(0, 1, 1), (1, 2, 2), (2, 1, 1)]
+    """
+
+    reps: np.ndarray
+    sizes: np.ndarray
+    fixed_dims: np.ndarray
+    design: np.ndarray
+
+
 # ------------------------------------------------------------------------------------------ the plan
 class _Shape(NamedTuple):
     """The orbits of one design that share a stabilizer: ``nodes[o, i]`` is member ``i`` of orbit ``o``, members
@@ -307,6 +338,19 @@ def _stage_matrices(B: np.ndarray, C: np.ndarray, width: int) -> tuple[np.ndarra
     return Bm.reshape(m * width, width), Cm.reshape(width, m * width)
 
 
+def _square_matrix(B: np.ndarray, width: int) -> np.ndarray:
+    """``(m * width, 3 or 4)``: per-node variances (flattened) to the entries ``(S00, S01, S11[, Szz])`` of the
+    covariance of the orbit sum ``y = sum_u B_u z_u`` of independent coordinates."""
+    m = len(B)
+    Q = np.zeros((m, width, 3 if width == 2 else 4))
+    Q[:, :2, 0] = B[:, 0, :] ** 2
+    Q[:, :2, 1] = B[:, 0, :] * B[:, 1, :]
+    Q[:, :2, 2] = B[:, 1, :] ** 2
+    if width == 3:
+        Q[:, 2, 3] = 1.0 / m**2
+    return Q.reshape(m * width, -1)
+
+
 class _Block(NamedTuple):
     """Orbits of one shape over the whole batch: rows ``start:stop`` of the plan order, ``m`` members each."""
 
@@ -349,10 +393,15 @@ class _Side:
         self.inv[self.perm] = np.arange(N)
         self.orbit_reps = np.concatenate(reps).astype(np.intp) if reps else np.zeros(0, dtype=np.intp)
         self.blocks = tuple(blocks)
+        counts = [(b.stop - b.start) // b.m for b in blocks]
+        sizes = np.repeat([b.m for b in blocks], counts).astype(np.intp)
         self.rep = np.empty(N, dtype=np.intp)
-        self.rep[self.perm] = np.repeat(self.orbit_reps, np.concatenate(
-            [np.full((b.stop - b.start) // b.m, b.m) for b in blocks]) if blocks else np.zeros(0, dtype=np.intp))
+        self.rep[self.perm] = np.repeat(self.orbit_reps, sizes)
         self.n_orbits = len(self.orbit_reps)
+        owner = np.repeat(np.arange(len(entries)), np.diff(offsets))
+        fixed = np.repeat([b.fixed_dim for b in blocks], counts).astype(np.intp)
+        self.table = OrbitTable(_frozen(self.orbit_reps), _frozen(sizes), _frozen(fixed),
+                                _frozen(owner[self.orbit_reps]))
         self._cache: dict[Any, Any] = {}
         self._local = threading.local()
 
@@ -360,15 +409,13 @@ class _Side:
         """Per block, the two stage matrices for ``width`` (numpy, or torch on ``device``)."""
         key = (width, kind, str(device), dtype)
         if key not in self._cache:
-            mats = [_stage_matrices(b.B, b.C, width) for b in self.blocks]
+            mats = [(*_stage_matrices(b.B, b.C, width), _square_matrix(b.B, width)) for b in self.blocks]
             if kind == "torch":
                 import torch
 
-                mats = [(torch.as_tensor(Bm, dtype=dtype, device=device), torch.as_tensor(Cm, dtype=dtype,
-                                                                                          device=device))
-                        for Bm, Cm in mats]
+                mats = [tuple(torch.as_tensor(a, dtype=dtype, device=device) for a in ms) for ms in mats]
             else:
-                mats = [(Bm.astype(dtype), Cm.astype(dtype)) for Bm, Cm in mats]
+                mats = [tuple(a.astype(dtype) for a in ms) for ms in mats]
             self._cache[key] = mats
         return self._cache[key]
 
@@ -555,6 +602,60 @@ class DesignBatch:
         index = self.memo(("owner", str(x.device)), lambda: torch.as_tensor(owner, device=x.device))
         return flat.new_zeros(len(self)).index_add(0, index, flat)
 
+    # ---------------------------------------------------------------------------------- per orbit
+    def orbit_table(self, upper: bool = False) -> OrbitTable:
+        """The orbits of the lower (or ``upper``) groups of the designs' points, in :meth:`orbit_sums` order.
+
+        Examples
+        --------
+        >>> import symdesign as sd
+        >>> DesignBatch([sd.DesignGraph(4)], sd.Dihedral(4).whole).orbit_table().sizes
+        array([4])
+        """
+        return (self.upper if upper else self.lower).table
+
+    def orbit_sums(self, z: Any, upper: bool = False, kind: str = "vector", variance: bool = False) -> Any:
+        """Per orbit, the symmetrised value at its representative: ``y_r = sum_u B_u z_u`` for vectors ``z`` of
+        shape ``(..., num_nodes, 2 or 3)`` (the third coordinate: the orbit mean), or the orbit mean of every
+        column for ``kind="scalar"``; shape ``(..., n_orbits, width)``, orbits in :meth:`orbit_table` order.
+
+        ``variance=True`` takes ``z`` as the variances of independent coordinates and returns the covariance of
+        ``y_r``: entries ``(S00, S01, S11[, Szz])`` for vectors, one variance per column for scalars. This is what
+        a density of symmetric actions needs (:mod:`symdesign.distributions`). numpy or torch, like the maps.
+
+        Examples
+        --------
+        >>> import numpy as np, symdesign as sd
+        >>> b = DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
+        >>> b.orbit_sums(np.array([[1.0, 2.0, 3.0], [0.0, 0.0, 1.0]]))       # Pi(z) at the representative
+        array([[0.5, 0. , 2. ]])
+        >>> b.orbit_sums(np.ones((2, 1)), kind="scalar", variance=True)     # the mean of two: variance 1/2
+        array([[0.5]])
+        """
+        if kind not in ("vector", "scalar"):
+            raise ValueError(f"kind must be 'vector' or 'scalar', got {kind!r}")
+        z = _check_values(z, self.num_nodes, "z", check_finite=False)
+        side = self.upper if upper else self.lower
+        lead, width = z.shape[:-2], z.shape[-1]
+        numpy = _kind(z) == "numpy"
+        if kind == "vector":
+            if width not in (2, 3):
+                raise ValueError(f"z must have vectors of width 2 or 3 in its last axis, got width {width}")
+            mats = side.matrices(width, "numpy", dtype=z.dtype) if numpy else side.matrices(
+                width, "torch", z.device, z.dtype)
+        zs = np.take(z, side.perm, axis=-2) if numpy else z.index_select(z.ndim - 2, side.index("perm", z.device))
+        parts = []
+        for i, b in enumerate(side.blocks):
+            seg = zs[..., b.start:b.stop, :]
+            if kind == "vector":
+                parts.append(seg.reshape(*lead, -1, b.m * width) @ mats[i][2 if variance else 0])
+            else:
+                mean = seg.reshape(*lead, -1, b.m, width).sum(-2) / b.m
+                parts.append(mean / b.m if variance else mean)
+        if not parts:
+            return z[..., :0, :]
+        return np.concatenate(parts, axis=-2) if numpy else _cat(parts, z.ndim - 2)
+
     # ------------------------------------------------------------------------------------------ maps
     def project_vectors(self, z: Any, check_finite: bool = True) -> Any:
         """``Pi`` of every design on packed vectors ``z`` of shape ``(..., num_nodes, 2 or 3)``; same kind back.
@@ -688,13 +789,13 @@ def _project_side(side: _Side, z: Any) -> Any:
     lead = z.shape[:-2]
     if _kind(z) == "numpy":
         zs = np.take(z, side.perm, axis=-2, out=side.scratch(z.shape, z.dtype))  # in plan order, then in place
-        for b, (Bm, Cm) in zip(side.blocks, side.matrices(width, "numpy", dtype=z.dtype)):
+        for b, (Bm, Cm, _) in zip(side.blocks, side.matrices(width, "numpy", dtype=z.dtype)):
             seg = zs[..., b.start:b.stop, :].reshape(*lead, -1, b.m * width)  # a view: written in place
             np.matmul(seg @ Bm, Cm, out=seg)
         return np.take(zs, side.inv, axis=-2)
     parts = []
     zs = z.index_select(z.ndim - 2, side.index("perm", z.device))
-    for b, (Bm, Cm) in zip(side.blocks, side.matrices(width, "torch", z.device, z.dtype)):
+    for b, (Bm, Cm, _) in zip(side.blocks, side.matrices(width, "torch", z.device, z.dtype)):
         seg = zs[..., b.start:b.stop, :].reshape(*lead, -1, b.m * width)
         parts.append(((seg @ Bm) @ Cm).reshape(*lead, -1, width))
     return _cat(parts, z.ndim - 2).index_select(z.ndim - 2, side.index("inv", z.device))
