@@ -174,7 +174,7 @@ class SymmetricAttributes:
         tensor([[ 0.5000,  0.0000],
                 [-0.5000,  0.0000]])
         """
-        return self._join([d.apply(value[..., cols]) if d.mode == "raw" else value[..., cols]
+        return self._join([d.apply(value[..., cols]) if d.map_mode == "raw" else value[..., cols]
                            for cols, d in self._parts])
 
     def log_prob(self, value: torch.Tensor) -> torch.Tensor:

@@ -240,9 +240,9 @@ class SymmetricNormal:
         Vectors transform by ``M(g)`` (3-D: ``blockdiag(M, 1)``); scalars are invariant.
     mode : {"pushforward", "representative", "raw"}
         ``"pushforward"``: sample ``Pi(x)`` (vectors) or the orbit mean (scalars) of a base sample ``x``, scored by
-        the exact push-forward density (kept as ``map_mode``). ``"representative"`` (scalars only): copy each representative's draw,
+        the exact push-forward density. ``"representative"`` (scalars only): copy each representative's draw,
         scored at the representatives. ``"raw"`` (vectors only): sample and score the base sample; the environment
-        applies :meth:`apply` of it.
+        applies :meth:`apply` of it. The choice is kept as ``map_mode`` (``mode()`` is the mean action).
     validate_args : bool, optional
         Check in ``log_prob`` that a push-forward value lies in the symmetric subspace (``-inf`` where not). Like
         torch's own flag it defaults to ``torch.distributions.Distribution``'s global setting; turn it off in hot
