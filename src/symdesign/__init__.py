@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from .design import DesignGraph, DesignNode, SkeletonAction, apply_skeleton_actions, skeleton_action_mask
 from .detect import is_symmetric, stabilizer, symmetric_elements, symmetrize
+from .features import point_feature_dim, point_features
 from .group import (
     Dihedral,
     FiniteGroup,
@@ -40,6 +41,7 @@ from .maps import (
     BatchEntry,
     DesignBatch,
     Orbits,
+    OrbitTable,
     SkeletonClosureError,
     orbits,
     project_vectors,
@@ -61,6 +63,7 @@ __all__ = [
     "GroupElement",
     "Lattice",
     "Midpoint",
+    "OrbitTable",
     "Orbits",
     "Point",
     "SearchRecord",
@@ -77,6 +80,8 @@ __all__ = [
     "is_symmetric",
     "orbits",
     "point_endpoints",
+    "point_feature_dim",
+    "point_features",
     "point_from_dict",
     "point_to_dict",
     "prime_factors",

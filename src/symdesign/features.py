@@ -1,0 +1,56 @@
+"""A symmetry point as a fixed-size vector, for a policy or value network conditioned on the point.
+
+Examples
+--------
+>>> import symdesign as sd
+>>> G = sd.Dihedral(4)
+>>> point_features(G.subgroup("K_0")).shape == (point_feature_dim(G),)
+True
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .group import FiniteGroup
+from .lattice import Point, point_endpoints
+
+__all__ = ["point_feature_dim", "point_features"]
+
+
+def point_feature_dim(group: FiniteGroup) -> int:
+    """The length of :func:`point_features` for points of ``group``: twice its number of subgroups, plus one.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> point_feature_dim(sd.Dihedral(4))      # Dih_4 has 10 subgroups
+    21
+    """
+    return 2 * len(group.subgroups()) + 1
+
+
+def point_features(point: Point) -> np.ndarray:
+    """``point`` as a float vector of length :func:`point_feature_dim`: a one-hot of its lower subgroup, a one-hot
+    of its upper subgroup (the same one at a subgroup point), and its fraction ``t``.
+
+    Subgroups are numbered in ``group.subgroups()`` order, so the layout is fixed per group and every point of
+    a :class:`~symdesign.SymmetrySpace` gets its own vector.
+
+    Examples
+    --------
+    >>> from fractions import Fraction
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(2)
+    >>> point_features(G.whole)
+    array([0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0.])
+    >>> float(point_features(sd.Midpoint(G.trivial, G.whole, Fraction(1, 3)))[-1])
+    0.3333333333333333
+    """
+    lower, upper, t = point_endpoints(point)
+    subgroups = list(lower.group.subgroups())
+    out = np.zeros(2 * len(subgroups) + 1)
+    out[subgroups.index(lower)] = 1.0
+    out[len(subgroups) + subgroups.index(upper)] = 1.0
+    out[-1] = float(t)
+    return out
