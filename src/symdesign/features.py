@@ -44,7 +44,7 @@ def point_features(point: Point) -> np.ndarray:
     >>> G = sd.Dihedral(2)
     >>> point_features(G.whole)
     array([0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0.])
-    >>> float(point_features(sd.Midpoint(G.trivial, G.whole, Fraction(1, 3)))[-1])
+    >>> float(point_features(sd.Midpoint(G.trivial, G.subgroup("K_0"), Fraction(1, 3)))[-1])
     0.3333333333333333
     """
     lower, upper, t = point_endpoints(point)
