@@ -38,18 +38,18 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, NamedTuple
 
 import numpy as np
 import torch
 from torch.distributions import Categorical, Normal
 
 import symdesign as sd
-from symdesign.distributions import SymmetricCategorical, SymmetricNormal
+from symdesign.distributions import SymmetricCategorical, SymmetricNormal, as_plain
 
-__all__ = ["AttributeLayout", "DesignDistributions", "SymmetricAttributes", "SymmetricDesignPolicy",
-           "apply_symmetric_skeleton"]
+__all__ = ["AsymmetricDesignError", "AttributeLayout", "DesignDistributions", "NodeMap", "Stage",
+           "SymmetricAttributes", "SymmetricDesignPolicy", "apply_symmetric_skeleton", "check_symmetric", "from_t2a"]
 
 
 @dataclass(frozen=True)
@@ -111,6 +111,7 @@ class SymmetricAttributes:
                  scalar_mode: str = "representative", vector_mode: str = "pushforward") -> None:
         if not isinstance(base, Normal):
             raise TypeError(f"base must be a torch.distributions.Normal, got {type(base).__name__}")
+        base = as_plain(base)
         if base.batch_shape[-1] != layout.width:
             raise ValueError(f"base has {base.batch_shape[-1]} attribute columns but layout has {layout.width}")
         if scalar_mode not in ("representative", "mean"):
@@ -191,6 +192,21 @@ class SymmetricAttributes:
         """
         return self._join([d.log_prob(value[..., cols]) for cols, d in self._parts])
 
+    def mode(self) -> torch.Tensor:
+        """The symmetric mean attribute action (Transform2Act's ``mean_sample()``, made symmetric).
+
+        Examples
+        --------
+        >>> import torch, symdesign as sd
+        >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).whole)
+        >>> SymmetricAttributes(torch.distributions.Normal(torch.tensor([[1.0], [3.0]]), 1.0), b,
+        ...                     AttributeLayout((0,))).mode()[:, 0]
+        tensor([1., 1.])
+        """
+        return self._join([d.mode() for _, d in self._parts])
+
+    mean_sample = mode
+
     def entropy(self) -> torch.Tensor:
         """Per-entry entropy, summing per design to the design's entropy.
 
@@ -214,14 +230,33 @@ class DesignDistributions:
     skeleton : SymmetricCategorical or None
     attributes : SymmetricAttributes or None
     batch : DesignBatch
+        The batch of the first wrapped stage.
     raw : Any
         The wrapped policy's own output, unchanged (value estimates, control distributions, ...).
+    node_maps : dict
+        Each wrapped stage's :class:`NodeMap` (or None).
     """
 
     skeleton: SymmetricCategorical | None
     attributes: SymmetricAttributes | None
     batch: sd.DesignBatch
     raw: Any = None
+    node_maps: dict[str, NodeMap | None] = field(default_factory=dict)
+
+    def to_rows(self, per_node: torch.Tensor, stage: str = "skeleton", fill: float | int = 0) -> torch.Tensor:
+        """A design-order tensor of ``stage`` back in the policy's row order (identity without a node map): torso
+        rows take ``fill`` (the neutral action; 0 for log-probabilities).
+
+        Examples
+        --------
+        >>> import torch, symdesign as sd
+        >>> b = sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial)
+        >>> DesignDistributions(None, None, b, node_maps={"skeleton": NodeMap([1, 2], 3)}).to_rows(
+        ...     torch.tensor([4, 5]))
+        tensor([0, 4, 5])
+        """
+        node_map = self.node_maps.get(stage)
+        return per_node if node_map is None else node_map.scatter(per_node, fill)
 
     def split(self, per_node: torch.Tensor) -> list[torch.Tensor]:
         """Split a packed per-node tensor (nodes on axis 0) into one tensor per design.
@@ -248,6 +283,280 @@ def _default_extract(out: Any) -> tuple[Categorical | None, Normal | None]:
         "cannot find the distributions in the policy's output: return (skeleton, attributes), an object or dict "
         "with 'skeleton' / 'attributes', or pass extract=lambda out: (skeleton_dist, attribute_dist)"
     )
+
+
+# ------------------------------------------------------------------------------------------ node map
+class NodeMap:
+    """Where each design node sits among the policy's rows: ``rows[k]`` is the policy row of packed design node
+    ``k`` (designs concatenated, each in ``DesignGraph.nodes`` order).
+
+    Rows that are no design node (Transform2Act's torso, node 0 of every state) are left out of the symmetric
+    distributions: they get a neutral action from :meth:`scatter` (skeleton: 0, NoChange; attributes: 0, an
+    unchanged design for delta actions) and contribute nothing to log-probabilities and entropies (scatter those
+    with ``fill=0``).
+
+    Parameters
+    ----------
+    rows : sequence of int
+        The policy row of every packed design node.
+    num_rows : int
+        The policy's number of rows (all states of the minibatch, torso rows included).
+
+    Examples
+    --------
+    >>> import torch
+    >>> nm = NodeMap([1, 3, 2], num_rows=4)              # row 0 is a torso; design node 1 sits in row 3
+    >>> nm.gather(torch.tensor([10, 11, 12, 13]))
+    tensor([11, 13, 12])
+    >>> nm.scatter(torch.tensor([7, 8, 9]), fill=0)
+    tensor([0, 7, 9, 8])
+    """
+
+    def __init__(self, rows: Sequence[int] | np.ndarray, num_rows: int) -> None:
+        rows = np.asarray(rows, dtype=np.int64).reshape(-1)
+        self.num_rows = sd.validation.check_int(num_rows, "num_rows", low=0)
+        if len(rows) and (rows.min() < 0 or rows.max() >= num_rows):
+            raise ValueError(f"rows must lie in [0, {num_rows}), got values from {rows.min()} to {rows.max()}")
+        if len(np.unique(rows)) != len(rows):
+            raise ValueError("rows must name each policy row at most once")
+        self.rows = rows
+        self._index: dict[str, torch.Tensor] = {}
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def __repr__(self) -> str:
+        return f"NodeMap({len(self)} design nodes in {self.num_rows} policy rows)"
+
+    def index(self, device: torch.device | str = "cpu") -> torch.Tensor:
+        """:attr:`rows` as a long tensor on ``device`` (cached).
+
+        Examples
+        --------
+        >>> NodeMap([2, 0], 3).index()
+        tensor([2, 0])
+        """
+        key = str(device)
+        if key not in self._index:
+            self._index[key] = torch.as_tensor(self.rows, device=device)
+        return self._index[key]
+
+    def gather(self, per_row: torch.Tensor) -> torch.Tensor:
+        """The design nodes' entries of a per-row tensor (rows on axis 0), in design order.
+
+        Examples
+        --------
+        >>> import torch
+        >>> NodeMap([2, 0], 3).gather(torch.tensor([[0.0], [1.0], [2.0]]))[:, 0]
+        tensor([2., 0.])
+        """
+        if per_row.shape[0] != self.num_rows:
+            raise ValueError(f"per_row has {per_row.shape[0]} rows but the node map has {self.num_rows}")
+        return per_row.index_select(0, self.index(per_row.device))
+
+    def scatter(self, per_node: torch.Tensor, fill: float | int = 0) -> torch.Tensor:
+        """A per-row tensor from a design-order one (nodes on axis 0): non-design rows (a torso) take ``fill``, the
+        neutral action (0: NoChange, or a zero delta), or 0 for log-probabilities and entropies.
+
+        Examples
+        --------
+        >>> import torch
+        >>> NodeMap([2, 0], 3).scatter(torch.tensor([5, 6]), fill=-1)
+        tensor([ 6, -1,  5])
+        """
+        if per_node.shape[0] != len(self):
+            raise ValueError(f"per_node has {per_node.shape[0]} rows but the node map has {len(self)} design nodes")
+        out = per_node.new_full((self.num_rows, *per_node.shape[1:]), fill)
+        return out.index_copy(0, self.index(per_node.device), per_node)
+
+    def base(self, dist: Categorical | Normal) -> Categorical | Normal:
+        """A per-row distribution (any ``Categorical`` / ``Normal`` subclass, see
+        :func:`symdesign.distributions.as_plain`) restricted to the design nodes, in design order.
+
+        Examples
+        --------
+        >>> import torch
+        >>> NodeMap([2, 0], 3).base(torch.distributions.Categorical(logits=torch.eye(3))).probs.argmax(-1)
+        tensor([2, 0])
+        """
+        plain = as_plain(dist)
+        if isinstance(plain, Categorical):
+            return Categorical(logits=self.gather(plain.logits))
+        return Normal(self.gather(plain.loc), self.gather(plain.scale))
+
+
+def _address_from_name(name: str, state: int, body: int) -> tuple[int, ...]:
+    """Transform2Act's body name to a design address: the last digit is the leg (1-based), each digit before it
+    the 1-based child index one level further down (``"21"``: the second child of leg 1, address ``(0, 1)``)."""
+    if not name or not name.isdigit() or "0" in name:
+        raise ValueError(f"states[{state}] body {body} has name {name!r}, not a Transform2Act limb name (digits 1-9)")
+    return tuple(int(c) - 1 for c in reversed(name))
+
+
+def _names_from_index(body_ind: Sequence[int], base: int) -> list[str]:
+    out = []
+    for v in body_ind:
+        digits, v = "", int(v)
+        while v:
+            v, d = divmod(v, base)
+            digits = str(d) + digits
+        out.append(digits or "0")
+    return out
+
+
+def _addresses_from_parents(parents: Sequence[int], state: int) -> list[tuple[int, ...]]:
+    parents = [int(p) for p in parents]
+    if not parents or parents[0] != -1:
+        raise ValueError(f"states[{state}] must start with the torso (parent -1), got parents {parents[:3]}...")
+    addr: list[tuple[int, ...]] = [()]
+    count = [0] * len(parents)
+    for i, p in enumerate(parents[1:], start=1):
+        if not 0 <= p < i:
+            raise ValueError(f"states[{state}] body {i} has parent {p}: parents must come before their children")
+        addr.append(addr[p] + (count[p],))
+        count[p] += 1
+    return addr
+
+
+def from_t2a(states: Sequence[Any], group: sd.Dihedral, *, kind: str = "names", index_base: int = 5,
+             attributes: Sequence[Any] | None = None, layout: AttributeLayout | None = None,
+             check: bool = True) -> tuple[list[sd.DesignGraph], NodeMap]:
+    """Designs and the node map from Transform2Act's per-state body arrays.
+
+    Parameters
+    ----------
+    states : sequence
+        One entry per state of the minibatch, bodies in Transform2Act's order (``robot.bodies``: XML order, then
+        creation order; body 0 the torso): body names (``kind="names"``: ``"0"``, ``"1"``, ``"21"``, ...), the
+        ``body_ind`` array of the observation (``kind="body_ind"``: names read in base ``index_base``), or parent
+        indices (``kind="parents"``: -1 for the torso, the order among siblings their child order).
+    group : Dihedral
+        The group of the designs: ``n`` is the number of legs; Transform2Act's Ant has its legs between the axes,
+        ``sd.Dihedral(4, layout="cross")``.
+    attributes : sequence of arrays, optional
+        Per state, the ``(num_bodies, width)`` attribute rows (the design part of the observation, torso row
+        included), read into the designs through ``layout``: then ``check=True`` in the wrapper catches a wrong
+        layout or node order at the source.
+    layout : AttributeLayout, optional
+        The attribute columns (required with ``attributes``; a vector of width 2 or 3).
+    check : bool
+        Require the torso's children to be the ``n`` legs (Transform2Act renames legs after deleting one, and the
+        slot of each is then lost).
+
+    Returns
+    -------
+    designs : list of DesignGraph
+    node_map : NodeMap
+        Row ``rows[k]`` of the minibatch's stacked bodies holds packed design node ``k``.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(4, layout="cross")
+    >>> designs, nm = from_t2a([["0", "1", "11", "21", "2", "3", "4"]], G)   # XML order: leg 1 and its children
+    >>> designs[0].nodes
+    ((0,), (1,), (2,), (3,), (0, 0), (0, 1))
+    >>> nm.rows.tolist()                  # the policy row of each design node; row 0, the torso, is none
+    [1, 4, 5, 6, 2, 3]
+    >>> from_t2a([[-1, 0, 0, 0, 0, 1]], G, kind="parents")[0][0].nodes[-1]
+    (0, 0)
+    """
+    if kind not in ("names", "body_ind", "parents"):
+        raise ValueError(f"kind must be 'names', 'body_ind' or 'parents', got {kind!r}")
+    if attributes is not None and (layout is None or len(attributes) != len(states)):
+        raise ValueError("attributes needs a layout and one array per state")
+    designs, rows, row0 = [], [], 0
+    for i, state in enumerate(states):
+        if kind == "parents":
+            addrs = _addresses_from_parents(state, i)
+        else:
+            names = _names_from_index(state, index_base) if kind == "body_ind" else [str(x) for x in state]
+            if names[0] != "0":
+                raise ValueError(f"states[{i}] must start with the torso (body '0'), got {names[0]!r}")
+            addrs = [()] + [_address_from_name(nm, i, b) for b, nm in enumerate(names[1:], start=1)]
+        legs = sorted(a[0] for a in addrs if len(a) == 1)
+        if check and legs != list(range(group.n)):
+            raise ValueError(
+                f"states[{i}] has legs {[j + 1 for j in legs]} but the group {group.name} has n = {group.n}: the "
+                f"torso's children must be the n legs (Transform2Act renames legs after deleting one, losing their "
+                f"slots: keep root slots, min_body_depth >= 1)"
+            )
+        D = sd.DesignGraph(group.n, scalar_dim=len(layout.scalars) if layout else 0,
+                           vector_dim=len(layout.vector) if layout and layout.vector else 3)
+        for a in sorted(addrs[1:], key=lambda a: (len(a), a)):  # breadth first: parents before children
+            if len(a) > 1:
+                if a[:-1] not in D or len(D.children(a[:-1])) != a[-1]:
+                    raise ValueError(f"states[{i}]: body at address {a} has no parent or misses a sibling before it")
+                D.add_child(a[:-1])
+        where = {a: b for b, a in enumerate(addrs)}
+        order = np.array([where[a] for a in D.nodes], dtype=np.int64)
+        if attributes is not None:
+            A = np.asarray(attributes[i], dtype=np.float64)[order]
+            D.set_attributes(scalars=A[:, list(layout.scalars)] if layout.scalars else None,
+                             vectors=A[:, list(layout.vector)] if layout.vector else None)
+        designs.append(D)
+        rows.append(order + row0)
+        row0 += len(addrs)
+    return designs, NodeMap(np.concatenate(rows) if rows else np.zeros(0, dtype=np.int64), row0)
+
+
+class AsymmetricDesignError(ValueError):
+    """An input design is not symmetric at its point: a wrong layout, node order or delta action upstream."""
+
+
+def check_symmetric(designs: Sequence[sd.DesignGraph], points: sd.Point | Sequence[sd.Point],
+                    atol: float = 1e-6) -> None:
+    """Raise :class:`AsymmetricDesignError` (or :class:`symdesign.SkeletonClosureError`) unless every design is
+    symmetric at its point: skeleton closed under the upper group, attributes related by ``M(g)`` for every ``g`` of
+    the lower group within ``atol``; the error names the first offending design, node and element.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(4); D = sd.DesignGraph(4, vector_dim=2)
+    >>> D.set_node((1,), vectors=[0.0, 1.0])
+    >>> check_symmetric([D], G.trivial)
+    >>> check_symmetric([D], G.subgroup("H_2"))  # doctest: +IGNORE_EXCEPTION_DETAIL
+    Traceback (most recent call last):
+    AsymmetricDesignError: designs[0] is not symmetric at H_2: element rho^2 maps node (1,) to (3,), but ...
+    """
+    points = list(points) if isinstance(points, (list, tuple)) else [points] * len(designs)
+    for i, (D, p) in enumerate(zip(designs, points)):
+        lo, hi, _ = sd.point_endpoints(p)
+        sd.orbits(D, hi)
+        images = sd.orbits(D, lo).images
+        M = lo.group.matrices(D.vector_dim)[lo.element_indices]
+        V, S = D.vectors, D.scalars
+        for g, img in zip(range(len(M)), images):
+            dv = np.abs(V[img] - V @ M[g].T).max(-1, initial=0.0)
+            ds = np.abs(S[img] - S).max(-1, initial=0.0)
+            bad = np.flatnonzero((dv > atol) | (ds > atol))
+            if bad.size:
+                v, w = int(bad[0]), int(img[bad[0]])
+                raise AsymmetricDesignError(
+                    f"designs[{i}] is not symmetric at {getattr(p, 'name', p)}: element {lo.elements[g]!r} maps node "
+                    f"{D.nodes[v]} to {D.nodes[w]}, but attributes (scalars {S[v].tolist()}, vector "
+                    f"{V[v].round(6).tolist()} -> {(M[g] @ V[v]).round(6).tolist()}) differ from node {D.nodes[w]}'s "
+                    f"(scalars {S[w].tolist()}, vector {V[w].round(6).tolist()}): check the group's layout "
+                    f"(Transform2Act's Ant: layout='cross'), the node order (from_t2a) and that delta actions start "
+                    f"from a symmetric design"
+                )
+
+
+class Stage(NamedTuple):
+    """The designs one stage's distribution covers (Transform2Act's skeleton and attribute distributions cover
+    different states of a minibatch): pass ``skeleton=Stage(...)`` and ``attributes=Stage(...)``.
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> Stage([sd.DesignGraph(2)], sd.Dihedral(2).whole).node_map is None
+    True
+    """
+
+    designs: Sequence[sd.DesignGraph] | sd.DesignBatch
+    points: sd.Point | Sequence[sd.Point] | None = None
+    node_map: NodeMap | None = None
 
 
 class SymmetricDesignPolicy(torch.nn.Module):
@@ -295,26 +604,56 @@ class SymmetricDesignPolicy(torch.nn.Module):
         self.scalar_mode, self.vector_mode = scalar_mode, vector_mode
         self.extract = extract or _default_extract
 
-    def forward(self, *args: Any, designs: Sequence[sd.DesignGraph] | sd.DesignBatch,
-                points: sd.Point | Sequence[sd.Point] | None = None, **kwargs: Any) -> DesignDistributions:
-        """Run the policy and wrap its distributions (``designs`` may be a ready :class:`DesignBatch`)."""
-        if isinstance(designs, sd.DesignBatch):
-            if points is not None:
-                raise ValueError("points must be None when designs is a DesignBatch (its points are fixed)")
-            batch = designs
-        else:
-            if points is None:
-                raise ValueError("points is required: the symmetry point (or one per design) to act under")
-            batch = sd.DesignBatch(list(designs), points)
+    def forward(self, *args: Any, designs: Sequence[sd.DesignGraph] | sd.DesignBatch | None = None,
+                points: sd.Point | Sequence[sd.Point] | None = None, node_map: NodeMap | None = None,
+                skeleton: Stage | None = None, attributes: Stage | None = None, check: bool = True,
+                **kwargs: Any) -> DesignDistributions:
+        """Run the policy and wrap its distributions.
+
+        ``designs`` (a list, or a ready :class:`DesignBatch` with ``points=None``) and ``points`` describe what
+        both distributions cover; ``node_map`` says where the design nodes sit among the policy's rows (default:
+        rows are the packed design nodes). For a mixed-stage minibatch give each stage its own
+        ``skeleton=Stage(designs, points, node_map)`` / ``attributes=Stage(...)`` instead. ``check=True``
+        (:func:`check_symmetric`) requires every input design to be symmetric at its point; turn it off in hot
+        loops whose designs came from the wrapped distributions.
+        """
+        shared = None if designs is None else Stage(designs, points, node_map)
         out = self.policy(*args, **kwargs)
         skel, attr = self.extract(out)
-        return DesignDistributions(
-            skeleton=None if skel is None else SymmetricCategorical(skel, batch),
-            attributes=None if attr is None else SymmetricAttributes(attr, batch, self.layout, self.scalar_mode,
-                                                                     self.vector_mode),
-            batch=batch,
-            raw=out,
-        )
+        stages = {"skeleton": skeleton or shared, "attributes": attributes or shared}
+        made: dict[str, Any] = {}
+        batches: dict[int, sd.DesignBatch] = {}
+        for name, dist in (("skeleton", skel), ("attributes", attr)):
+            stage = stages[name]
+            if dist is None:
+                continue
+            if stage is None:
+                raise ValueError(f"the policy returned a {name} distribution: pass designs=... or {name}=Stage(...)")
+            if id(stage) not in batches:
+                batches[id(stage)] = self._batch(stage, check)
+            batch = batches[id(stage)]
+            base = dist if stage.node_map is None else stage.node_map.base(dist)
+            made[name] = (SymmetricCategorical(base, batch) if name == "skeleton" else
+                          SymmetricAttributes(base, batch, self.layout, self.scalar_mode, self.vector_mode))
+        if not made and shared is None:
+            raise ValueError("designs is required (or skeleton=Stage(...) / attributes=Stage(...))")
+        first = next(iter(made.values()), None)
+        return DesignDistributions(skeleton=made.get("skeleton"), attributes=made.get("attributes"),
+                                   batch=first.batch if first is not None else self._batch(shared, check), raw=out,
+                                   node_maps={k: stages[k].node_map for k in made})
+
+    @staticmethod
+    def _batch(stage: Stage, check: bool) -> sd.DesignBatch:
+        if isinstance(stage.designs, sd.DesignBatch):
+            if stage.points is not None:
+                raise ValueError("points must be None when designs is a DesignBatch (its points are fixed)")
+            return stage.designs
+        if stage.points is None:
+            raise ValueError("points is required: the symmetry point (or one per design) to act under")
+        designs = list(stage.designs)
+        if check:
+            check_symmetric(designs, stage.points)
+        return sd.DesignBatch(designs, stage.points)
 
 
 def apply_symmetric_skeleton(design: sd.DesignGraph, actions: Any, point: sd.Point, max_depth: int | None = None,
