@@ -258,8 +258,9 @@ class DesignDistributions:
         node_map = self.node_maps.get(stage)
         return per_node if node_map is None else node_map.scatter(per_node, fill)
 
-    def split(self, per_node: torch.Tensor) -> list[torch.Tensor]:
-        """Split a packed per-node tensor (nodes on axis 0) into one tensor per design.
+    def split(self, per_node: torch.Tensor, stage: str | None = None) -> list[torch.Tensor]:
+        """Split a packed per-node tensor (nodes on axis 0) into one tensor per design (of ``stage``'s designs
+        when the stages have their own, ``"skeleton"`` or ``"attributes"``).
 
         Examples
         --------
@@ -268,7 +269,8 @@ class DesignDistributions:
         >>> [t.tolist() for t in DesignDistributions(None, None, b).split(torch.arange(4))]
         [[0, 1], [2, 3]]
         """
-        sizes = np.diff(self.batch.offsets).tolist()
+        batch = self.batch if stage is None else getattr(self, stage).batch
+        sizes = np.diff(batch.offsets).tolist()
         return list(torch.split(per_node, sizes, dim=0))
 
 

@@ -62,7 +62,8 @@ def _check_nodes(n: int, batch: DesignBatch, name: str) -> None:
     if n != batch.num_nodes:
         raise ValueError(
             f"{name} has {n} nodes but the designs have {batch.num_nodes}: the policy's node order must be the "
-            f"DesignBatch's (designs concatenated, each in DesignGraph.nodes order)"
+            f"DesignBatch's (designs concatenated, each in DesignGraph.nodes order); for a policy with other rows (a "
+            f"torso) or another order, map its rows with symdesign.adapters.transform2act.NodeMap (from_t2a)"
         )
 
 
