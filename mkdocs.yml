@@ -7,6 +7,7 @@ nav:
   - Concepts: concepts.md
   - Symmetric designs: symmetric-designs.md
   - Adapters and search: adapters.md
+  - Wrapping Transform2Act: transform2act.md
   - The symmetry search and its value estimators: search.md
   - One search over several n: multi-n.md
   - MuJoCo pipeline: mujoco.md
