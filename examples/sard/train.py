@@ -18,11 +18,13 @@ training step counted in ``total_steps``. The metrics give ``env_steps`` and ``d
 **The search's value of a batch** is the mean return of the episodes that finished inside it; if none did (a batch
 shorter than an episode), the mean partial return of the cut episodes.
 
-**A run directory** (``--out``) holds ``config.toml``, ``metrics.jsonl`` (one JSON object per iteration),
-``checkpoint.pt`` (replaced atomically: written to a temporary file, loaded back, then ``os.replace``; every file
-of the run directory but the appended ``metrics.jsonl`` is written through :mod:`symdesign.io`),
-``best_design.json`` and ``best_design.xml`` (the best finished episode's design and its MJCF), and ``tensorboard/``
-when TensorBoard is installed.
+**A run directory** (``--out``, :mod:`sard.rundir`) has one writer, which holds its lock file ``run.lock`` for the
+run's life (a second run on it fails at once, naming the holder). It holds ``config.toml``, ``metrics.jsonl`` (one
+JSON object per iteration, appended and fsynced before the iteration's checkpoint; read tolerantly on resume),
+``checkpoint.pt`` (checksummed, verified on every load, replaced atomically) and ``checkpoint.prev`` (the one
+before, which a resume falls back to if ``checkpoint.pt`` is corrupt), ``best_design.json`` and
+``best_design.xml`` (the best finished episode's design and its MJCF), and ``tensorboard/`` when TensorBoard is
+installed. A full disk ends the run with a clear error and leaves it resumable.
 
 **Control only** (``design = "ant"`` or a design JSON path, with ``symmetry = "none"``): every episode uses that
 design, there are no design steps (``design_steps`` stays 0), and PPO trains the control policy and the value
@@ -40,7 +42,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import io
 import json
 import math
 import os
@@ -56,19 +57,19 @@ import numpy as np
 import torch
 
 import symdesign as sd
-from symdesign.io import write_bytes_atomic, write_text_atomic
+from symdesign.io import write_text_atomic
 from symdesign.search import SymmetrySearch
 
-from . import robots, tasks
+from . import robots, rundir, tasks
 from .config import TrainConfig, load_toml, save_toml
 from .policies import NODE_INPUT_DIM, Agent, point_features
 from .ppo import gae, make_optimiser, ppo_update, rollout_values
+from .rundir import CHECKPOINT_FORMAT, load_checkpoint, save_checkpoint
 from .sampler import Sampler
 
 __all__ = ["CHECKPOINT_FORMAT", "Best", "load_checkpoint", "main", "make_agent", "make_search", "save_checkpoint",
            "task_global_dim", "train"]
 
-CHECKPOINT_FORMAT = "sard.train/1"
 _TIMING_KEYS = ("sample_seconds", "update_seconds", "steps_per_second", "wall_seconds")
 
 
@@ -130,38 +131,6 @@ def _seed(cfg: TrainConfig, iteration: int, stream: int) -> int:
     return int(np.random.SeedSequence([cfg.seed, iteration, stream]).generate_state(1)[0])
 
 
-def save_checkpoint(path: str | os.PathLike, state: dict[str, Any]) -> None:
-    """Write ``state`` to ``path`` atomically (:func:`symdesign.io.write_bytes_atomic`): serialised in memory, written
-    to a temporary file, loaded back to check it, then ``os.replace`` d over ``path`` (a failed or corrupt write never
-    replaces a good checkpoint).
-
-    >>> import tempfile; path = Path(tempfile.mkdtemp()) / "checkpoint.pt"
-    >>> save_checkpoint(path, {"format": CHECKPOINT_FORMAT, "iteration": 3}); load_checkpoint(path)["iteration"]
-    3
-    """
-    buffer = io.BytesIO()
-    torch.save(state, buffer)
-    write_bytes_atomic(path, buffer.getvalue(), check=_read_checkpoint)
-
-
-def _read_checkpoint(path: Path) -> dict[str, Any]:
-    try:
-        state = torch.load(path, weights_only=True)
-    except FileNotFoundError:
-        raise FileNotFoundError(f"no checkpoint at {os.fspath(path)!r}: nothing to resume") from None
-    except Exception as exc:
-        raise ValueError(f"checkpoint {os.fspath(path)!r} is corrupt or unreadable ({type(exc).__name__}: "
-                         f"{str(exc)[:200]})") from None
-    if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
-        raise ValueError(f"checkpoint {os.fspath(path)!r} is not a {CHECKPOINT_FORMAT} checkpoint")
-    return state
-
-
-def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
-    """Read a checkpoint; raises ``FileNotFoundError`` if missing and ``ValueError`` if corrupt or foreign."""
-    return _read_checkpoint(Path(path))
-
-
 def _open_tensorboard(out: Path) -> Any:
     try:
         with warnings.catch_warnings():
@@ -199,18 +168,18 @@ class _Progress:
             self.bar.close()
 
 
-def _prepare_out(cfg: TrainConfig, out: Path, resume: bool) -> dict[str, Any] | None:
-    """Check the run directory; return the checkpoint to resume from (``None`` for a new run)."""
-    ckpt = out / "checkpoint.pt"
+def _prepare_out(cfg: TrainConfig, run: rundir.RunDir, resume: bool) -> dict[str, Any] | None:
+    """Check the run directory (held by this process); return the checkpoint to resume from (``None`` for a new
+    run)."""
+    out = run.path
     if not resume:
-        if ckpt.exists():
+        if run.has_checkpoint():
             raise FileExistsError(f"{os.fspath(out)!r} already holds a run (checkpoint.pt); pass --resume to continue "
                                   f"it or choose another --out")
-        out.mkdir(parents=True, exist_ok=True)
         save_toml(cfg, out / "config.toml")
-        (out / "metrics.jsonl").write_text("")
+        run.reset_metrics()
         return None
-    state = load_checkpoint(ckpt)
+    state = run.load_checkpoint()
     saved = TrainConfig.from_dict(state["config"])
     diff = [f.name for f in dataclasses.fields(cfg) if f.name != "timesteps" and getattr(cfg, f.name) !=
             getattr(saved, f.name)]
@@ -218,11 +187,7 @@ def _prepare_out(cfg: TrainConfig, out: Path, resume: bool) -> dict[str, Any] | 
         raise ValueError(f"cannot resume {os.fspath(out)!r} with a different configuration: fields {diff} differ "
                          f"(only timesteps may change)")
     save_toml(cfg, out / "config.toml")
-    # drop metrics of iterations after the checkpoint (a run killed between the two writes)
-    metrics = out / "metrics.jsonl"
-    lines = metrics.read_text().splitlines() if metrics.exists() else []
-    kept = [ln for ln in lines if ln.strip() and json.loads(ln)["iteration"] <= state["iteration"]]
-    write_text_atomic(metrics, "".join(ln + "\n" for ln in kept))
+    run.truncate_metrics(state["iteration"])  # drops iterations after the checkpoint (a run killed between writes)
     return state
 
 
@@ -245,11 +210,24 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
     -------
     list of dict
         The metrics of the iterations run by this call (as appended to ``metrics.jsonl``).
+
+    Raises
+    ------
+    sard.rundir.RunLockedError
+        If another run holds ``out``.
+    sard.rundir.DiskFullError
+        If the disk fills up (``out`` stays resumable).
     """
     if not isinstance(cfg, TrainConfig):
         raise TypeError(f"cfg must be a TrainConfig, got {type(cfg).__name__}")
-    out = Path(out)
-    state = _prepare_out(cfg, out, resume)
+    with rundir.RunDir.open(out, create=not resume) as run:
+        return _train_in(cfg, run, resume, progress)
+
+
+def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool) -> list[dict[str, Any]]:
+    """:func:`train` in the run directory ``run``, held by this process."""
+    out = run.path
+    state = _prepare_out(cfg, run, resume)
     torch.set_num_threads(cfg.threads)
     agent = make_agent(cfg)
     optimiser = make_optimiser(agent, cfg)
@@ -308,9 +286,8 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
                 "sample_seconds": t1 - t0, "update_seconds": t2 - t1,
                 "steps_per_second": len(rollout) / (t2 - t0), "wall_seconds": time.perf_counter() - start,
             }
-            with open(out / "metrics.jsonl", "a") as f:
-                f.write(json.dumps(record) + "\n")
-            save_checkpoint(out / "checkpoint.pt", {
+            run.append_metrics(record)
+            run.save_checkpoint({
                 "format": CHECKPOINT_FORMAT, "config": cfg.to_dict(), "iteration": iteration, "env_steps": env_steps,
                 "design_steps": design_steps, "agent": agent.state_dict(), "optimiser": optimiser.state_dict(),
                 "search": search.state_dict(), "best": None if best is None else best.to_dict(),
@@ -377,7 +354,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         cfg = _config_from_args(args)
         out = args.out or Path("runs") / f"{cfg.task}-{cfg.symmetry.replace(':', '_')}-s{cfg.seed}"
         records = train(cfg, out, resume=args.resume, progress=not args.no_progress)
-    except (ValueError, FileNotFoundError, FileExistsError) as exc:
+    except (ValueError, FileNotFoundError, FileExistsError, rundir.DiskFullError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if records:
