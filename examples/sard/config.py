@@ -10,6 +10,14 @@ A run saves its configuration as ``config.toml`` (:func:`save_toml`); :func:`loa
 hand-written file may set any subset of the fields on top of a preset (``preset = "paper"`` or ``"cpu"``, default
 ``"cpu"``).
 
+**Validation.** Every field is checked up front, when the configuration is built, with the validators of
+:mod:`symdesign.validation`: a wrong type is a ``TypeError`` and a wrong value a ``ValueError``, each naming the
+field (``TrainConfig.<field>``). Numbers are never bools (``gamma = true`` is refused); numpy integer and float
+scalars are accepted and stored as Python numbers; ``symmetry = "fixed:<name>"`` is stored under the point's own
+name (``"fixed: K_0"`` becomes ``"fixed:K_0"``). The design space is bounded before anything is allocated: ``n <=
+64``, ``K <= 100``, ``max_depth`` and ``max_children <= 64``, and at most 1,024 nodes per design
+(:attr:`TrainConfig.max_nodes`; observations are padded to it).
+
 Examples
 --------
 >>> cfg = TrainConfig(task="PointNav", seed=3)
@@ -25,7 +33,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import math
 import os
 import tomllib
 from dataclasses import dataclass
@@ -33,6 +40,8 @@ from typing import Any
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
+from symdesign.search import ESTIMATORS
+from symdesign.validation import check_flag, check_int, check_real
 
 from . import robots, tasks
 from .mjcf_import import ImportedRobot, import_ant
@@ -41,8 +50,13 @@ __all__ = ["TrainConfig", "load_toml", "save_toml"]
 
 _POSITIVE_INTS = ("n", "K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
                   "batch_size", "minibatch_size", "epochs", "threads", "timesteps")
+#: Upper bounds of the design and symmetry spaces (checked before either is built).
+_INT_HIGH = {"n": 64, "K": 100, "max_depth": 64, "max_children": 64}
+_MAX_NODES = 1024
+_MAX_WIDTH = 4096
 _POSITIVE_FLOATS = ("lr_policy", "lr_value", "max_grad_norm")
 _UNIT_FLOATS = ("gamma", "gae_lambda", "epsilon")
+_REAL_FLOATS = ("control_log_std", "attribute_log_std")
 
 
 @dataclass(frozen=True)
@@ -121,34 +135,18 @@ class TrainConfig:
     design: str = ""
 
     def __post_init__(self) -> None:
-        if self.task not in tasks.TASKS:
-            raise ValueError(f"TrainConfig.task: unknown task {self.task!r}; the tasks are {sorted(tasks.TASKS)}")
-        for name in _POSITIVE_INTS:
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise ValueError(f"TrainConfig.{name} must be an int >= 1, got {v!r}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise ValueError(f"TrainConfig.seed must be an int >= 0, got {self.seed!r}")
-        for name in _POSITIVE_FLOATS:
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ValueError(f"TrainConfig.{name} must be a finite number > 0, got {v!r}")
-        for name in _UNIT_FLOATS:
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and 0 <= v <= 1):
-                raise ValueError(f"TrainConfig.{name} must be a number in [0, 1], got {v!r}")
-        if not (isinstance(self.clip, (int, float)) and 0 < self.clip < 1):
-            raise ValueError(f"TrainConfig.clip must be a number in (0, 1), got {self.clip!r}")
+        for name, value in _checked_fields(self).items():
+            object.__setattr__(self, name, value)
         if self.minibatch_size > self.batch_size:
             raise ValueError(f"TrainConfig.minibatch_size ({self.minibatch_size}) must be <= batch_size "
                              f"({self.batch_size})")
-        for name in ("gnn", "jsmlp"):
-            v = getattr(self, name)
-            if not v or any(isinstance(w, bool) or not isinstance(w, int) or w < 1 for w in v):
-                raise ValueError(f"TrainConfig.{name} must be a non-empty tuple of ints >= 1, got {v!r}")
-        self.symmetry_point()  # validates symmetry, K and n
-        if not isinstance(self.design, str):
-            raise ValueError(f"TrainConfig.design must be a str ('', 'ant' or a design JSON path), got {self.design!r}")
+        if self.max_nodes > _MAX_NODES:
+            raise ValueError(f"TrainConfig: the design space (n = {self.n}, max_depth = {self.max_depth}, "
+                             f"max_children = {self.max_children}) allows {self.max_nodes} nodes per design; at most "
+                             f"{_MAX_NODES} are supported (observations are padded to max_nodes)")
+        point = self.symmetry_point()  # validates symmetry against K and n
+        if self.symmetry.startswith("fixed:"):
+            object.__setattr__(self, "symmetry", f"fixed:{point.name}")
         if self.design:
             if self.symmetry != "none":
                 raise ValueError(f"TrainConfig.design = {self.design!r} trains control only on a given design, which "
@@ -174,8 +172,9 @@ class TrainConfig:
         except FileNotFoundError:
             raise ValueError(f"TrainConfig.design must be '', 'ant' or the path of a design JSON file; "
                              f"{self.design!r} does not exist") from None
-        except (OSError, json.JSONDecodeError) as exc:
-            raise ValueError(f"TrainConfig.design: cannot read {self.design!r} as JSON ({exc})") from None
+        except (OSError, ValueError, RecursionError) as exc:  # JSONDecodeError is a ValueError, so is a NUL byte
+            raise ValueError(f"TrainConfig.design: cannot read {self.design!r} as JSON ({type(exc).__name__}: "
+                             f"{str(exc)[:200]})") from None
         if isinstance(data, dict) and isinstance(data.get("design"), dict):
             data = data["design"]
         try:
@@ -209,7 +208,7 @@ class TrainConfig:
             name = self.symmetry[len("fixed:"):]
             try:
                 return self.space().point(name)
-            except (KeyError, ValueError) as exc:
+            except (KeyError, ValueError, ZeroDivisionError) as exc:
                 raise ValueError(f"TrainConfig.symmetry: unknown symmetry point {name!r} in Dih_{self.n} with "
                                  f"K = {self.K} ({exc})") from None
         raise ValueError(f"TrainConfig.symmetry must be 'search', 'fixed:<point name>' or 'none', got "
@@ -262,8 +261,17 @@ class TrainConfig:
 
         >>> TrainConfig.from_dict({"epochs": 3}, preset="paper").epochs
         3
+        >>> TrainConfig.from_dict({"gamma": True})
+        Traceback (most recent call last):
+        ...
+        TypeError: TrainConfig.gamma must be a real number, got True of type bool
         """
+        if not isinstance(data, dict):
+            raise TypeError(f"TrainConfig.from_dict: data must be a dict of fields, got {type(data).__name__}")
         names = {f.name for f in dataclasses.fields(cls)}
+        bad_keys = [k for k in data if not isinstance(k, str)]
+        if bad_keys:
+            raise TypeError(f"TrainConfig.from_dict: the keys must be field names (str), got {bad_keys[:5]!r}")
         unknown = sorted(set(data) - names)
         if unknown:
             raise ValueError(f"unknown configuration keys {unknown}; the keys are {sorted(names)}")
@@ -273,6 +281,37 @@ class TrainConfig:
         if preset == "cpu":
             return cls.cpu(**values)
         raise ValueError(f"preset must be 'cpu' or 'paper', got {preset!r}")
+
+
+def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
+    """Every field of ``cfg`` checked alone (type, range) and in its canonical Python type; raises naming the field."""
+    out: dict[str, Any] = {}
+    for name in ("task", "symmetry", "estimator", "design"):
+        if not isinstance(getattr(cfg, name), str):
+            raise TypeError(f"TrainConfig.{name} must be a str, got {getattr(cfg, name)!r} of type "
+                            f"{type(getattr(cfg, name)).__name__}")
+    if cfg.task not in tasks.TASKS:
+        raise ValueError(f"TrainConfig.task: unknown task {cfg.task!r}; the tasks are {sorted(tasks.TASKS)}")
+    if cfg.estimator not in ESTIMATORS:
+        raise ValueError(f"TrainConfig.estimator must be one of {ESTIMATORS}, got {cfg.estimator!r}")
+    for name in _POSITIVE_INTS:
+        out[name] = check_int(getattr(cfg, name), f"TrainConfig.{name}", low=1, high=_INT_HIGH.get(name))
+    out["seed"] = check_int(cfg.seed, "TrainConfig.seed", low=0)
+    for name in _POSITIVE_FLOATS:
+        out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}", low=0.0, low_open=True)
+    for name in _UNIT_FLOATS:
+        out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}", low=0.0, high=1.0)
+    for name in _REAL_FLOATS:
+        out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}")
+    out["clip"] = check_real(cfg.clip, "TrainConfig.clip", low=0.0, high=1.0, low_open=True, high_open=True)
+    out["unstructured"] = check_flag(cfg.unstructured, "TrainConfig.unstructured")
+    for name in ("gnn", "jsmlp"):
+        widths = getattr(cfg, name)
+        if not isinstance(widths, (tuple, list)) or not widths:
+            raise TypeError(f"TrainConfig.{name} must be a non-empty tuple of ints >= 1, got {widths!r}")
+        out[name] = tuple(check_int(w, f"TrainConfig.{name}[{k}]", low=1, high=_MAX_WIDTH)
+                          for k, w in enumerate(widths))
+    return out
 
 
 def _toml_value(value: Any) -> str:
@@ -314,5 +353,10 @@ def load_toml(path: str | os.PathLike) -> TrainConfig:
         raise FileNotFoundError(f"config file {os.fspath(path)!r} does not exist") from None
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"config file {os.fspath(path)!r} is not valid TOML: {exc}") from None
+    except RecursionError:
+        raise ValueError(f"config file {os.fspath(path)!r} is nested too deeply to read") from None
     preset = data.pop("preset", "cpu")
-    return TrainConfig.from_dict(data, preset=preset)
+    try:
+        return TrainConfig.from_dict(data, preset=preset)
+    except TypeError as exc:  # a wrong type in a file is a bad value of the file
+        raise ValueError(f"config file {os.fspath(path)!r}: {exc}") from None

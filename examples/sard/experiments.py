@@ -64,7 +64,7 @@ from symdesign.io import write_text_atomic
 from . import robots
 from .config import TrainConfig, load_toml, save_toml
 from .gait import CountingGaitFitness
-from .methods import NGE_METHODS, NGESettings, RunSpec, method_overrides, slug
+from .methods import NGE_METHODS, NGESettings, RunSpec, canonical_methods, method_overrides, slug
 from .report import write_report
 from .tasks import TASKS
 
@@ -113,8 +113,7 @@ class Grid:
                 raise ValueError(f"Grid.{name} must be a non-empty tuple, got {value!r}")
             if len(set(value)) != len(value):
                 raise ValueError(f"Grid.{name} has duplicates: {value!r}")
-        for m in self.methods:
-            method_overrides(m)
+        object.__setattr__(self, "methods", canonical_methods(self.methods, self.config.get("n", 4)))
         for t in self.tasks:
             if t not in TASKS:
                 raise ValueError(f"Grid.tasks: unknown task {t!r}; the tasks are {sorted(TASKS)}")

@@ -28,6 +28,9 @@ Examples
 {'symmetry': 'fixed:H_{2,0}'}
 >>> slug("fixed:H_{2,0}")
 'fixed-H_2_0'
+
+Method names are canonicalised (:func:`canonical_method`) before they become directory names: ``"fixed: K_0"``
+and ``"fixed:K_0"`` are one method, and a grid refuses to hold both (:func:`canonical_methods`).
 """
 
 from __future__ import annotations
@@ -39,7 +42,8 @@ from typing import Any
 
 from .config import TrainConfig
 
-__all__ = ["METHODS", "NGE_METHODS", "UNAVAILABLE", "NGESettings", "RunSpec", "method_of", "method_overrides", "slug"]
+__all__ = ["METHODS", "NGE_METHODS", "UNAVAILABLE", "NGESettings", "RunSpec", "canonical_method", "canonical_methods",
+           "method_of", "method_overrides", "slug"]
 
 #: The named methods and the TrainConfig fields each sets (``fixed:<name>`` is accepted on top of these).
 METHODS: dict[str, dict[str, Any]] = {
@@ -111,6 +115,49 @@ def method_overrides(method: str) -> dict[str, Any]:
         raise ValueError(f"method {method!r} is not available: {UNAVAILABLE[method]}")
     raise ValueError(f"unknown method {method!r}; the methods are {sorted([*METHODS, *NGE_METHODS])} and "
                      f"'fixed:<point name>'")
+
+
+def canonical_method(method: str, n: int = 4) -> str:
+    """The one spelling of ``method``: a named method as it is, ``"fixed:<name>"`` under the point's own name in the
+    symmetry space of ``Dih_n`` (whitespace, braces and fractions normalised as :class:`~sard.config.TrainConfig`
+    stores them).
+
+    Examples
+    --------
+    >>> canonical_method("fixed: K_0"), canonical_method("fixed:H_2,0"), canonical_method("sard")
+    ('fixed:K_0', 'fixed:H_{2,0}', 'sard')
+    >>> canonical_method("fixed:H_4 -> K_0 @ 2/6")
+    'fixed:H_4->K_0@1/3'
+    """
+    method_overrides(method)  # validates the name
+    if not method.startswith("fixed:"):
+        return method
+    return TrainConfig(symmetry=method, n=n).symmetry
+
+
+def canonical_methods(methods: tuple[str, ...], n: int = 4) -> tuple[str, ...]:
+    """``methods`` canonicalised (:func:`canonical_method`); a ``ValueError`` if two of them are one method or would
+    share a run directory (:func:`slug`).
+
+    Examples
+    --------
+    >>> canonical_methods(("sard", "fixed: K_0"))
+    ('sard', 'fixed:K_0')
+    >>> canonical_methods(("fixed:K_0", "fixed: K_0"))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: methods 'fixed:K_0' and 'fixed: K_0' are one method ('fixed:K_0', run directory 'fixed-K_0'); ...
+    """
+    out: tuple[str, ...] = ()
+    for method in methods:
+        name = canonical_method(method, n)
+        for other, seen in zip(methods, out):
+            if slug(seen) == slug(name):
+                same = "one method" if seen == name else "different methods with one run directory"
+                raise ValueError(f"methods {other!r} and {method!r} are {same} ({seen!r}, run directory "
+                                 f"{slug(seen)!r}); give it once")
+        out += (name,)
+    return out
 
 
 def method_of(cfg: TrainConfig) -> str:
