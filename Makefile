@@ -12,10 +12,13 @@ PIP := $(PY) -m pip --disable-pip-version-check -q
 
 .PHONY: install test lint docs wheel-check bench demo clean
 
-$(VENV)/.installed: pyproject.toml Makefile
+# The core (editable, with every extra), then the reference pipeline `sard` (examples/pyproject.toml, editable; its
+# dependencies are the core's extras installed just before): `python -m sard.train` and `sard-train` work anywhere.
+$(VENV)/.installed: pyproject.toml examples/pyproject.toml Makefile
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install "$(TORCH_SPEC)"
 	$(PIP) install -e ".[dev,torch,docs,mujoco,train]"
+	$(PIP) install --no-deps -e examples
 	touch $@
 
 install: $(VENV)/.installed
@@ -30,7 +33,8 @@ docs: install
 	$(PY) docs/figures.py
 	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict -q
 
-# Build the wheel, install it into a fresh venv WITHOUT torch or mujoco, import the core and the adapters.
+# Build the wheel, install it into a fresh venv WITHOUT torch or mujoco, import the core and the adapters, and check
+# that the reference pipeline (sard, installed from examples/pyproject.toml) is not in it.
 wheel-check: install
 	rm -rf dist build
 	$(PY) -m build --wheel -q -o dist .
@@ -38,6 +42,7 @@ wheel-check: install
 	build/wheel-venv/bin/python -m pip --disable-pip-version-check -q install dist/symdesign-*.whl
 	cd build && wheel-venv/bin/python -c "import symdesign, symdesign.adapters, symdesign.adapters.nge, symdesign.testing, sys; \
 		assert 'torch' not in sys.modules and 'mujoco' not in sys.modules; \
+		import importlib.util; assert importlib.util.find_spec('sard') is None, 'sard is in the core wheel'; \
 		print('wheel ok:', symdesign.__version__, symdesign.__file__)"
 
 bench: install
@@ -47,7 +52,7 @@ bench: install
 	$(PY) benchmarks/bench_nge.py
 
 demo: install
-	PYTHONPATH=examples $(PY) -m sard.demo
+	$(PY) -m sard.demo
 
 clean:
 	rm -rf $(VENV) build dist site

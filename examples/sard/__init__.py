@@ -1,5 +1,7 @@
 """The SARD reference pipeline on MuJoCo: designs to simulated robots, the paper's six tasks, training, experiment
-grids and their report. Import it with ``examples/`` on the path (``PYTHONPATH=examples``).
+grids and their report. Its own package, ``symdesign-examples`` (``examples/pyproject.toml``, installed editable by
+``make install``: ``python -m sard.train`` and the scripts ``sard-train``, ``sard-experiments``, ``sard-report`` and
+``sard-demo`` work from any directory); the core wheel does not contain it.
 
 The modules, in the order data flows (a design in, a report out):
 

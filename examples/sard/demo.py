@@ -9,7 +9,7 @@ not fit. Running it again continues an unfinished run or, if it is finished, onl
 
 Command line (from the repository root)::
 
-    PYTHONPATH=examples python -m sard.demo [--out runs/demo] [--minutes 10] [--timesteps 600000]
+    python -m sard.demo [--out runs/demo] [--minutes 10] [--timesteps 600000]
 """
 
 from __future__ import annotations
