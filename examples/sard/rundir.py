@@ -65,7 +65,8 @@ from typing import Any
 from symdesign.io import write_bytes_atomic, write_text_atomic
 
 __all__ = ["CHECKPOINT_FORMAT", "CorruptCheckpointError", "CorruptMetricsError", "DiskFullError", "RunDir",
-           "RunDirWarning", "RunLockedError", "config_hash", "load_checkpoint", "read_metrics", "save_checkpoint"]
+           "RunDirWarning", "RunLockedError", "config_hash", "latest_checkpoint", "load_checkpoint", "read_metrics",
+           "save_checkpoint"]
 
 #: The ``format`` entry of a training checkpoint's state.
 CHECKPOINT_FORMAT = "sard.train/1"
@@ -200,6 +201,37 @@ def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
     if config_digest != (config_hash(config) if isinstance(config, dict) else None):
         raise corrupt("its configuration does not match the configuration hash in its header")
     return state
+
+
+def latest_checkpoint(folder: str | os.PathLike) -> tuple[dict[str, Any], Exception | None]:
+    """The newest good checkpoint of a run directory and why ``checkpoint.pt`` was passed over (``None`` if it was
+    not): ``checkpoint.prev`` when ``checkpoint.pt`` is missing or corrupt and ``checkpoint.prev`` verifies.
+
+    Raises
+    ------
+    FileNotFoundError, CorruptCheckpointError
+        The error of ``checkpoint.pt`` if there is no ``checkpoint.prev``; a :class:`CorruptCheckpointError`
+        naming both files if neither verifies.
+
+    Examples
+    --------
+    >>> import tempfile; folder = Path(tempfile.mkdtemp())
+    >>> save_checkpoint(folder / "checkpoint.pt", {"format": CHECKPOINT_FORMAT, "iteration": 1})
+    >>> save_checkpoint(folder / "checkpoint.pt", {"format": CHECKPOINT_FORMAT, "iteration": 2})
+    >>> _ = (folder / "checkpoint.pt").write_bytes(b"torn")
+    >>> state, problem = latest_checkpoint(folder); state["iteration"], type(problem).__name__
+    (1, 'CorruptCheckpointError')
+    """
+    folder = Path(folder)
+    try:
+        return load_checkpoint(folder / _CHECKPOINT), None
+    except (FileNotFoundError, CorruptCheckpointError) as exc:
+        if not (folder / _PREVIOUS).exists():
+            raise
+        try:
+            return load_checkpoint(folder / _PREVIOUS), exc
+        except CorruptCheckpointError as second:
+            raise CorruptCheckpointError(f"{exc}; and {second}") from None
 
 
 def read_metrics(path: str | os.PathLike) -> list[dict[str, Any]]:
@@ -373,20 +405,12 @@ class RunDir:
         self.iteration = state.get("iteration")
 
     def load_checkpoint(self) -> dict[str, Any]:
-        """The run's checkpoint; ``checkpoint.prev`` (with a :class:`RunDirWarning`) if ``checkpoint.pt`` is missing
-        or corrupt and ``checkpoint.prev`` verifies, else the error of ``checkpoint.pt``."""
-        previous = self.path / _PREVIOUS
-        try:
-            state = load_checkpoint(self.checkpoint_path)
-        except (FileNotFoundError, CorruptCheckpointError) as exc:
-            if not previous.exists():
-                raise
-            try:
-                state = load_checkpoint(previous)
-            except CorruptCheckpointError as second:
-                raise CorruptCheckpointError(f"{exc}; and {second}") from None
-            warnings.warn(f"{exc}; resuming from the previous checkpoint {os.fspath(previous)!r} (iteration "
-                          f"{state.get('iteration')})", RunDirWarning, stacklevel=2)
+        """The run's checkpoint (:func:`latest_checkpoint`); a :class:`RunDirWarning` when it is
+        ``checkpoint.prev``."""
+        state, problem = latest_checkpoint(self.path)
+        if problem is not None:
+            warnings.warn(f"{problem}; resuming from the previous checkpoint {os.fspath(self.path / _PREVIOUS)!r} "
+                          f"(iteration {state.get('iteration')})", RunDirWarning, stacklevel=2)
         self.iteration = state.get("iteration")
         return state
 

@@ -338,7 +338,7 @@ def _config_from_args(args: argparse.Namespace) -> TrainConfig:
         if other or args.config is not None or args.preset is not None:
             raise ValueError(f"--resume takes the run's saved configuration; only --timesteps may change (got "
                              f"{other + (['config'] if args.config else []) + (['preset'] if args.preset else [])})")
-        saved = load_checkpoint(args.out / "checkpoint.pt")["config"]
+        saved = rundir.latest_checkpoint(args.out)[0]["config"]
         return TrainConfig.from_dict({**saved, **overrides})
     if args.config is not None:
         base = load_toml(args.config).to_dict()
