@@ -33,6 +33,7 @@ from typing import Any
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
+from symdesign.search import CANDIDATES, ESTIMATORS
 
 from . import robots, tasks
 from .mjcf_import import ImportedRobot, import_ant
@@ -40,7 +41,8 @@ from .mjcf_import import ImportedRobot, import_ant
 __all__ = ["TrainConfig", "load_toml", "save_toml"]
 
 _POSITIVE_INTS = ("n", "K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
-                  "batch_size", "minibatch_size", "epochs", "threads", "timesteps")
+                  "batch_size", "minibatch_size", "epochs", "threads", "timesteps", "evaluate_every",
+                  "evaluation_episodes")
 _POSITIVE_FLOATS = ("lr_policy", "lr_value", "max_grad_norm")
 _UNIT_FLOATS = ("gamma", "gae_lambda", "epsilon")
 
@@ -62,8 +64,23 @@ class TrainConfig:
     symmetry : str
         ``"search"`` (SARD), ``"fixed:<point name>"`` (e.g. ``"fixed:H_{2,0}"``) or ``"none"`` (the trivial group
         throughout: Transform2Act-like).
-    K, unstructured, epsilon, estimator
-        The symmetry space and search (:class:`symdesign.search.SymmetrySearch`).
+    K, epsilon
+        The symmetry space (``K`` midpoints per lattice edge) and the search's exploration rate.
+    estimator : str
+        How the search values a point (:data:`symdesign.search.ESTIMATORS`, docs/search.md). The default
+        ``"trend"`` costs no extra env steps and compares points on the common training trend, so a point valued
+        while the policy was worse is not left behind; ``"latest"`` and ``"ema"`` are the paper's text;
+        ``"neighbours"`` evaluates every candidate with fresh episodes (:mod:`sard.evaluation`), counted in the
+        budget.
+    candidates : str
+        What the search chooses from (:data:`symdesign.search.CANDIDATES`): ``"neighbours"`` (the lattice
+        neighbourhood, SARD), ``"subgroups"`` (every subgroup: the paper's unstructured ablation) or ``"points"``
+        (every point of the K-midpoint space).
+    trend_window : int
+        ``"trend"``: how many recent reports the trend's slope is fitted to (``>= 2``).
+    evaluate_every, evaluation_episodes : int
+        ``"neighbours"``: the candidates are evaluated every ``evaluate_every`` iterations, each with
+        ``evaluation_episodes`` complete episodes of the current policy.
     n, max_depth, max_children
         The design space: ``Dih_n`` with ``n`` root slots, limb depth and children limits.
     skeleton_steps : int
@@ -95,9 +112,12 @@ class TrainConfig:
     seed: int = 0
     symmetry: str = "search"
     K: int = 3
-    unstructured: bool = False
     epsilon: float = 0.01
-    estimator: str = "latest"
+    estimator: str = "trend"
+    candidates: str = "neighbours"
+    trend_window: int = 100
+    evaluate_every: int = 1
+    evaluation_episodes: int = 8
     n: int = 4
     max_depth: int = 3
     max_children: int = 1
@@ -147,6 +167,11 @@ class TrainConfig:
             if not v or any(isinstance(w, bool) or not isinstance(w, int) or w < 1 for w in v):
                 raise ValueError(f"TrainConfig.{name} must be a non-empty tuple of ints >= 1, got {v!r}")
         self.symmetry_point()  # validates symmetry, K and n
+        for name, choices in (("estimator", ESTIMATORS), ("candidates", CANDIDATES)):
+            if getattr(self, name) not in choices:
+                raise ValueError(f"TrainConfig.{name} must be one of {choices}, got {getattr(self, name)!r}")
+        if isinstance(self.trend_window, bool) or not isinstance(self.trend_window, int) or self.trend_window < 2:
+            raise ValueError(f"TrainConfig.trend_window must be an int >= 2, got {self.trend_window!r}")
         if not isinstance(self.design, str):
             raise ValueError(f"TrainConfig.design must be a str ('', 'ant' or a design JSON path), got {self.design!r}")
         if self.design:

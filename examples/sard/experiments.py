@@ -121,7 +121,7 @@ class Grid:
         for s in self.seeds:
             if isinstance(s, bool) or not isinstance(s, int) or s < 0:
                 raise ValueError(f"Grid.seeds must hold ints >= 0, got {s!r}")
-        bad = sorted(set(self.config) & {"task", "seed", "symmetry", "K", "unstructured", "design"})
+        bad = sorted(set(self.config) & {"task", "seed", "symmetry", "K", "candidates", "design"})
         if bad:
             raise ValueError(f"Grid.config must not set {bad}: the grid's methods, tasks and seeds set them")
         if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 1:

@@ -5,20 +5,25 @@ the report (:mod:`sard.report`) groups by.
 A *method* is a name that maps to :class:`~sard.config.TrainConfig` fields (:data:`METHODS`, plus
 ``"fixed:<point name>"`` for any point of the symmetry space):
 
-=====================  ===========================================================================
-``sard``               SARD: the symmetry search over the space with ``K = 3`` midpoints per edge
-``sard-k1``            SARD with ``K = 1`` (subgroups only)
-``sard-k5``            SARD with ``K = 5``
-``sard-unstructured``  SARD searching every point at once (no lattice neighbourhoods)
-``transform2act``      Transform2Act-like: the trivial group throughout (``symmetry = "none"``)
-``handcrafted-ant``    the Handcrafted Ant: gymnasium's Ant imported (:func:`sard.robots.import_ant`), control
-                       training only on that one design (``design = "ant"``, ``symmetry = "none"``)
-``fixed:<name>``       one fixed point, e.g. ``fixed:H_{2,0}``, ``fixed:H_{1,0}``, ``fixed:K_0``
-``sard-nge``           SARD + NGE (:data:`NGE_METHODS`): no PPO; the NGE adapter's evolutionary loop
-                       (:class:`symdesign.adapters.nge.Evolution`) with SARD's symmetry search over the same
-                       space (``K = 3``), each evaluation hill-climbing an open-loop sine gait
-                       (:class:`sard.gait.GaitFitness`)
-=====================  ===========================================================================
+============================  ====================================================================================
+``sard``                      SARD: the symmetry search over the space with ``K = 3`` midpoints per edge
+``sard-k1``                   SARD with ``K = 1`` (subgroups only)
+``sard-k5``                   SARD with ``K = 5``
+``sard-unstructured``         the paper's unstructured ablation: every subgroup is a candidate at every step
+                              (``candidates = "subgroups"``, 10 for Dih_4; no lattice neighbourhoods)
+``sard-unstructured-points``  every point of the ``K = 3`` space is a candidate at every step
+                              (``candidates = "points"``, 40 for Dih_4)
+``transform2act``             Transform2Act-like: the trivial group throughout (``symmetry = "none"``)
+``handcrafted-ant``           the Handcrafted Ant: gymnasium's Ant imported (:func:`sard.robots.import_ant`),
+                              control training only on that one design (``design = "ant"``, ``symmetry = "none"``)
+``fixed:<name>``              one fixed point, e.g. ``fixed:H_{2,0}``, ``fixed:H_{1,0}``, ``fixed:K_0``
+``sard-nge``                  SARD + NGE (:data:`NGE_METHODS`): no PPO; the NGE adapter's evolutionary loop
+                              (:class:`symdesign.adapters.nge.Evolution`) with SARD's symmetry search over the same
+                              space (``K = 3``), each evaluation hill-climbing an open-loop sine gait
+                              (:class:`sard.gait.GaitFitness`)
+============================  ====================================================================================
+
+Every search method uses the configuration's ``estimator`` (default ``"trend"``, docs/search.md).
 
 Examples
 --------
@@ -46,7 +51,8 @@ METHODS: dict[str, dict[str, Any]] = {
     "sard": {"symmetry": "search", "K": 3},
     "sard-k1": {"symmetry": "search", "K": 1},
     "sard-k5": {"symmetry": "search", "K": 5},
-    "sard-unstructured": {"symmetry": "search", "K": 3, "unstructured": True},
+    "sard-unstructured": {"symmetry": "search", "K": 3, "candidates": "subgroups"},
+    "sard-unstructured-points": {"symmetry": "search", "K": 3, "candidates": "points"},
     "transform2act": {"symmetry": "none"},
     "handcrafted-ant": {"symmetry": "none", "design": "ant"},
 }
@@ -118,8 +124,8 @@ def method_of(cfg: TrainConfig) -> str:
 
     >>> method_of(TrainConfig(symmetry="none")), method_of(TrainConfig(K=5))
     ('transform2act', 'sard-k5')
-    >>> method_of(TrainConfig(symmetry="none", design="ant"))
-    'handcrafted-ant'
+    >>> method_of(TrainConfig(symmetry="none", design="ant")), method_of(TrainConfig(candidates="subgroups"))
+    ('handcrafted-ant', 'sard-unstructured')
     """
     if cfg.design == "ant":
         return "handcrafted-ant"
@@ -130,10 +136,10 @@ def method_of(cfg: TrainConfig) -> str:
     if cfg.symmetry == "none":
         return "transform2act"
     for name, fields in METHODS.items():
-        if fields["symmetry"] == "search" and fields["K"] == cfg.K and fields.get("unstructured", False) == \
-                cfg.unstructured:
+        if fields["symmetry"] == "search" and fields["K"] == cfg.K and fields.get("candidates", "neighbours") == \
+                cfg.candidates:
             return name
-    return f"search-K{cfg.K}" + ("-unstructured" if cfg.unstructured else "")
+    return f"search-K{cfg.K}" + ("" if cfg.candidates == "neighbours" else f"-{cfg.candidates}")
 
 
 def slug(method: str) -> str:

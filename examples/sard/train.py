@@ -6,14 +6,19 @@ Each iteration:
 2. collect one batch under the search's current point (:class:`~sard.sampler.Sampler`): every episode's design is
    built by the symmetric design policy at that point;
 3. update the policies and the value network with PPO (:func:`~sard.ppo.ppo_update`);
-4. report the batch's mean episode return to the search for that point and step the search to the next point;
+4. report the batch's mean episode return to the search for that point; with ``estimator = "neighbours"``, run
+   the evaluations the search asks for (:meth:`~symdesign.search.SymmetrySearch.evaluation_due`, each
+   ``evaluation_episodes`` complete episodes of the updated policy, :mod:`sard.evaluation`) and report them; step
+   the search to the next point;
 5. append a metrics line, write the checkpoint atomically, export the best design so far.
 
-**Step accounting.** ``total_steps`` counts every stored transition: control steps (one env step each) and design
-steps (``skeleton_steps + 1`` per episode, no physics). The symmetry search evaluates a candidate by training on it
-for one iteration: its value is the mean return of that iteration's own batch, so there is no extra evaluation
-rollout, and every step spent evaluating candidates (the exploration of unvisited neighbours included) is a
-training step counted in ``total_steps``. The metrics give ``env_steps`` and ``design_steps`` separately.
+**Step accounting.** ``total_steps`` (the budget) counts every stored transition: control steps (one env step
+each) and design steps (``skeleton_steps + 1`` per episode, no physics) of the training batches, plus every step
+of the ``"neighbours"`` evaluations. The other estimators (``"trend"``, the default, ``"latest"``, ``"ema"``) value
+a candidate by the training batch it shapes, so they cost no extra steps: every step spent trying candidates (the
+exploration of unvisited neighbours included) is a training step. The metrics give ``env_steps`` and
+``design_steps`` of training, and ``evaluation_steps`` (this iteration's) and ``total_evaluation_steps`` of the
+evaluations.
 
 **The search's value of a batch** is the mean return of the episodes that finished inside it; if none did (a batch
 shorter than an episode), the mean partial return of the cut episodes.
@@ -57,19 +62,21 @@ import torch
 
 import symdesign as sd
 from symdesign.io import write_bytes_atomic, write_text_atomic
-from symdesign.search import SymmetrySearch
+from symdesign.search import CANDIDATES, ESTIMATORS, SymmetrySearch
 
 from . import robots, tasks
 from .config import TrainConfig, load_toml, save_toml
+from .evaluation import Evaluator
 from .policies import NODE_INPUT_DIM, Agent, point_features
 from .ppo import gae, make_optimiser, ppo_update, rollout_values
+from .progress import Progress
 from .sampler import Sampler
 
-__all__ = ["CHECKPOINT_FORMAT", "Best", "load_checkpoint", "main", "make_agent", "make_search", "save_checkpoint",
-           "task_global_dim", "train"]
+__all__ = ["CHECKPOINT_FORMAT", "Best", "config_differences", "load_checkpoint", "main", "make_agent", "make_search",
+           "resume_config", "save_checkpoint", "task_global_dim", "train"]
 
 CHECKPOINT_FORMAT = "sard.train/1"
-_TIMING_KEYS = ("sample_seconds", "update_seconds", "steps_per_second", "wall_seconds")
+_TIMING_KEYS = ("sample_seconds", "update_seconds", "evaluation_seconds", "steps_per_second", "wall_seconds")
 
 
 @dataclass
@@ -116,14 +123,19 @@ def make_agent(cfg: TrainConfig) -> Agent:
 
 
 def make_search(cfg: TrainConfig) -> SymmetrySearch:
-    """The symmetry search of ``cfg.symmetry``: SARD's search, or a fixed point (``"fixed:<name>"``, ``"none"``).
+    """The symmetry search of ``cfg.symmetry``: SARD's search, or a fixed point (``"fixed:<name>"``, ``"none"``),
+    with the configuration's estimator, candidates and their settings.
 
     >>> make_search(TrainConfig(symmetry="fixed:K_0")).candidates()
     (K_0,)
+    >>> s = make_search(TrainConfig(candidates="subgroups")); s.estimator, len(s.candidates())
+    ('trend', 10)
     """
     fixed = cfg.symmetry_point()
     return SymmetrySearch(cfg.space(), epsilon=cfg.epsilon, seed=cfg.seed, start=fixed, estimator=cfg.estimator,
-                          unstructured=cfg.unstructured, fixed=fixed is not None)
+                          candidates="neighbours" if fixed is not None else cfg.candidates, fixed=fixed is not None,
+                          trend_window=cfg.trend_window, evaluate_every=cfg.evaluate_every,
+                          evaluation_episodes=cfg.evaluation_episodes)
 
 
 def _seed(cfg: TrainConfig, iteration: int, stream: int) -> int:
@@ -172,33 +184,6 @@ def _open_tensorboard(out: Path) -> Any:
     return SummaryWriter(str(out / "tensorboard"))
 
 
-class _Progress:
-    """A tqdm bar if tqdm is installed, else a plain line per iteration; nothing when disabled."""
-
-    def __init__(self, total: int, initial: int, enabled: bool) -> None:
-        self.bar = None
-        self.enabled = enabled
-        if enabled:
-            try:
-                from tqdm import tqdm
-            except ImportError:
-                return
-            self.bar = tqdm(total=total, initial=initial, unit="step", dynamic_ncols=True)
-
-    def update(self, steps: int, record: dict[str, Any]) -> None:
-        text = (f"it {record['iteration']} | {record['steps_per_second']:.0f} steps/s | "
-                f"return {record['mean_return']:.2f} | symmetry {record['point']}")
-        if self.bar is not None:
-            self.bar.update(steps)
-            self.bar.set_postfix_str(text)
-        elif self.enabled:
-            print(f"{record['total_steps']} steps | {text}", flush=True)
-
-    def close(self) -> None:
-        if self.bar is not None:
-            self.bar.close()
-
-
 def _prepare_out(cfg: TrainConfig, out: Path, resume: bool) -> dict[str, Any] | None:
     """Check the run directory; return the checkpoint to resume from (``None`` for a new run)."""
     ckpt = out / "checkpoint.pt"
@@ -226,7 +211,21 @@ def _prepare_out(cfg: TrainConfig, out: Path, resume: bool) -> dict[str, Any] | 
     return state
 
 
-def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progress: bool = True,
+def _evaluate_due(search: SymmetrySearch, evaluator: Evaluator | None, cfg: TrainConfig, iteration: int,
+                  ) -> tuple[int, int]:
+    """Run and report every evaluation the search asks for now (``"neighbours"``); returns their env and design
+    steps. Each evaluation is seeded from ``(seed, iteration, candidate index)`` (torch and the environments)."""
+    env_steps = design_steps = 0
+    for k, point in enumerate(search.evaluation_due()):
+        torch.manual_seed(_seed(cfg, iteration, 2 + 2 * k))
+        result = evaluator.evaluate(point, seed=_seed(cfg, iteration, 3 + 2 * k))
+        search.report_evaluation(point, result.mean_return)
+        env_steps += result.env_steps
+        design_steps += result.design_steps
+    return env_steps, design_steps
+
+
+def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progress: bool | Progress = True,
           ) -> list[dict[str, Any]]:
     """Run (or resume) SARD on ``cfg`` in the run directory ``out`` until ``cfg.timesteps``.
 
@@ -238,8 +237,9 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
     resume : bool
         Continue the run in ``out`` from its checkpoint; ``cfg`` must equal the saved configuration except
         ``timesteps``.
-    progress : bool
-        Show a progress bar (tqdm if installed, else a line per iteration).
+    progress : bool or Progress
+        Show a progress bar (tqdm if installed, else a line per iteration); a :class:`~sard.progress.Progress`
+        is advanced and left open, so a caller that trains one run in several calls shows one bar for all of them.
 
     Returns
     -------
@@ -255,20 +255,24 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
     optimiser = make_optimiser(agent, cfg)
     search = make_search(cfg)
     fixed = cfg.fixed_robot()
-    iteration, env_steps, design_steps, best = 0, 0, 0, None
+    iteration, env_steps, design_steps, evaluation_steps, best = 0, 0, 0, 0, None
     if state is not None:
         agent.load_state_dict(state["agent"])
         optimiser.load_state_dict(state["optimiser"])
         search.load_state_dict(state["search"])
         iteration, env_steps, design_steps = state["iteration"], state["env_steps"], state["design_steps"]
+        evaluation_steps = state["evaluation_steps"]
         best = None if state["best"] is None else Best.from_dict(state["best"])
     sampler = Sampler(cfg, agent)
+    evaluator = Evaluator(cfg, agent, cfg.evaluation_episodes) if search.estimator == "neighbours" and \
+        not search.fixed else None
     writer = _open_tensorboard(out)
-    bar = _Progress(cfg.timesteps, env_steps + design_steps, progress)
+    own_bar = not isinstance(progress, Progress)
+    bar = Progress(cfg.timesteps, env_steps + design_steps + evaluation_steps, progress) if own_bar else progress
     records = []
     start = time.perf_counter()
     try:
-        while env_steps + design_steps < cfg.timesteps:
+        while env_steps + design_steps + evaluation_steps < cfg.timesteps:
             iteration += 1
             torch.manual_seed(_seed(cfg, iteration, 0))
             point = search.current
@@ -283,17 +287,22 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
             returns = [e.ret for e in rollout.episodes] or rollout.cut_returns
             mean_return = float(np.mean(returns))
             search.report(point, mean_return)
+            eval_env, eval_design = _evaluate_due(search, evaluator, cfg, iteration)
+            t3 = time.perf_counter()
             next_point = search.step()
             env_steps += rollout.env_steps
             design_steps += rollout.design_steps
+            evaluation_steps += eval_env + eval_design
             for e in rollout.episodes:
                 if best is None or e.ret > best.ret:
                     best = Best(e.ret, e.design, point.name, iteration)
             lower = sd.point_endpoints(point)[0]
             record = {
                 "iteration": iteration, "point": point.name, "next_point": next_point.name,
-                "total_steps": env_steps + design_steps, "env_steps": env_steps, "design_steps": design_steps,
-                "batch_env_steps": rollout.env_steps, "batch_design_steps": rollout.design_steps,
+                "total_steps": env_steps + design_steps + evaluation_steps, "env_steps": env_steps,
+                "design_steps": design_steps, "batch_env_steps": rollout.env_steps,
+                "batch_design_steps": rollout.design_steps, "evaluation_steps": eval_env + eval_design,
+                "evaluation_env_steps": eval_env, "total_evaluation_steps": evaluation_steps,
                 "episodes": len(rollout.episodes), "mean_return": mean_return,
                 "max_return": float(max(returns)), "mean_length": float(np.mean([e.length for e in rollout.episodes]))
                 if rollout.episodes else None,
@@ -305,14 +314,15 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
                 "policy_loss": stats.policy_loss, "value_loss": stats.value_loss, "approx_kl": stats.approx_kl,
                 "clip_fraction": stats.clip_fraction, "first_ratio_error": stats.first_ratio_error,
                 "minibatches": stats.minibatches,
-                "sample_seconds": t1 - t0, "update_seconds": t2 - t1,
-                "steps_per_second": len(rollout) / (t2 - t0), "wall_seconds": time.perf_counter() - start,
+                "sample_seconds": t1 - t0, "update_seconds": t2 - t1, "evaluation_seconds": t3 - t2,
+                "steps_per_second": (len(rollout) + eval_env + eval_design) / (t3 - t0), "wall_seconds": time.perf_counter() - start,
             }
             with open(out / "metrics.jsonl", "a") as f:
                 f.write(json.dumps(record) + "\n")
             save_checkpoint(out / "checkpoint.pt", {
                 "format": CHECKPOINT_FORMAT, "config": cfg.to_dict(), "iteration": iteration, "env_steps": env_steps,
-                "design_steps": design_steps, "agent": agent.state_dict(), "optimiser": optimiser.state_dict(),
+                "design_steps": design_steps, "evaluation_steps": evaluation_steps, "agent": agent.state_dict(),
+                "optimiser": optimiser.state_dict(),
                 "search": search.state_dict(), "best": None if best is None else best.to_dict(),
             })
             if best is not None and best.iteration == iteration:
@@ -322,12 +332,15 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
             if writer is not None:
                 for key, value in record.items():
                     if isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value):
-                        writer.add_scalar(key, value, env_steps + design_steps)
+                        writer.add_scalar(key, value, record["total_steps"])
             records.append(record)
-            bar.update(len(rollout), record)
+            bar.update(len(rollout) + eval_env + eval_design, record)
     finally:
-        bar.close()
+        if own_bar:
+            bar.close()
         sampler.close()
+        if evaluator is not None:
+            evaluator.close()
         if writer is not None:
             writer.close()
     return records
@@ -340,7 +353,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int)
     p.add_argument("--symmetry", help="search | fixed:<point name> | none")
     p.add_argument("--K", type=int, help="midpoints per lattice edge (1, 3, 5)")
-    p.add_argument("--unstructured", action="store_true", default=None, help="search over every point")
+    p.add_argument("--estimator", choices=ESTIMATORS, help="how the search values a point (default trend)")
+    p.add_argument("--candidates", choices=CANDIDATES, help="what the search chooses from: neighbours (SARD), "
+                                                            "subgroups (the unstructured ablation), points")
     p.add_argument("--design", help="control only on a given design: ant | <design JSON path> (needs --symmetry "
                                     "none)")
     p.add_argument("--config", type=Path, help="a TOML file with any TrainConfig fields (and preset)")
@@ -351,18 +366,56 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+#: The TrainConfig fields the command line sets with a flag of the same name.
+_FLAG_FIELDS = ("task", "timesteps", "seed", "symmetry", "K", "estimator", "candidates", "design")
+
+
+def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Sequence[str] = ("timesteps",),
+                       ) -> list[str]:
+    """The fields where ``requested`` differs from ``saved``, each as ``"field: saved <value>, given <value>"``.
+
+    >>> config_differences(TrainConfig(seed=1), TrainConfig(seed=2, timesteps=5))
+    ['seed: saved 1, given 2']
+    """
+    return [f"{f.name}: saved {getattr(saved, f.name)!r}, given {getattr(requested, f.name)!r}"
+            for f in dataclasses.fields(TrainConfig)
+            if f.name not in ignore and getattr(saved, f.name) != getattr(requested, f.name)]
+
+
+def resume_config(saved: TrainConfig, requested: TrainConfig, timesteps: int | None) -> TrainConfig:
+    """The configuration to resume a run with: ``saved`` with a new budget ``timesteps`` (``None``: the saved one).
+
+    ``requested`` is what the resuming command asks for (the command the run was started with is accepted as it
+    is); any field but ``timesteps`` that differs from ``saved`` is an error naming it and both values.
+
+    >>> resume_config(TrainConfig(seed=1), TrainConfig(seed=1, timesteps=5), None).timesteps
+    600000
+    >>> resume_config(TrainConfig(seed=1), TrainConfig(seed=2), 10)
+    Traceback (most recent call last):
+    ...
+    ValueError: cannot resume with a different configuration (only timesteps may change): seed: saved 1, given 2
+    """
+    diff = config_differences(saved, requested)
+    if diff:
+        raise ValueError(f"cannot resume with a different configuration (only timesteps may change): "
+                         f"{'; '.join(diff)}")
+    return saved if timesteps is None else TrainConfig.from_dict({**saved.to_dict(), "timesteps": timesteps})
+
+
 def _config_from_args(args: argparse.Namespace) -> TrainConfig:
-    overrides = {k: getattr(args, k) for k in ("task", "timesteps", "seed", "symmetry", "K", "unstructured", "design")
-                 if getattr(args, k) is not None}
-    if args.resume:
-        if args.out is None:
-            raise ValueError("--resume needs --out, the run directory to continue")
-        other = sorted(k for k in overrides if k != "timesteps")
-        if other or args.config is not None or args.preset is not None:
-            raise ValueError(f"--resume takes the run's saved configuration; only --timesteps may change (got "
-                             f"{other + (['config'] if args.config else []) + (['preset'] if args.preset else [])})")
-        saved = load_checkpoint(args.out / "checkpoint.pt")["config"]
-        return TrainConfig.from_dict({**saved, **overrides})
+    overrides = {k: getattr(args, k) for k in _FLAG_FIELDS if getattr(args, k) is not None}
+    if not args.resume:
+        return _new_config(args, overrides)
+    if args.out is None:
+        raise ValueError("--resume needs --out, the run directory to continue")
+    saved = TrainConfig.from_dict(load_checkpoint(args.out / "checkpoint.pt")["config"])
+    # with --config or --preset the whole configuration is compared, else only the fields the flags set
+    requested = _new_config(args, overrides) if args.config is not None or args.preset is not None else \
+        TrainConfig.from_dict({**saved.to_dict(), **overrides})
+    return resume_config(saved, requested, overrides.get("timesteps"))
+
+
+def _new_config(args: argparse.Namespace, overrides: dict[str, Any]) -> TrainConfig:
     if args.config is not None:
         base = load_toml(args.config).to_dict()
         return TrainConfig.from_dict({**base, **overrides})

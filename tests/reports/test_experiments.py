@@ -87,7 +87,8 @@ def test_every_method_maps_to_a_valid_config_and_back():
     for name in [*METHODS, "fixed:H_{2,0}", "fixed:H_{1,0}", "fixed:K_0"]:
         cfg = TrainConfig(**method_overrides(name))
         assert method_of(cfg) == name
-    assert TrainConfig(**method_overrides("sard-unstructured")).unstructured
+    assert TrainConfig(**method_overrides("sard-unstructured")).candidates == "subgroups"
+    assert TrainConfig(**method_overrides("sard-unstructured-points")).candidates == "points"
     assert slug("fixed:H_{1,0}") == "fixed-H_1_0"
 
 
