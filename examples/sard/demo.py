@@ -5,7 +5,9 @@ into ``runs/demo`` and writes the report (:mod:`sard.report`) into ``runs/demo/r
 the config's ``timesteps``, but the demo also keeps to a wall-clock budget (``--minutes``, default 10, report
 included): it trains in chunks, each resuming the run from its checkpoint (so the result equals one uninterrupted
 run to the same step count), sizes each chunk from the measured speed, and stops early when the next chunk would
-not fit. Running it again continues an unfinished run or, if it is finished, only rewrites the report.
+not fit. One progress bar (:class:`sard.progress.Progress`) shows the whole run, the step budget as its total, from
+the steps already done (a continued run's) across all chunks. Running it again continues an unfinished run or, if it
+is finished, only rewrites the report.
 
 Command line (from the repository root)::
 
@@ -26,6 +28,7 @@ from typing import Any
 
 from .config import TrainConfig
 from .experiments import run_state
+from .progress import Progress
 from .report import write_report
 
 __all__ = ["DemoResult", "main", "run_demo"]
@@ -76,6 +79,33 @@ def _last_metrics(out: Path) -> dict[str, Any] | None:
     return json.loads(lines[-1]) if lines else None
 
 
+def _steps_done(out: Path) -> int:
+    """The steps the run in ``out`` has trained (0 for a new run)."""
+    last = _last_metrics(out)
+    return 0 if last is None or run_state(out, 1) == "new" else last["total_steps"]
+
+
+def _train_chunks(cfg: TrainConfig, out: Path, deadline: float, bar: Progress) -> bool:
+    """Train ``cfg`` in ``out`` in chunks (module docstring) until its budget or the ``deadline``
+    (``time.perf_counter()``), all of them advancing ``bar``; returns whether the deadline stopped it short."""
+    from .train import train
+
+    rate: float | None = None  # steps per second of wall time, chunk overhead included
+    chunk = 4 * cfg.batch_size
+    while True:
+        done = _steps_done(out)
+        if done >= cfg.timesteps:
+            return False
+        left = deadline - time.perf_counter()
+        size = chunk if rate is None else min(chunk * 4, int(0.9 * rate * left))
+        if size < cfg.batch_size:
+            return True
+        target = min(cfg.timesteps, done + size)
+        t0 = time.perf_counter()
+        train(TrainConfig.from_dict({**cfg.to_dict(), "timesteps": target}), out, resume=done > 0, progress=bar)
+        rate = (_steps_done(out) - done) / (time.perf_counter() - t0)
+
+
 def run_demo(out: str | os.PathLike = "runs/demo", minutes: float = 10.0, timesteps: int | None = None,
              progress: bool = True) -> DemoResult:
     """Train (or continue) the demo run within ``minutes`` of wall time, then write its report.
@@ -93,32 +123,15 @@ def run_demo(out: str | os.PathLike = "runs/demo", minutes: float = 10.0, timest
     """
     if not isinstance(minutes, (int, float)) or minutes < 2:
         raise ValueError(f"minutes must be a number >= 2, got {minutes!r}")
-    from .train import train
-
     start = time.perf_counter()
     out = Path(out)
     cfg = TrainConfig.cpu(task="LocomotionFlat") if timesteps is None else TrainConfig.cpu(task="LocomotionFlat",
                                                                                           timesteps=timesteps)
-    deadline = start + 60.0 * minutes - REPORT_RESERVE_S
-    rate: float | None = None  # steps per second of wall time, chunk overhead included
-    chunk = 4 * cfg.batch_size
-    stopped_early = False
-    while True:
-        last = _last_metrics(out)
-        done = 0 if last is None or run_state(out, 1) == "new" else last["total_steps"]
-        if done >= cfg.timesteps:
-            break
-        left = deadline - time.perf_counter()
-        size = chunk if rate is None else min(chunk * 4, int(0.9 * rate * left))
-        if size < cfg.batch_size:
-            stopped_early = True
-            break
-        target = min(cfg.timesteps, done + size)
-        t0 = time.perf_counter()
-        train(TrainConfig.from_dict({**cfg.to_dict(), "timesteps": target}), out, resume=done > 0,
-              progress=progress)
-        steps = _last_metrics(out)["total_steps"] - done
-        rate = steps / (time.perf_counter() - t0)
+    bar = Progress(cfg.timesteps, min(_steps_done(out), cfg.timesteps), progress)
+    try:
+        stopped_early = _train_chunks(cfg, out, start + 60.0 * minutes - REPORT_RESERVE_S, bar)
+    finally:
+        bar.close()
     train_seconds = time.perf_counter() - start
     index = write_report([out], out / "report")
     last = _last_metrics(out)

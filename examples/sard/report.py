@@ -22,7 +22,11 @@ writes into one output folder:
   reason instead;
 * ``overview.png``: one picture of it all, one row per task: the curves, the symmetry search on the lattice, the
   best robot;
-* ``index.md``: one page linking and showing all of it.
+* a table of each searching run's symmetry search (:func:`search_summary`): how many distinct points it trained on,
+  how many iterations it held each, its switches, the iteration it settled at and its final point;
+* ``index.md`` and ``index.html``: one page linking and showing all of it, as Markdown and as a self-contained
+  HTML page (the pictures beside it, the tables as HTML, the style inline). Every text read from the run files
+  (method names, point names, paths) is escaped on both (:mod:`sard.page`), so it shows as itself.
 
 Command line::
 
@@ -46,16 +50,19 @@ import numpy as np
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
+from symdesign.search import SearchRecord, SearchSummary, summarize
 
 from .config import TrainConfig, load_toml
 from .env import TaskConfig
 from .gait import SineGait
 from .methods import METHODS, NGE_METHODS, method_of, slug
 from .observations import pad_observation
+from .page import Block, Bold, Code, Heading, Image, Link, Paragraph, Table, to_html, to_markdown
 from .tasks import make_task
 
 __all__ = ["Run", "TableCell", "final_return", "load_runs", "plot_curves", "plot_overview", "plot_symmetry",
-           "render_best", "summary_table", "table_markdown", "write_report"]
+           "render_best", "search_summary", "search_table", "summary_table", "table_blocks", "table_markdown",
+           "write_report"]
 
 # Student's t 0.975 quantiles for 1..30 degrees of freedom (beyond: the normal 1.96).
 _T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
@@ -149,33 +156,73 @@ def _methods_tasks(runs: Sequence[Run]) -> tuple[list[str], list[str]]:
     return methods, sorted({r.task for r in runs})
 
 
-def table_markdown(runs: Sequence[Run]) -> str:
-    """The table as Markdown, laid out like the paper's tables: one row per task, one column per method,
-    ``mean ± std`` over the seeds (their number in the header); the best mean of each row in bold. A sard-nge
-    column is marked ``†`` and a footnote says that its number is the best evolved open-loop gait return."""
+def table_blocks(runs: Sequence[Run]) -> list[Block]:
+    """The table laid out like the paper's tables: one row per task, one column per method, ``mean ± std`` over the
+    seeds (their number in the header); the best mean of each row in bold. A sard-nge column is marked ``†`` and a
+    footnote says that its number is the best evolved open-loop gait return."""
     table = summary_table(runs)
     methods, tasks = _methods_tasks(runs)
     seeds = {m: sorted({len(c.returns) for (mm, _), c in table.items() if mm == m}) for m in methods}
-    header = [f"{m}{'†' * (m in NGE_METHODS)} (n = {'/'.join(str(k) for k in seeds[m])})" for m in methods]
-    lines = ["| Task | " + " | ".join(header) + " |", "|---|" + "---|" * len(methods)]
+    header = ("Task", *(f"{m}{'†' * (m in NGE_METHODS)} (n = {'/'.join(str(k) for k in seeds[m])})"
+                        for m in methods))
+    rows = []
     for t in tasks:
         # the bold best compares like with like: the PPO methods' mean returns (NGE's gait returns only alone)
         alike = [m for m in methods if (m, t) in table and m not in NGE_METHODS] or \
             [m for m in methods if (m, t) in table]
         best = max(table[m, t].mean for m in alike)
-        cells = []
+        cells: list[Any] = [t]
         for m in methods:
             if (m, t) not in table:
                 cells.append("–")
                 continue
             c = table[m, t]
             text = f"{c.mean:.2f} ± {c.std:.2f}"
-            cells.append(f"**{text}**" if c.mean == best and m in alike else text)
-        lines.append(f"| {t} | " + " | ".join(cells) + " |")
+            cells.append(Bold(text) if c.mean == best and m in alike else text)
+        rows.append(tuple(cells))
+    blocks: list[Block] = [Table(header, tuple(rows))]
     if any(m in NGE_METHODS for m in methods):
-        lines += ["", "† SARD + NGE: the best evolved open-loop sine gait's episode return (the best fitness of the "
-                  "last population), a different quantity from the PPO methods' mean episode return."]
-    return "\n".join(lines) + "\n"
+        blocks.append(Paragraph(("† SARD + NGE: the best evolved open-loop sine gait's episode return (the best "
+                                 "fitness of the last population), a different quantity from the PPO methods' mean "
+                                 "episode return.",)))
+    return blocks
+
+
+def table_markdown(runs: Sequence[Run]) -> str:
+    """:func:`table_blocks` as Markdown (``table.md``)."""
+    return to_markdown(table_blocks(runs))
+
+
+def search_summary(run: Run) -> SearchSummary:
+    """What the run's symmetry search did, from its metrics (one iteration per line, trained at its ``point``):
+    :func:`symdesign.search.summarize` of the points trained on, so ``settled_at`` is a metrics iteration.
+
+    >>> from symdesign.group import Dihedral
+    >>> metrics = tuple({"iteration": i + 1, "point": p} for i, p in enumerate(["H_4", "K_0", "K_0"]))
+    >>> s = search_summary(Run(Path("."), "sard", "LocomotionFlat", 0, TrainConfig(), metrics, None))
+    >>> s.points, s.held, s.settled_at
+    (2, ((H_4, 1), (K_0, 2)), 2)
+    """
+    space = run.config.space()
+    return summarize([SearchRecord(int(m["iteration"]), space.point(m["point"]), None) for m in run.metrics])
+
+
+def search_table(runs: Sequence[Run], root: Path) -> Table:
+    """Per searching run (``symmetry = "search"``): its estimator, points tried, iterations held per point (in
+    the order of first visit), switches, the iteration it settled at and its final point; run paths relative to
+    ``root``."""
+    rows = []
+    for r in runs:
+        if r.config.symmetry != "search":
+            continue
+        s = search_summary(r)
+        held: list[Any] = []
+        for k, (point, count) in enumerate(s.held):
+            held += [", "] * (k > 0) + [Code(point.name), f" × {count}"]
+        rows.append((r.task, r.method, str(r.seed), Code(r.config.estimator), str(s.points), tuple(held),
+                     str(s.switches), str(s.settled_at), Code(s.final.name), Code(_rel(r.path, root))))
+    return Table(("Task", "Method", "Seed", "Estimator", "Points tried", "Iterations held", "Switches",
+                  "Settled at iteration", "Final point", "Run"), tuple(rows))
 
 
 def _figure(ncols: int = 1, nrows: int = 1, size: tuple[float, float] = (7.0, 4.5)) -> tuple[Any, Any]:
@@ -394,7 +441,8 @@ def _rel(path: Path, root: Path) -> str:
 
 def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, render: bool = True,
                  gif_steps: int = 80) -> Path:
-    """Write the report of every run under ``paths`` into ``out`` (module docstring); returns ``out/index.md``.
+    """Write the report of every run under ``paths`` into ``out`` (module docstring); returns ``out/index.md``
+    (``out/index.html`` lies beside it).
 
     Parameters
     ----------
@@ -420,22 +468,22 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     methods, tasks = _methods_tasks(runs)
-    page = ["# SARD report", "",
-            f"{len(runs)} run{'s' * (len(runs) != 1)}: methods {', '.join(methods)}; tasks {', '.join(tasks)}; seeds "
-            f"{', '.join(str(s) for s in sorted({r.seed for r in runs}))}.", "",
-            "## Final return (mean ± std across seeds)", "",
-            "A run's final return is the mean return of the episodes finished in its last iteration "
-            "(`mean_return` of the last line of `metrics.jsonl`); std is the sample std across seeds.", ""]
+    page: list[Block] = [Heading(1, "SARD report"), Paragraph((
+        f"{len(runs)} run{'s' * (len(runs) != 1)}: methods {', '.join(methods)}; tasks {', '.join(tasks)}; seeds "
+        f"{', '.join(str(s) for s in sorted({r.seed for r in runs}))}.",)),
+        Heading(2, "Final return (mean ± std across seeds)"),
+        Paragraph(("A run's final return is the mean return of the episodes finished in its last iteration (",
+                   Code("mean_return"), " of the last line of ", Code("metrics.jsonl"),
+                   "); std is the sample std across seeds.",))]
     nge = [m for m in methods if m in NGE_METHODS]
     if nge:
-        page += [f"**{', '.join(nge)}: a different quantity.** These runs evolve designs with NGE instead of "
-                 "training a policy with PPO: their number is the best fitness of the last population, the "
-                 "episode return of the best evolved open-loop sine gait, not a mean return of a policy's batch; "
-                 "their steps are the env steps the fitness evaluations spent, and their robots' rollouts play "
-                 "that gait.", ""]
-    table = table_markdown(runs)
-    write_text_atomic(out / "table.md", table)
-    page += [table, "[table.md](table.md)", ""]
+        page.append(Paragraph((Bold(f"{', '.join(nge)}: a different quantity."), (
+            " These runs evolve designs with NGE instead of training a policy with PPO: their number is the best "
+            "fitness of the last population, the episode return of the best evolved open-loop sine gait, not a mean "
+            "return of a policy's batch; their steps are the env steps the fitness evaluations spent, and their "
+            "robots' rollouts play that gait."))))
+    write_text_atomic(out / "table.md", table_markdown(runs))
+    page += [*table_blocks(runs), Paragraph((Link("table.md", "table.md"),))]
     gl_message = None
     stills: dict[str, Path] = {}
     if render:
@@ -444,56 +492,72 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
         ok, message = gl_status()
         gl_message = None if ok else message
     for task in tasks:
-        page += [f"## {task}", ""]
-        curves = plot_curves(runs, task, out / f"curves-{task}")
-        page += [f"![learning curves]({_rel(curves[0], out)})", "",
-                 f"Learning curves: [PNG]({_rel(curves[0], out)}), [SVG]({_rel(curves[1], out)})", ""]
-        sym = plot_symmetry(runs, task, out / f"lattice-{task}", out / f"symmetry-{task}")
-        page += [f"![symmetry on the lattice]({_rel(sym[0], out)})", "",
-                 f"![symmetry over iterations]({_rel(sym[2], out)})", "",
-                 f"Symmetry trajectory: lattice [PNG]({_rel(sym[0], out)}) / [SVG]({_rel(sym[1], out)}), over "
-                 f"iterations [PNG]({_rel(sym[2], out)}) / [SVG]({_rel(sym[3], out)})", ""]
-        page += ["### Best robots", "", "| Method | Return | Point | Iteration | Run | Files |",
-                 "|---|---|---|---|---|---|"]
-        renders = []
-        top: tuple[float, Path] | None = None  # the task's best robot over the methods, for the overview
-        for method in methods:
-            group = [r for r in runs if r.task == task and r.method == method and r.best is not None]
-            if not group:
-                continue
-            best = max(group, key=lambda r: r.best["return"])
-            stem = out / f"best-{task}-{slug(method)}"
-            shutil.copyfile(best.path / "best_design.xml", stem.with_suffix(".xml"))
-            png, gif = _rel(stem.with_suffix(".png"), out), _rel(stem.with_suffix(".gif"), out)
-            files = [f"[MJCF]({_rel(stem.with_suffix('.xml'), out)})"]
-            if render and gl_message is None:
-                render_best(best, stem.with_suffix(".png"), stem.with_suffix(".gif"), steps=gif_steps)
-                files += [f"[PNG]({png})", f"[GIF]({gif})"]
-                renders.append(f"![{method}]({png}) ![{method} rollout]({gif})")
-                if top is None or best.best["return"] > top[0]:
-                    top = (best.best["return"], stem.with_suffix(".png"))
-            page.append(f"| {method} | {best.best['return']:.2f} | `{best.best['point']}` | {best.best['iteration']} | "
-                        f"`{_rel(best.path, out)}` | {' '.join(files)} |")
-        page.append("")
-        if not render:
-            page += ["Rendering was switched off for this report.", ""]
-        elif gl_message is not None:
-            page += [f"**Rendering unavailable:** {gl_message}", ""]
-        page += [x for r in renders for x in (r, "")]
-        if top is not None:
-            stills[task] = top[1]
+        page += _task_section(runs, task, methods, out, render, gl_message, gif_steps, stills)
     overview = plot_overview(runs, out / "overview.png", stills)
-    page[2:2] = [f"![overview]({_rel(overview, out)})", ""]
-    page += ["## Runs", "", "| Task | Method | Seed | Iterations | Steps | Final return | Best return | Run |",
-             "|---|---|---|---|---|---|---|---|"]
+    page[1:1] = [Paragraph((Image("overview", _rel(overview, out)),))]
+    searched = search_table(runs, out)
+    if searched.rows:
+        page += [Heading(2, "Symmetry search"), Paragraph((
+            "Per searching run: the distinct points it trained on, how many iterations it held each (in the order "
+            "of first visit), how often it switched, the iteration from which it stayed on its final point.",)),
+            searched]
+    rows = []
     for r in runs:
         last = r.metrics[-1]
         best_ret = "–" if r.best is None else f"{r.best['return']:.2f}"
-        page.append(f"| {r.task} | {r.method} | {r.seed} | {last['iteration']} | {last['total_steps']} | "
-                    f"{final_return(r):.2f} | {best_ret} | `{_rel(r.path, out)}` |")
+        rows.append((r.task, r.method, str(r.seed), str(last["iteration"]), str(last["total_steps"]),
+                     f"{final_return(r):.2f}", best_ret, Code(_rel(r.path, out))))
+    page += [Heading(2, "Runs"), Table(("Task", "Method", "Seed", "Iterations", "Steps", "Final return",
+                                        "Best return", "Run"), tuple(rows))]
+    write_text_atomic(out / "index.html", to_html(page, "SARD report"))
     index = out / "index.md"
-    write_text_atomic(index, "\n".join(page) + "\n")
+    write_text_atomic(index, to_markdown(page))
     return index
+
+
+def _task_section(runs: Sequence[Run], task: str, methods: Sequence[str], out: Path, render: bool,
+                  gl_message: str | None, gif_steps: int, stills: dict[str, Path]) -> list[Block]:
+    """The report's section of one task: its plots, its best robots (rendered where GL works; the task's best
+    still goes into ``stills`` for the overview)."""
+    curves = plot_curves(runs, task, out / f"curves-{task}")
+    sym = plot_symmetry(runs, task, out / f"lattice-{task}", out / f"symmetry-{task}")
+    png, svg = (lambda p: Link("PNG", _rel(p, out))), (lambda p: Link("SVG", _rel(p, out)))
+    blocks: list[Block] = [
+        Heading(2, task), Paragraph((Image("learning curves", _rel(curves[0], out)),)),
+        Paragraph(("Learning curves: ", png(curves[0]), ", ", svg(curves[1]))),
+        Paragraph((Image("symmetry on the lattice", _rel(sym[0], out)),)),
+        Paragraph((Image("symmetry over iterations", _rel(sym[2], out)),)),
+        Paragraph(("Symmetry trajectory: lattice ", png(sym[0]), " / ", svg(sym[1]), ", over iterations ",
+                   png(sym[2]), " / ", svg(sym[3]))),
+        Heading(3, "Best robots")]
+    rows, renders = [], []
+    top: tuple[float, Path] | None = None  # the task's best robot over the methods, for the overview
+    for method in methods:
+        group = [r for r in runs if r.task == task and r.method == method and r.best is not None]
+        if not group:
+            continue
+        best = max(group, key=lambda r: r.best["return"])
+        stem = out / f"best-{task}-{slug(method)}"
+        shutil.copyfile(best.path / "best_design.xml", stem.with_suffix(".xml"))
+        still, gif = _rel(stem.with_suffix(".png"), out), _rel(stem.with_suffix(".gif"), out)
+        files: list[Any] = [Link("MJCF", _rel(stem.with_suffix(".xml"), out))]
+        if render and gl_message is None:
+            render_best(best, stem.with_suffix(".png"), stem.with_suffix(".gif"), steps=gif_steps)
+            files += [" ", Link("PNG", still), " ", Link("GIF", gif)]
+            renders.append(Paragraph((Image(method, still), " ", Image(f"{method} rollout", gif))))
+            if top is None or best.best["return"] > top[0]:
+                top = (best.best["return"], stem.with_suffix(".png"))
+        rows.append((method, f"{best.best['return']:.2f}", Code(str(best.best["point"])), str(best.best["iteration"]),
+                     Code(_rel(best.path, out)), tuple(files)))
+    blocks.append(Table(("Method", "Return", "Point", "Iteration", "Run", "Files"), tuple(rows)))
+    if not render:
+        blocks.append(Paragraph(("Rendering was switched off for this report.",)))
+    elif gl_message is not None:
+        blocks.append(Paragraph((Bold("Rendering unavailable:"), f" {gl_message}")))
+    blocks += renders
+    if top is not None:
+        stills[task] = top[1]
+    return blocks
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -508,7 +572,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    print(f"report: {os.fspath(index)}")
+    print(f"report: {os.fspath(index.with_suffix('.html'))} and {os.fspath(index)}")
     return 0
 
 

@@ -315,7 +315,8 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
                 "clip_fraction": stats.clip_fraction, "first_ratio_error": stats.first_ratio_error,
                 "minibatches": stats.minibatches,
                 "sample_seconds": t1 - t0, "update_seconds": t2 - t1, "evaluation_seconds": t3 - t2,
-                "steps_per_second": (len(rollout) + eval_env + eval_design) / (t3 - t0), "wall_seconds": time.perf_counter() - start,
+                "steps_per_second": (len(rollout) + eval_env + eval_design) / (t3 - t0),
+                "wall_seconds": time.perf_counter() - start,
             }
             with open(out / "metrics.jsonl", "a") as f:
                 f.write(json.dumps(record) + "\n")
