@@ -160,7 +160,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(f"\nSARD on LocomotionFlat: {r.total_steps} steps{note} in {r.wall_seconds:.0f} s; final mean return "
           f"{r.final_return:.2f}, best episode {best}, symmetry {r.point}.")
     print(f"run directory: {r.out}")
-    print(f"report: {r.report}  (learning curves: {Path(r.report).parent / 'curves-LocomotionFlat.png'})")
+    print(f"report: {Path(r.report).with_suffix('.html')} and {r.report}  (learning curves: "
+          f"{Path(r.report).parent / 'curves-LocomotionFlat.png'})")
     return 0
 
 

@@ -36,7 +36,8 @@ network only; ``best_design.xml`` is built with the design's own bounds and buil
 Command line::
 
     python -m sard.train --task LocomotionFlat --timesteps 600000 --seed 0 --symmetry search --out runs/demo
-    python -m sard.train --out runs/demo --resume --timesteps 1000000
+    python -m sard.train --task LocomotionFlat --timesteps 1000000 --seed 0 --symmetry search --out runs/demo --resume
+    python -m sard.train --task LocomotionFlat --estimator neighbours --candidates subgroups --out runs/ablation
     python -m sard.train --preset paper --task PointNav --symmetry fixed:H_{2,0} --out runs/paper
     python -m sard.train --design ant --symmetry none --out runs/ant
 """
