@@ -40,8 +40,8 @@ from typing import Any
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
-from symdesign.search import ESTIMATORS
-from symdesign.validation import check_flag, check_int, check_real
+from symdesign.search import CANDIDATES, ESTIMATORS
+from symdesign.validation import check_int, check_real
 
 from . import robots, tasks
 from .mjcf_import import ImportedRobot, import_ant
@@ -49,7 +49,8 @@ from .mjcf_import import ImportedRobot, import_ant
 __all__ = ["TrainConfig", "load_toml", "save_toml"]
 
 _POSITIVE_INTS = ("n", "K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
-                  "batch_size", "minibatch_size", "epochs", "threads", "timesteps")
+                  "batch_size", "minibatch_size", "epochs", "threads", "timesteps", "evaluate_every",
+                  "evaluation_episodes")
 #: Upper bounds of the design and symmetry spaces (checked before either is built).
 _INT_HIGH = {"n": 64, "K": 100, "max_depth": 64, "max_children": 64}
 _MAX_NODES = 1024
@@ -76,8 +77,23 @@ class TrainConfig:
     symmetry : str
         ``"search"`` (SARD), ``"fixed:<point name>"`` (e.g. ``"fixed:H_{2,0}"``) or ``"none"`` (the trivial group
         throughout: Transform2Act-like).
-    K, unstructured, epsilon, estimator
-        The symmetry space and search (:class:`symdesign.search.SymmetrySearch`).
+    K, epsilon
+        The symmetry space (``K`` midpoints per lattice edge) and the search's exploration rate.
+    estimator : str
+        How the search values a point (:data:`symdesign.search.ESTIMATORS`, docs/search.md). The default
+        ``"trend"`` costs no extra env steps and compares points on the common training trend, so a point valued
+        while the policy was worse is not left behind; ``"latest"`` and ``"ema"`` are the paper's text;
+        ``"neighbours"`` evaluates every candidate with fresh episodes (:mod:`sard.evaluation`), counted in the
+        budget.
+    candidates : str
+        What the search chooses from (:data:`symdesign.search.CANDIDATES`): ``"neighbours"`` (the lattice
+        neighbourhood, SARD), ``"subgroups"`` (every subgroup: the paper's unstructured ablation) or ``"points"``
+        (every point of the K-midpoint space).
+    trend_window : int
+        ``"trend"``: how many recent reports the trend's slope is fitted to (``>= 2``).
+    evaluate_every, evaluation_episodes : int
+        ``"neighbours"``: the candidates are evaluated every ``evaluate_every`` iterations, each with
+        ``evaluation_episodes`` complete episodes of the current policy.
     n, max_depth, max_children
         The design space: ``Dih_n`` with ``n`` root slots, limb depth and children limits.
     skeleton_steps : int
@@ -109,9 +125,12 @@ class TrainConfig:
     seed: int = 0
     symmetry: str = "search"
     K: int = 3
-    unstructured: bool = False
     epsilon: float = 0.01
-    estimator: str = "latest"
+    estimator: str = "trend"
+    candidates: str = "neighbours"
+    trend_window: int = 100
+    evaluate_every: int = 1
+    evaluation_episodes: int = 8
     n: int = 4
     max_depth: int = 3
     max_children: int = 1
@@ -294,14 +313,16 @@ class TrainConfig:
 def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
     """Every field of ``cfg`` checked alone (type, range) and in its canonical Python type; raises naming the field."""
     out: dict[str, Any] = {}
-    for name in ("task", "symmetry", "estimator", "design"):
+    for name in ("task", "symmetry", "estimator", "candidates", "design"):
         if not isinstance(getattr(cfg, name), str):
             raise TypeError(f"TrainConfig.{name} must be a str, got {getattr(cfg, name)!r} of type "
                             f"{type(getattr(cfg, name)).__name__}")
     if cfg.task not in tasks.TASKS:
         raise ValueError(f"TrainConfig.task: unknown task {cfg.task!r}; the tasks are {sorted(tasks.TASKS)}")
-    if cfg.estimator not in ESTIMATORS:
-        raise ValueError(f"TrainConfig.estimator must be one of {ESTIMATORS}, got {cfg.estimator!r}")
+    for name, choices in (("estimator", ESTIMATORS), ("candidates", CANDIDATES)):
+        if getattr(cfg, name) not in choices:
+            raise ValueError(f"TrainConfig.{name} must be one of {choices}, got {getattr(cfg, name)!r}")
+    out["trend_window"] = check_int(cfg.trend_window, "TrainConfig.trend_window", low=2)
     for name in _POSITIVE_INTS:
         out[name] = check_int(getattr(cfg, name), f"TrainConfig.{name}", low=1, high=_INT_HIGH.get(name))
     out["seed"] = check_int(cfg.seed, "TrainConfig.seed", low=0)
@@ -312,7 +333,6 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
     for name in _REAL_FLOATS:
         out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}")
     out["clip"] = check_real(cfg.clip, "TrainConfig.clip", low=0.0, high=1.0, low_open=True, high_open=True)
-    out["unstructured"] = check_flag(cfg.unstructured, "TrainConfig.unstructured")
     for name in ("gnn", "jsmlp"):
         widths = getattr(cfg, name)
         if not isinstance(widths, (tuple, list)) or not widths:

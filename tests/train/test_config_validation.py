@@ -20,7 +20,9 @@ FIELDS = [f.name for f in dataclasses.fields(TrainConfig)]
 
 @pytest.mark.parametrize(("fields", "error", "message"), [
     ({"epsilon": True}, TypeError, "TrainConfig.epsilon must be a real number, got True"),
-    ({"unstructured": "yes"}, TypeError, "TrainConfig.unstructured must be a bool, got 'yes'"),
+    ({"candidates": True}, TypeError, "TrainConfig.candidates must be a str, got True"),
+    ({"candidates": "all"}, ValueError, "TrainConfig.candidates must be one of"),
+    ({"trend_window": True}, TypeError, "TrainConfig.trend_window must be an int"),
     ({"control_log_std": math.nan}, ValueError, "TrainConfig.control_log_std must be a finite real number"),
     ({"attribute_log_std": math.inf}, ValueError, "TrainConfig.attribute_log_std must be a finite real number"),
     ({"task": [[1]]}, TypeError, "TrainConfig.task must be a str"),
@@ -49,8 +51,8 @@ def test_bad_fields_are_refused_naming_them(fields: dict, error: type, message: 
 
 def test_numpy_scalars_are_accepted_as_python_numbers_and_names_canonical() -> None:
     cfg = TrainConfig(n=np.int64(4), K=np.int32(3), gamma=np.float32(0.5), lr_policy=np.float64(1e-3),
-                      unstructured=np.bool_(True), gnn=[np.int64(8)])
-    assert (type(cfg.n), type(cfg.K), type(cfg.gamma), type(cfg.unstructured), cfg.gnn) == (int, int, float, bool,
+                      trend_window=np.int64(50), gnn=[np.int64(8)])
+    assert (type(cfg.n), type(cfg.K), type(cfg.gamma), type(cfg.trend_window), cfg.gnn) == (int, int, float, int,
                                                                                            (8,))
     assert TrainConfig(symmetry="fixed: K_0").symmetry == "fixed:K_0"
     assert TrainConfig(symmetry="fixed:H_2,0") == TrainConfig(symmetry="fixed:H_{2,0}")

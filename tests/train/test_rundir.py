@@ -108,11 +108,12 @@ def test_two_runs_on_one_directory_race_for_real(base: dict[str, object], tmp_pa
     loser = next(err for code, err in results if code == 2)
     assert "in use by pid" in loser or "already holds a run" in loser
     assert iterations(out) == [1, 2]
-    # two concurrent resumes: one continues the run, the other fails at once; no line is duplicated
+    # two concurrent resumes: while one holds the run the other fails at once (if the first has already finished,
+    # the second finds the budget reached and exits 0); either way no line is duplicated
     args = cli("--out", str(out), "--resume", "--timesteps", "360")
     results = race(args, tmp_path)
-    assert sorted(code for code, _ in results) == [0, 2], results
-    assert "in use by pid" in next(err for code, err in results if code == 2)
+    assert sorted(code for code, _ in results) in ([0, 2], [0, 0]), results
+    assert all("in use by pid" in err for code, err in results if code == 2), results
     assert iterations(out) == [1, 2, 3]
 
 
