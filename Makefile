@@ -32,6 +32,7 @@ test: install lint
 docs: install
 	$(PY) docs/figures.py
 	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict -q
+	@if find site -name '*.py' | grep -q .; then echo 'scripts were published with the site:'; find site -name '*.py'; exit 1; fi
 
 # Build the wheel, install it into a fresh venv WITHOUT torch or mujoco, import the core and the adapters, and check
 # that the reference pipeline (sard, installed from examples/pyproject.toml) is not in it.

@@ -1,5 +1,8 @@
 site_name: symdesign
 site_description: Symmetry-aware robot design (SARD, ICML 2023) as a plug-and-play library
+# scripts that draw the figures live beside them but are not published with the site
+exclude_docs: |
+  *.py
 theme:
   name: material
 nav:

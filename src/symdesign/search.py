@@ -1,4 +1,4 @@
-"""The symmetry search of SARD (paper section 4.2, Algorithm 2; SPEC.md sections 2 and 6; docs/search.md).
+"""The symmetry search of SARD (paper section 4.2, Algorithm 2; docs/search.md and docs/concepts.md).
 
 :class:`SymmetrySearch` walks a :class:`~symdesign.lattice.SymmetrySpace`: it starts at the trivial group (no prior
 on the symmetry), the learner trains on the current point for one iteration and :meth:`~SymmetrySearch.report` s
