@@ -40,7 +40,7 @@ from .mjcf_import import ImportedRobot, import_ant
 __all__ = ["TrainConfig", "load_toml", "save_toml"]
 
 _POSITIVE_INTS = ("n", "K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
-                  "batch_size", "minibatch_size", "epochs", "threads", "timesteps")
+                  "batch_size", "minibatch_size", "epochs", "workers", "timesteps")
 _POSITIVE_FLOATS = ("lr_policy", "lr_value", "max_grad_norm")
 _UNIT_FLOATS = ("gamma", "gae_lambda", "epsilon")
 
@@ -79,7 +79,14 @@ class TrainConfig:
     control_log_std, attribute_log_std : float
         Initial log standard deviations of the Gaussian heads (learned, state-independent).
     threads : int
-        ``torch.set_num_threads`` for the run (1 is fastest for these small networks on a laptop).
+        ``torch.set_num_threads`` of the learner (the PPO update); 0: one per CPU core.
+    backend, workers, ray_address
+        Where the batch is sampled (:mod:`sard.workers`): ``backend = "local"`` runs ``workers`` rollout workers,
+        in the learner's process if 1, else in as many local processes; ``"ray"`` runs ``workers`` Ray actors
+        (:mod:`sard.ray_backend`, needs the ``cluster`` extra) on the cluster at ``ray_address`` (``""``: a local
+        cluster started by ``ray.init()``). Each worker steps a slice of the ``num_envs`` environments
+        (``workers <= num_envs``). A run is reproducible for a given seed and worker count; the local and the Ray
+        backend give the same run.
     design : str
         ``""`` (default): the design policy designs every episode's robot. Otherwise control only on one given
         design (:meth:`fixed_robot`): ``"ant"`` for gymnasium's Ant (:func:`sard.import_ant`, built in its
@@ -119,6 +126,9 @@ class TrainConfig:
     attribute_log_std: float = -0.5
     threads: int = 1
     design: str = ""
+    backend: str = "local"
+    workers: int = 2
+    ray_address: str = ""
 
     def __post_init__(self) -> None:
         if self.task not in tasks.TASKS:
@@ -147,6 +157,16 @@ class TrainConfig:
             if not v or any(isinstance(w, bool) or not isinstance(w, int) or w < 1 for w in v):
                 raise ValueError(f"TrainConfig.{name} must be a non-empty tuple of ints >= 1, got {v!r}")
         self.symmetry_point()  # validates symmetry, K and n
+        if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
+            raise ValueError(f"TrainConfig.threads must be an int >= 0 (0: one per CPU core), got {self.threads!r}")
+        if self.backend not in ("local", "ray"):
+            raise ValueError(f"TrainConfig.backend must be 'local' or 'ray', got {self.backend!r}")
+        if self.workers > self.num_envs:
+            raise ValueError(f"TrainConfig.workers ({self.workers}) must be <= num_envs ({self.num_envs}): each "
+                             f"worker steps at least one environment")
+        if not isinstance(self.ray_address, str):
+            raise ValueError(f"TrainConfig.ray_address must be a str ('' for a local cluster), got "
+                             f"{self.ray_address!r}")
         if not isinstance(self.design, str):
             raise ValueError(f"TrainConfig.design must be a str ('', 'ant' or a design JSON path), got {self.design!r}")
         if self.design:

@@ -8,16 +8,20 @@ episode terminates or is truncated. Design steps give reward 0 and cost no physi
 from the Gaussian head and clipped to the action box ``[-1, 1]`` before the env step; PPO stores and scores the
 unclipped sample (the clipping is part of the environment).
 
-The sampler keeps ``num_envs`` episodes running. Each tick is one batched control forward over all environments'
-nodes and one vectorised env step; the environments whose episodes ended get their next design right away and are
-reset with it, so no env step is spent on gymnasium's autoreset. Designs depend only on the policy and the point
-(both fixed during a batch), so they are made ``num_envs`` at a time, one batched forward per design step, and
-handed out as episodes start; a design's transitions are stored when an episode gets it, and designs left over at
-the batch's end are dropped (unused samples, no bias). A batch is complete once it holds ``batch_size``
-transitions (control and design alike); the episodes still running are then cut and bootstrapped like a time
-limit, and the next batch starts fresh episodes, designed under the next symmetry point. Only episodes that
-finished inside the batch enter its episode statistics; make ``batch_size / num_envs`` exceed
-``max_episode_steps`` so that every environment's first episode can finish.
+The sampler keeps ``num_envs`` episodes running. Each tick is one batched control forward over the running
+environments' nodes and one vectorised env step; the environments whose episodes ended get their next design right
+away and are reset with it, so no env step is spent on gymnasium's autoreset. Designs depend only on the policy and
+the point (both fixed during a batch), so they are made ``num_envs`` at a time, one batched forward per design step,
+and handed out as episodes start; a design's transitions are stored when an episode gets it, and designs left over
+at the batch's end are dropped (unused samples, no bias).
+
+**Every episode that starts in a batch finishes in it** (Transform2Act's sampler rule, :func:`keeps_starting`):
+episodes start while the batch holds fewer than ``batch_size`` transitions (control and design alike); after that,
+an environment whose episode ends stays idle until the last running episode has ended. So a batch holds at least
+``batch_size`` transitions (its real size is ``len(batch)``, all of which PPO uses), every episode in it is
+complete, and the value of a point, the mean return of the batch's episodes, is a mean over complete episodes. Only
+the time limit truncates (bootstrapped from the stored next state). The next batch starts fresh episodes, designed
+under the next symmetry point.
 
 **Control only.** With ``cfg.design`` set (:meth:`~sard.config.TrainConfig.fixed_robot`), there are no design
 steps: every episode gets that one design (built with its own bounds and build config, e.g. the Ant's cross
@@ -32,7 +36,7 @@ it ended: terminated (no bootstrap) or truncated / cut (bootstrapped from the va
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -40,6 +44,7 @@ import torch
 
 import symdesign as sd
 from symdesign.adapters.transform2act import apply_symmetric_skeleton
+from symdesign.validation import check_int
 
 from .config import TrainConfig
 from .env import TaskConfig
@@ -55,7 +60,7 @@ from .policies import (
 )
 from .vec_env import SardVectorEnv
 
-__all__ = ["Episode", "RolloutBatch", "Sampler", "initial_design"]
+__all__ = ["Episode", "RolloutBatch", "Sampler", "initial_design", "keeps_starting"]
 
 
 def initial_design(n: int) -> sd.DesignGraph:
@@ -65,6 +70,16 @@ def initial_design(n: int) -> sd.DesignGraph:
     ((0,), (1,), (2,), (3,))
     """
     return sd.DesignGraph(n, scalar_dim=3, vector_dim=3)
+
+
+def keeps_starting(stored: int, batch_size: int) -> bool:
+    """The sampler's rule (module docstring): a new episode starts only while the batch holds fewer than
+    ``batch_size`` transitions; the running ones always finish.
+
+    >>> keeps_starting(8191, 8192), keeps_starting(8192, 8192)
+    (True, False)
+    """
+    return stored < batch_size
 
 
 @dataclass
@@ -100,13 +115,11 @@ class RolloutBatch:
     terminated : ndarray bool ``(N,)``
         Ended by termination: no bootstrap.
     bootstrap_index : ndarray ``(M,)`` and bootstrap_states : PolicyInput
-        Transitions ended by truncation or by the batch's end, and the states to bootstrap them from.
+        Transitions ended by truncation (the time limit), and the states to bootstrap them from.
     episodes : list of Episode
-        The episodes that finished inside the batch.
-    cut_returns : list of float
-        Returns so far of the episodes cut at the batch's end.
+        The batch's episodes, every one complete.
     built : list of DesignGraph
-        Every design built in the batch (one per episode, finished or cut).
+        Every design built in the batch (one per episode).
     point : Point
     env_steps, design_steps : int
     """
@@ -122,7 +135,6 @@ class RolloutBatch:
     bootstrap_index: np.ndarray
     bootstrap_states: PolicyInput
     episodes: list[Episode]
-    cut_returns: list[float]
     built: list[sd.DesignGraph]
     point: sd.Point
     env_steps: int
@@ -130,6 +142,37 @@ class RolloutBatch:
 
     def __len__(self) -> int:
         return len(self.rewards)
+
+    def __getstate__(self) -> dict:
+        """Pickled (to and from rollout workers) with the point as :func:`symdesign.point_to_dict`."""
+        return {**self.__dict__, "point": sd.point_to_dict(self.point)}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update({**state, "point": sd.point_from_dict(state["point"])})
+
+    @staticmethod
+    def cat(parts: Sequence[RolloutBatch]) -> RolloutBatch:
+        """One batch of several (e.g. the shares of rollout workers, all under one point), in order: each part's
+        transition indices shifted by the lengths of the parts before it."""
+        if not parts:
+            raise ValueError("parts must hold at least one RolloutBatch")
+        offsets = np.cumsum([0] + [len(p) for p in parts[:-1]])
+        designs, design_actions = {}, {}
+        for p, o in zip(parts, offsets.tolist()):
+            designs.update({i + o: D for i, D in p.designs.items()})
+            design_actions.update({i + o: a for i, a in p.design_actions.items()})
+        return RolloutBatch(
+            states=PolicyInput.cat([p.states for p in parts]), actions=torch.cat([p.actions for p in parts]),
+            design_actions=design_actions, designs=designs, log_prob=torch.cat([p.log_prob for p in parts]),
+            rewards=np.concatenate([p.rewards for p in parts]),
+            next_index=np.concatenate([np.where(p.next_index >= 0, p.next_index + o, -1)
+                                       for p, o in zip(parts, offsets)]),
+            terminated=np.concatenate([p.terminated for p in parts]),
+            bootstrap_index=np.concatenate([p.bootstrap_index + o for p, o in zip(parts, offsets)]),
+            bootstrap_states=PolicyInput.cat([p.bootstrap_states for p in parts]),
+            episodes=[e for p in parts for e in p.episodes], built=[D for p in parts for D in p.built],
+            point=parts[0].point, env_steps=sum(p.env_steps for p in parts),
+            design_steps=sum(p.design_steps for p in parts))
 
 
 @dataclass
@@ -178,19 +221,40 @@ class _DesignPool:
 
 
 class Sampler:
-    """Runs the design MDP of ``cfg.task`` with ``agent`` on ``cfg.num_envs`` environments (module docstring).
+    """Runs the design MDP of ``cfg.task`` with ``agent`` on ``num_envs`` environments (module docstring).
 
     Parameters
     ----------
     cfg : TrainConfig
     agent : Agent
+    num_envs, batch_size : int, optional
+        Default ``cfg.num_envs`` and ``cfg.batch_size``; a rollout worker runs its slice and share
+        (:mod:`sard.workers`).
+    make_env : callable, optional
+        ``make_env(designs, **kwargs)`` builds the vectorised env (default :class:`~sard.vec_env.SardVectorEnv` of
+        ``cfg.task``; the keyword arguments are ``max_nodes``, ``max_episode_steps`` and, control only,
+        ``config``). Its ``step`` takes ``active``, the environments to step.
+
+    Examples
+    --------
+    >>> from sard.train import make_agent
+    >>> cfg = TrainConfig(num_envs=2, batch_size=60, minibatch_size=60, max_episode_steps=20)
+    >>> sampler = Sampler(cfg, make_agent(cfg))
+    >>> batch = sampler.collect(sd.Dihedral(4).trivial, seed=0); sampler.close()
+    >>> len(batch) >= 60, len(batch) == batch.env_steps + batch.design_steps, len(batch.episodes) == len(batch.built)
+    (True, True, True)
     """
 
-    def __init__(self, cfg: TrainConfig, agent: Agent) -> None:
+    def __init__(self, cfg: TrainConfig, agent: Agent, num_envs: int | None = None, batch_size: int | None = None,
+                 make_env: Callable[..., SardVectorEnv] | None = None) -> None:
         self.cfg, self.agent = cfg, agent
+        self.num_envs = cfg.num_envs if num_envs is None else check_int(num_envs, "num_envs", low=1)
+        self.batch_size = cfg.batch_size if batch_size is None else check_int(batch_size, "batch_size",
+                                                                                            low=1)
+        self.make_env = make_env
         self.group = sd.Dihedral(cfg.n)
         self.venv: SardVectorEnv | None = None
-        self._slots = np.zeros((cfg.num_envs, cfg.max_nodes + 1, 2), dtype=np.float32)
+        self._slots = np.zeros((self.num_envs, cfg.max_nodes + 1, 2), dtype=np.float32)
         self._designs: list[sd.DesignGraph] = []
         self._pool: _DesignPool | None = None
         self.fixed = cfg.fixed_robot()
@@ -198,7 +262,7 @@ class Sampler:
     def _design_pool(self, point: sd.Point, point_vec: torch.Tensor) -> _DesignPool:
         """Design ``num_envs`` robots at once (one batched forward per design step), to be handed out to episodes."""
         cfg, agent = self.cfg, self.agent
-        k = cfg.num_envs
+        k = self.num_envs
         designs = [initial_design(cfg.n) for _ in range(k)]
         pool = _DesignPool(size=k)
         for t in range(cfg.skeleton_steps + 1):
@@ -264,6 +328,15 @@ class Sampler:
             out.append(D)
         return out
 
+    def _make_venv(self) -> SardVectorEnv:
+        cfg = self.cfg
+        kwargs: dict = {"max_nodes": cfg.max_nodes, "max_episode_steps": cfg.max_episode_steps}
+        if self.fixed is not None:
+            kwargs["config"] = TaskConfig(bounds=self.fixed.bounds, build=self.fixed.config)
+        if self.make_env is not None:
+            return self.make_env(self._designs, **kwargs)
+        return SardVectorEnv(cfg.task, self._designs, **kwargs)
+
     def collect(self, point: sd.Point, seed: int | Sequence[int]) -> RolloutBatch:
         """Collect one batch under symmetry ``point``; ``seed`` seeds the environments' resets (with torch's global
         generator, seeded by the caller, it makes the batch reproducible).
@@ -273,11 +346,12 @@ class Sampler:
         RolloutBatch
         """
         cfg = self.cfg
-        B = cfg.num_envs
+        B = self.num_envs
         point_vec = point_features(point, self.group)
         seeds = [int(s) for s in np.random.SeedSequence(seed).generate_state(B)]
         buf = _TransitionBuffer()
         last = np.full(B, -1, dtype=np.int64)  # each env's latest transition, whose successor comes next
+        running = np.ones(B, dtype=bool)  # the environments whose episode has not ended yet
         episodes: list[Episode] = []
         ep_ret, ep_len = np.zeros(B), np.zeros(B, dtype=np.int64)
         env_steps = 0
@@ -285,52 +359,55 @@ class Sampler:
             self._pool = None  # designs come from the current policy and point only
             self._designs = self._assign(range(B), point, point_vec, buf, last)
             if self.venv is None:
-                extra = {} if self.fixed is None else {
-                    "config": TaskConfig(bounds=self.fixed.bounds, build=self.fixed.config)}
-                self.venv = SardVectorEnv(cfg.task, self._designs, max_nodes=cfg.max_nodes,
-                                          max_episode_steps=cfg.max_episode_steps, **extra)
+                self.venv = self._make_venv()
                 obs, _ = self.venv.reset(seed=seeds)
             else:
                 obs, _ = self.venv.reset(seed=seeds, options={"designs": self._designs})
-            while buf.count < cfg.batch_size:
-                st = control_states(obs, self._slots, point_vec)
+            while running.any():
+                rows = torch.from_numpy(running)
+                st = control_states(obs, self._slots, point_vec)[rows]
                 dist = self.agent.control(st)
                 action = dist.sample()
                 log_prob = (dist.log_prob(action) * st.mask[:, 1:]).sum(1)
-                obs, reward, terminated, truncated, _ = self.venv.step(action.clamp(-1.0, 1.0).numpy())
-                index = buf.add(st, action, log_prob, reward.astype(np.float64))
-                buf.links.append(np.stack([last, index], axis=1))
-                last[:] = index
-                env_steps += B
-                ep_ret += reward
-                ep_len += 1
-                done = terminated | truncated
+                actions = np.zeros((B, cfg.max_nodes), dtype=np.float32)
+                actions[running] = action.clamp(-1.0, 1.0).numpy()
+                obs, reward, terminated, truncated, _ = self.venv.step(actions, active=running)
+                live = np.flatnonzero(running)
+                index = np.full(B, -1, dtype=np.int64)
+                index[live] = buf.add(st, action, log_prob, reward[live].astype(np.float64))
+                buf.links.append(np.stack([last[live], index[live]], axis=1))
+                last[live] = index[live]
+                env_steps += len(live)
+                ep_ret[live] += reward[live]
+                ep_len[live] += 1
+                done = (terminated | truncated) & running
                 if not done.any():
                     continue
                 ended = np.flatnonzero(done)
-                buf.terminated.extend(index[terminated].tolist())
-                cut = truncated & ~terminated
+                buf.terminated.extend(index[terminated & running].tolist())
+                cut = truncated & ~terminated & running
                 if cut.any():
                     buf.bootstrap_index.extend(index[cut].tolist())
                     buf.bootstrap_states.append(control_states(obs, self._slots, point_vec)[torch.from_numpy(cut)])
                 for b in ended:
-                    episodes.append(Episode(float(ep_ret[b]), int(ep_len[b]), self._designs[b],
-                                            bool(terminated[b])))
+                    episodes.append(Episode(float(ep_ret[b]), int(ep_len[b]), self._designs[b], bool(terminated[b])))
                 ep_ret[ended], ep_len[ended] = 0.0, 0
                 last[ended] = -1
+                if not keeps_starting(buf.count, self.batch_size):
+                    running[ended] = False  # the rule: no new episode; the env idles until the batch ends
+                    continue
                 new = self._assign(ended.tolist(), point, point_vec, buf, last)
                 replace: list[sd.DesignGraph | None] = [None] * B
+                reset = np.zeros(B, dtype=bool)
+                reset[ended] = True
                 for b, D in zip(ended, new):
                     self._designs[b] = replace[b] = D
-                obs, _ = self.venv.reset(options={"designs": replace, "reset_mask": done})
-            # the batch ends: every running episode is cut and bootstrapped from its current state
-            running = np.flatnonzero(last >= 0)
-            buf.bootstrap_index.extend(last[running].tolist())
-            buf.bootstrap_states.append(control_states(obs, self._slots, point_vec)[torch.from_numpy(running)])
-        return self._finish(buf, episodes, ep_ret[running].tolist(), point, env_steps)
+                obs, _ = self.venv.reset(options={"designs": replace, "reset_mask": reset})
+            buf.bootstrap_states.append(st[:0])  # the bootstrap states' layout where no episode was truncated
+        return self._finish(buf, episodes, point, env_steps)
 
-    def _finish(self, buf: _TransitionBuffer, episodes: list[Episode], cut_returns: list[float], point: sd.Point,
-                env_steps: int) -> RolloutBatch:
+    def _finish(self, buf: _TransitionBuffer, episodes: list[Episode], point: sd.Point, env_steps: int,
+                ) -> RolloutBatch:
         N = buf.count
         next_index = np.full(N, -1, dtype=np.int64)
         links = np.concatenate(buf.links)
@@ -342,9 +419,8 @@ class Sampler:
             states=PolicyInput.cat(buf.states), actions=torch.cat(buf.actions), design_actions=buf.design_actions,
             designs=buf.designs, log_prob=torch.cat(buf.log_prob), rewards=np.concatenate(buf.rewards),
             next_index=next_index, terminated=terminated, bootstrap_index=np.array(buf.bootstrap_index, dtype=np.int64),
-            bootstrap_states=PolicyInput.cat(buf.bootstrap_states), episodes=episodes, cut_returns=cut_returns,
-            built=buf.built, point=point, env_steps=env_steps,
-            design_steps=N - env_steps,
+            bootstrap_states=PolicyInput.cat(buf.bootstrap_states), episodes=episodes, built=buf.built, point=point,
+            env_steps=env_steps, design_steps=N - env_steps,
         )
 
     def close(self) -> None:

@@ -15,8 +15,9 @@ for one iteration: its value is the mean return of that iteration's own batch, s
 rollout, and every step spent evaluating candidates (the exploration of unvisited neighbours included) is a
 training step counted in ``total_steps``. The metrics give ``env_steps`` and ``design_steps`` separately.
 
-**The search's value of a batch** is the mean return of the episodes that finished inside it; if none did (a batch
-shorter than an episode), the mean partial return of the cut episodes.
+**The search's value of a batch** is the mean return of its episodes, every one complete (the sampler's rule, see
+:mod:`sard.sampler`); the metrics give the batch's real size (``batch_transitions``) and the rollout workers
+replaced during it (``workers_replaced``, :mod:`sard.workers`).
 
 **A run directory** (``--out``) holds ``config.toml``, ``metrics.jsonl`` (one JSON object per iteration),
 ``checkpoint.pt`` (replaced atomically: written to a temporary file, loaded back, then ``os.replace``; every file
@@ -63,7 +64,7 @@ from . import robots, tasks
 from .config import TrainConfig, load_toml, save_toml
 from .policies import NODE_INPUT_DIM, Agent, point_features
 from .ppo import gae, make_optimiser, ppo_update, rollout_values
-from .sampler import Sampler
+from .workers import learner_threads, make_sampler
 
 __all__ = ["CHECKPOINT_FORMAT", "Best", "load_checkpoint", "main", "make_agent", "make_search", "save_checkpoint",
            "task_global_dim", "train"]
@@ -250,7 +251,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
         raise TypeError(f"cfg must be a TrainConfig, got {type(cfg).__name__}")
     out = Path(out)
     state = _prepare_out(cfg, out, resume)
-    torch.set_num_threads(cfg.threads)
+    torch.set_num_threads(learner_threads(cfg))
     agent = make_agent(cfg)
     optimiser = make_optimiser(agent, cfg)
     search = make_search(cfg)
@@ -262,7 +263,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
         search.load_state_dict(state["search"])
         iteration, env_steps, design_steps = state["iteration"], state["env_steps"], state["design_steps"]
         best = None if state["best"] is None else Best.from_dict(state["best"])
-    sampler = Sampler(cfg, agent)
+    sampler = make_sampler(cfg, agent)
     writer = _open_tensorboard(out)
     bar = _Progress(cfg.timesteps, env_steps + design_steps, progress)
     records = []
@@ -280,7 +281,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
                            boot, cfg.gamma, cfg.gae_lambda)
             stats = ppo_update(agent, optimiser, rollout, adv, ret, cfg)
             t2 = time.perf_counter()
-            returns = [e.ret for e in rollout.episodes] or rollout.cut_returns
+            returns = [e.ret for e in rollout.episodes]
             mean_return = float(np.mean(returns))
             search.report(point, mean_return)
             next_point = search.step()
@@ -294,6 +295,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
                 "iteration": iteration, "point": point.name, "next_point": next_point.name,
                 "total_steps": env_steps + design_steps, "env_steps": env_steps, "design_steps": design_steps,
                 "batch_env_steps": rollout.env_steps, "batch_design_steps": rollout.design_steps,
+                "batch_transitions": len(rollout), "workers_replaced": list(sampler.replaced),
                 "episodes": len(rollout.episodes), "mean_return": mean_return,
                 "max_return": float(max(returns)), "mean_length": float(np.mean([e.length for e in rollout.episodes]))
                 if rollout.episodes else None,
@@ -348,12 +350,15 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="run directory (default runs/<task>-<symmetry>-s<seed>)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its checkpoint")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--backend", choices=("local", "ray"), help="where rollout workers run (sard.workers)")
+    p.add_argument("--workers", type=int, help="rollout workers (processes or Ray actors)")
+    p.add_argument("--ray-address", dest="ray_address", help="an existing Ray cluster (default: start a local one)")
     return p
 
 
 def _config_from_args(args: argparse.Namespace) -> TrainConfig:
-    overrides = {k: getattr(args, k) for k in ("task", "timesteps", "seed", "symmetry", "K", "unstructured", "design")
-                 if getattr(args, k) is not None}
+    overrides = {k: getattr(args, k) for k in ("task", "timesteps", "seed", "symmetry", "K", "unstructured", "design",
+                                               "backend", "workers", "ray_address") if getattr(args, k) is not None}
     if args.resume:
         if args.out is None:
             raise ValueError("--resume needs --out, the run directory to continue")

@@ -11,6 +11,10 @@ design's limbs are ignored.
 
 Autoreset: ``NEXT_STEP`` (gymnasium's default): the step after an episode ends resets that sub-environment and
 returns its first observation with reward 0 and ``terminated = truncated = False``.
+
+``step(actions, active=mask)`` steps only the sub-environments where ``mask`` is true (the sampler's idle
+environments, whose episode ended once the batch was full, cost nothing); the others keep their state and return
+reward 0, ``terminated = truncated = False`` and their last observation.
 """
 
 from __future__ import annotations
@@ -138,23 +142,28 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
             self._autoreset[b] = False
         return self._observe(), {}
 
-    def step(self, actions: Any) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray, dict]:
+    def step(self, actions: Any, active: np.ndarray | None = None,
+             ) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray, dict]:
+        """Step the sub-environments (those where ``active`` is true, default all; see the module docstring)."""
         actions = np.asarray(actions, dtype=np.float64)
         if actions.shape != self.action_space.shape:
             raise ValueError(f"actions must have shape {self.action_space.shape}, got {actions.shape}")
+        active = np.ones(self.num_envs, dtype=bool) if active is None else np.asarray(active, dtype=bool)
+        if active.shape != (self.num_envs,):
+            raise ValueError(f"active must be a bool mask of shape ({self.num_envs},), got shape {active.shape}")
         rewards = np.zeros(self.num_envs)
         terminated = np.zeros(self.num_envs, dtype=bool)
         truncated = np.zeros(self.num_envs, dtype=bool)
-        infos: list[dict[str, Any]] = []
-        for b, env in enumerate(self.envs):
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        for b in np.flatnonzero(active).tolist():
+            env = self.envs[b]
             if self._autoreset[b]:
                 env.reset_state()
-                infos.append({})
+                self._autoreset[b] = False
                 continue
-            rewards[b], terminated[b], truncated[b], info = env.advance(actions[b, : env.action_space.shape[0]])
-            infos.append(info)
-        self._autoreset = terminated | truncated
-        return self._observe(), rewards, terminated, truncated, self._merge(infos)
+            rewards[b], terminated[b], truncated[b], infos[b] = env.advance(actions[b, : env.action_space.shape[0]])
+            self._autoreset[b] = terminated[b] or truncated[b]
+        return self._observe(active), rewards, terminated, truncated, self._merge(infos)
 
     def _merge(self, infos: list[dict[str, Any]]) -> dict[str, np.ndarray]:
         out: dict[str, np.ndarray] = {}
@@ -165,13 +174,14 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
             out[f"_{key}"] = present
         return out
 
-    def _observe(self) -> dict[str, np.ndarray]:
+    def _observe(self, active: np.ndarray | None = None) -> dict[str, np.ndarray]:
         buffers = self._buffers
-        for b, env in enumerate(self.envs):
-            buffers.gather(b, env.robot, env.data)
+        envs = range(self.num_envs) if active is None else np.flatnonzero(active).tolist()
+        for b in envs:
+            buffers.gather(b, self.envs[b].robot, self.envs[b].data)
         nodes, torso = buffers.assemble()
-        for b, env in enumerate(self.envs):
-            self._global[b] = env.global_features(torso[b])
+        for b in envs:
+            self._global[b] = self.envs[b].global_features(torso[b])
         return {
             "nodes": np.clip(nodes, -OBS_LIMIT, OBS_LIMIT).astype(np.float32),
             "global": np.clip(self._global, -OBS_LIMIT, OBS_LIMIT).astype(np.float32),
