@@ -34,9 +34,15 @@ skipped (a ``sard-nge`` run: whose NGE checkpoint does); one with a checkpoint s
 (``resume=True``); the rest start fresh. Each run directory also
 holds ``experiment.json`` (method, task, seed), which :mod:`sard.report` reads to group runs.
 
+**On a cluster.** :func:`run_grid` takes any ``concurrent.futures.Executor`` (as the NGE adapter does): a Dask
+``Client(...).get_executor()``, :class:`sard.ray_backend.RayExecutor` (``--ray`` on the command line, ``--ray-address``
+for an existing cluster) or a process pool. Each run is one call of :func:`run_one` wherever it lands; it reads and
+writes only its own run directory (which must be on a file system the workers share), so a run interrupted on one
+node resumes from its checkpoint on another, and the run files are those of the serial grid.
+
 Command line::
 
-    python -m sard.experiments grid.toml [--workers 2] [--no-report]
+    python -m sard.experiments grid.toml [--workers 2] [--ray [--ray-address ADDRESS]] [--no-report]
 
 Examples
 --------
@@ -54,7 +60,7 @@ import sys
 import time
 import tomllib
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -318,8 +324,10 @@ def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
             "seconds": time.perf_counter() - t0}
 
 
-def run_grid(grid: Grid, workers: int | None = None, progress: bool = True) -> list[dict[str, Any]]:
-    """Run every run of ``grid`` (in sequence, or in ``workers`` spawned processes), skipping finished ones.
+def run_grid(grid: Grid, workers: int | None = None, progress: bool = True, executor: Executor | None = None,
+             ) -> list[dict[str, Any]]:
+    """Run every run of ``grid`` (in sequence, in ``workers`` spawned processes, or on ``executor``), skipping
+    finished ones.
 
     Parameters
     ----------
@@ -328,6 +336,8 @@ def run_grid(grid: Grid, workers: int | None = None, progress: bool = True) -> l
         Overrides ``grid.workers``.
     progress : bool
         Print one line per finished run.
+    executor : concurrent.futures.Executor, optional
+        Where to run the runs (module docstring: Dask, Ray, a pool); ``workers`` is then unused.
 
     Returns
     -------
@@ -345,17 +355,26 @@ def run_grid(grid: Grid, workers: int | None = None, progress: bool = True) -> l
                   f"{r['out']}", flush=True)
 
     results: list[dict[str, Any]] = []
-    if workers == 1:
+    if executor is None and workers == 1:
         for spec in specs:
             results.append(run_one(spec))
             report(results[-1])
         return results
+    if executor is not None:
+        return _run_on(executor, specs, report)
     # spawn: a fresh interpreter per worker (torch and MuJoCo are not fork-safe once initialised)
     with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = [pool.submit(run_one, spec) for spec in specs]
-        for fut in futures:
-            results.append(fut.result())
-            report(results[-1])
+        return _run_on(pool, specs, report)
+
+
+def _run_on(executor: Executor, specs: Sequence[RunSpec], report: Any) -> list[dict[str, Any]]:
+    """:func:`run_one` of every spec on ``executor``; the results in ``specs`` order."""
+    if not isinstance(executor, Executor):
+        raise TypeError(f"executor must be a concurrent.futures.Executor, got {type(executor).__name__}")
+    results = []
+    for fut in [executor.submit(run_one, spec) for spec in specs]:
+        results.append(fut.result())
+        report(results[-1])
     return results
 
 
@@ -365,10 +384,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("grid", type=Path, help="the grid TOML file")
     p.add_argument("--workers", type=int, help="parallel processes (default: the file's, else 1)")
     p.add_argument("--no-report", action="store_true", help="do not write the report (<out>/report)")
+    p.add_argument("--ray", action="store_true", help="run the runs as Ray tasks (the cluster extra)")
+    p.add_argument("--ray-address", default="", help="with --ray: an existing cluster (default: a local one)")
     args = p.parse_args(argv)
     try:
         grid = load_grid(args.grid)
-        run_grid(grid, workers=args.workers)
+        executor = None
+        if args.ray:
+            from .ray_backend import RayExecutor
+
+            executor = RayExecutor(args.ray_address)
+        run_grid(grid, workers=args.workers, executor=executor)
     except (ValueError, FileNotFoundError, TypeError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
