@@ -15,7 +15,7 @@ PIP := $(PY) -m pip --disable-pip-version-check -q
 $(VENV)/.installed: pyproject.toml Makefile
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install "$(TORCH_SPEC)"
-	$(PIP) install -e ".[dev,torch,docs,mujoco,train]"
+	$(PIP) install -e ".[dev,torch,docs,mujoco,train,cluster]"
 	touch $@
 
 install: $(VENV)/.installed

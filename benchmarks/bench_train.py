@@ -1,134 +1,148 @@
-"""Benchmark of the training pipeline (examples/sard: sampler, PPO update, the SARD loop), each stage against a
-baseline measured in the same run, on LocomotionFlat, float32, one torch thread.
+"""Benchmark of the training pipeline (examples/sard) on LocomotionFlat: the old configuration (one process, one
+torch thread: ``workers = 1, threads = 1``) against the new default (``workers = 2`` rollout worker processes, the
+learner's ``threads``), measured in the same run, with the ratios.
 
 Run from the repository root::
 
-    PYTHONPATH=examples .venv/bin/python benchmarks/bench_train.py [--quick]
+    PYTHONPATH=examples .venv/bin/python benchmarks/bench_train.py [--repeat 2] [--scaling] [--ray]
 
-Stages and the figures printed (issue 8's targets in brackets):
+Figures (issue 14's targets in brackets):
 
-1. bare vectorised env: ``SardVectorEnv.step`` with random actions on the sampled designs (no policy), env steps/s;
-2. sampling with the policy in the loop (``Sampler.collect``, 32 and 64 envs, one batched forward per step, design
-   steps and redesigns included), env steps/s [>= 5,000] and its ratio to stage 1;
-3. one PPO epoch (``ppo_update``) against the bare forward + backward of the same networks on the same minibatches
-   (each tower's forward on its rows, value forward, backward of a scalar), seconds and ratio [<= 1.5];
-4. end to end (``train``: sampling, GAE, updates, metrics, checkpoints): the CPU default for 3 iterations and the
-   paper's Table 5 settings for 1 iteration (50,000 steps, 10 epochs), transitions/s [>= 1,500 and >= 390].
+1. sampling with the policy in the loop (the sampler's ``collect`` of a CPU-default batch, 32 envs, design steps and
+   redesigns included, every episode finished), env steps/s of each configuration and the ratio [>= 5,000 env
+   steps/s];
+2. one PPO update (values, GAE, ``epochs`` epochs) of the same batch, seconds and the ratio;
+3. end to end (``train``, 3 iterations of the CPU default: sampling, updates, metrics, checkpoints), transitions/s
+   and the ratio [>= 2x];
+4. ``--scaling``: sampling with 1 and 2 local workers (and ``--ray``: 1 and 2 Ray actors on a local cluster), env
+   steps/s and the efficiency (rate / (workers x the one-worker rate)); the bytes sent per iteration (weights to
+   every worker, the batch back) and the time of one weight broadcast (``ray.put`` of the state dict).
+
+Each figure is the best of ``--repeat`` measurements (the machine may be shared: the load average is printed).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import pickle
 import tempfile
 import time
 
-import numpy as np
 import torch
 
+import symdesign as sd
 from sard.config import TrainConfig
-from sard.policies import Stage, adjacency
 from sard.ppo import gae, make_optimiser, ppo_update, rollout_values
-from sard.sampler import RolloutBatch, Sampler
-from sard.train import make_agent, make_search, train
+from sard.sampler import RolloutBatch
+from sard.train import make_agent, train
+from sard.workers import make_sampler
+
+OLD = {"workers": 1, "threads": 1}
 
 
-def bare_env(sampler: Sampler, ticks: int) -> float:
-    """Env steps/s of the sampler's vectorised env with random actions."""
-    venv = sampler.venv
-    venv.reset(seed=0)
-    rng = np.random.default_rng(0)
-    actions = rng.uniform(-1, 1, (ticks, *venv.action_space.shape))
-    t = time.perf_counter()
-    for a in actions:
-        venv.step(a)
-    return ticks * venv.num_envs / (time.perf_counter() - t)
+def load() -> str:
+    return "load average " + ", ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
-def sampling(cfg: TrainConfig) -> tuple[Sampler, RolloutBatch, float, float]:
-    """Collect two batches (the first warms the compile cache up); env steps/s and transitions/s of the second."""
-    agent = make_agent(cfg)
-    sampler = Sampler(cfg, agent)
-    point = make_search(cfg).current
-    sampler.collect(point, seed=0)
-    t = time.perf_counter()
-    rollout = sampler.collect(point, seed=1)
-    dt = time.perf_counter() - t
-    return sampler, rollout, rollout.env_steps / dt, len(rollout) / dt
+def sampling(cfg: TrainConfig, repeat: int) -> tuple[float, RolloutBatch]:
+    """Best env steps/s of ``repeat`` batches (after one warm-up batch) and the last batch."""
+    sampler = make_sampler(cfg, make_agent(cfg))
+    point = sd.Dihedral(cfg.n).trivial
+    try:
+        sampler.collect(point, seed=0)
+        best = 0.0
+        for i in range(repeat):
+            t = time.perf_counter()
+            batch = sampler.collect(point, seed=1 + i)
+            best = max(best, batch.env_steps / (time.perf_counter() - t))
+    finally:
+        sampler.close()
+    return best, batch
 
 
-def bare_forward_backward(sampler: Sampler, rollout: RolloutBatch, perm: torch.Tensor, size: int) -> float:
-    """Seconds for the towers' forward + backward over the minibatches of ``perm`` (no PPO, no symmetry maps)."""
-    agent = sampler.agent
-    towers = {Stage.CONTROL: agent.control_tower, Stage.SKELETON: agent.skeleton_tower,
-              Stage.ATTRIBUTE: agent.attribute_tower}
-    t = time.perf_counter()
-    for k in range(0, len(perm), size):
-        states = rollout.states[perm[k:k + size]]
-        loss = agent.value(states).sum()
-        for stage, tower in towers.items():
-            st = states[torch.nonzero(states.stage == stage).squeeze(1)]
-            if len(st):
-                loss = loss + tower(agent.inputs(st), adjacency(st)).sum()
-        agent.zero_grad()
-        loss.backward()
-    return time.perf_counter() - t
+def update(cfg: TrainConfig, batch: RolloutBatch, threads: int, repeat: int) -> float:
+    """Best seconds of one PPO update (values, GAE, ``cfg.epochs`` epochs) of ``batch`` with ``threads``."""
+    before = torch.get_num_threads()
+    torch.set_num_threads(threads)
+    best = float("inf")
+    try:
+        for _ in range(repeat):
+            agent = make_agent(cfg)
+            optimiser = make_optimiser(agent, cfg)
+            torch.manual_seed(0)
+            t = time.perf_counter()
+            values, boot = rollout_values(agent, batch)
+            adv, ret = gae(batch.rewards, values, batch.next_index, batch.terminated, batch.bootstrap_index, boot,
+                           cfg.gamma, cfg.gae_lambda)
+            ppo_update(agent, optimiser, batch, adv, ret, cfg)
+            best = min(best, time.perf_counter() - t)
+    finally:
+        torch.set_num_threads(before)
+    return best
 
 
-def update_vs_bare(cfg: TrainConfig, sampler: Sampler, rollout: RolloutBatch) -> tuple[float, float]:
-    """One PPO epoch and the bare passes on the same minibatches (the same permutation)."""
-    agent = sampler.agent
-    values, boot = rollout_values(agent, rollout)
-    adv, ret = gae(rollout.rewards, values, rollout.next_index, rollout.terminated, rollout.bootstrap_index, boot,
-                   cfg.gamma, cfg.gae_lambda)
-    one = TrainConfig(**{**cfg.to_dict(), "epochs": 1, "gnn": cfg.gnn, "jsmlp": cfg.jsmlp})
-    optimiser = make_optimiser(agent, one)
-    torch.manual_seed(0)
-    perm = torch.randperm(len(rollout))
-    bare_forward_backward(sampler, rollout, perm, cfg.minibatch_size)  # warm-up
-    bare = bare_forward_backward(sampler, rollout, perm, cfg.minibatch_size)
-    torch.manual_seed(0)
-    t = time.perf_counter()
-    rv = rollout_values(agent, rollout)
-    gae(rollout.rewards, rv[0], rollout.next_index, rollout.terminated, rollout.bootstrap_index, rv[1], cfg.gamma,
-        cfg.gae_lambda)
-    ppo_update(agent, optimiser, rollout, adv, ret, one)
-    return time.perf_counter() - t, bare
+def end_to_end(cfg: TrainConfig, repeat: int) -> float:
+    """Best transitions/s of ``train`` over a whole run (wall clock from its first iteration)."""
+    best = 0.0
+    for _ in range(repeat):
+        with tempfile.TemporaryDirectory() as out:
+            records = train(cfg, out, progress=False)
+        best = max(best, records[-1]["total_steps"] / records[-1]["wall_seconds"])
+    return best
 
 
-def end_to_end(cfg: TrainConfig) -> float:
-    """Transitions/s of ``train`` over the whole run (wall clock, setup excluded)."""
-    with tempfile.TemporaryDirectory() as out:
-        records = train(cfg, out, progress=False)
-    return records[-1]["total_steps"] / records[-1]["wall_seconds"]
+def scaling(base: TrainConfig, repeat: int, ray_too: bool) -> None:
+    """Sampling env steps/s with 1 and 2 workers per backend, the efficiency, bytes and broadcast time."""
+    rows = [("local", 1), ("local", 2)] + ([("ray", 1), ("ray", 2)] if ray_too else [])
+    one: dict[str, float] = {}
+    for backend, workers in rows:
+        cfg = TrainConfig(**{**base.to_dict(), "backend": backend, "workers": workers, "gnn": base.gnn,
+                             "jsmlp": base.jsmlp})
+        rate, batch = sampling(cfg, repeat)
+        one.setdefault(backend, rate)
+        print(f"[scaling] {backend:5s} {workers} worker(s): {rate:7,.0f} env steps/s, efficiency "
+              f"{rate / (workers * one[backend]):.2f}  ({load()})", flush=True)
+    state = make_agent(base).state_dict()
+    weights = len(pickle.dumps(state))
+    print(f"[scaling] per iteration: weights {weights / 1e6:.2f} MB to every worker, the batch back "
+          f"{len(pickle.dumps(batch)) / 1e6:.2f} MB ({len(batch)} transitions)")
+    if ray_too:
+        import ray
+
+        t = time.perf_counter()
+        for _ in range(10):
+            ray.put(state)
+        print(f"[scaling] one weight broadcast (ray.put of the state dict): {(time.perf_counter() - t) / 10 * 1e3:.1f} "
+              f"ms")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--quick", action="store_true", help="skip the Table 5 end-to-end run")
+    parser.add_argument("--repeat", type=int, default=2, help="measurements per figure (the best is printed)")
+    parser.add_argument("--scaling", action="store_true", help="also the scaling table (1 and 2 workers)")
+    parser.add_argument("--ray", action="store_true", help="with --scaling: Ray actors too (the cluster extra)")
     args = parser.parse_args()
-    torch.set_num_threads(1)
-    cpu = TrainConfig()
-    print(f"CPU default: {cpu.num_envs} envs, batch {cpu.batch_size}, minibatch {cpu.minibatch_size}, "
-          f"{cpu.epochs} epochs, episodes of {cpu.max_episode_steps} steps; torch threads 1")
-    for envs in (32, 64):
-        cfg = TrainConfig(num_envs=envs)
-        sampler, rollout, env_rate, rate = sampling(cfg)
-        bare = bare_env(sampler, 200)
-        print(f"[sampling {envs} envs] policy in the loop {env_rate:,.0f} env steps/s ({rate:,.0f} transitions/s, "
-              f"{rollout.design_steps} of {len(rollout)} design steps, {len(rollout.episodes)} episodes); bare "
-              f"vectorised env {bare:,.0f} env steps/s; ratio {env_rate / bare:.2f}  [target >= 5,000]")
-        if envs == 32:
-            upd, bare_fb = update_vs_bare(cfg, sampler, rollout)
-            print(f"[update] one PPO epoch over {len(rollout)} transitions in minibatches of {cfg.minibatch_size}: "
-                  f"{upd:.2f} s (values + GAE + update); bare forward + backward {bare_fb:.2f} s; ratio "
-                  f"{upd / bare_fb:.2f}  [target <= 1.5]")
-        sampler.close()
-    rate = end_to_end(TrainConfig(timesteps=3 * cpu.batch_size))
-    print(f"[end to end, CPU default, 3 iterations] {rate:,.0f} transitions/s  [target >= 1,500]")
-    if not args.quick:
-        rate = end_to_end(TrainConfig.paper(timesteps=50_000))
-        print(f"[end to end, Table 5, 1 iteration of 50,000 steps, 10 epochs] {rate:,.0f} transitions/s  "
-              f"[target >= 390]")
+    new = TrainConfig()
+    old = TrainConfig(**OLD)
+    threads = new.threads or os.cpu_count() or 1
+    print(f"CPU default: {new.num_envs} envs, batch {new.batch_size}, minibatch {new.minibatch_size}, {new.epochs} "
+          f"epochs; old: 1 process, 1 thread; new: {new.workers} rollout workers, {threads} learner thread(s); "
+          f"{os.cpu_count()} CPUs, {load()}", flush=True)
+    s_old, batch = sampling(old, args.repeat)
+    s_new, _ = sampling(new, args.repeat)
+    print(f"[sampling] old {s_old:,.0f} env steps/s, new {s_new:,.0f} env steps/s; ratio {s_new / s_old:.2f}  "
+          f"[target >= 5,000]  ({load()})", flush=True)
+    u_old, u_new = update(old, batch, 1, args.repeat), update(new, batch, threads, args.repeat)
+    print(f"[update] one PPO update of {len(batch)} transitions: old {u_old:.2f} s, new {u_new:.2f} s; ratio "
+          f"{u_old / u_new:.2f}  ({load()})", flush=True)
+    iterations = 3 * new.batch_size
+    e_old = end_to_end(TrainConfig(**OLD, timesteps=iterations), args.repeat)
+    e_new = end_to_end(TrainConfig(timesteps=iterations), args.repeat)
+    print(f"[end to end, 3 iterations] old {e_old:,.0f} transitions/s, new {e_new:,.0f} transitions/s; ratio "
+          f"{e_new / e_old:.2f}  [target >= 2]  ({load()})", flush=True)
+    if args.scaling:
+        scaling(new, args.repeat, args.ray)
 
 
 if __name__ == "__main__":

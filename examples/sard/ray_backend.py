@@ -7,10 +7,10 @@ slice of the environments and a policy copy). Each iteration the learner puts it
 (``ray.put``), every actor collects its share with them, and the learner gathers the shares and concatenates them
 in worker order: the same batch as the local backend with as many workers (:mod:`sard.workers`).
 
-**Worker failure.** An actor that dies (its node lost, its process killed) is replaced by a new actor with the same
-index, which collects the dead one's share again with the same weights and seed; the batch is the one the dead
-actor would have returned. The run goes on; the replacement is logged (logger ``sard.ray_backend``, warning) and
-listed in the iteration's ``workers_replaced`` metric.
+**Worker failure.** An actor that dies (its node lost, its process killed, by Ray's memory monitor too) is
+replaced by a new actor with the same index, which collects the dead one's share again with the same weights and
+seed; the batch is the one the dead actor would have returned. The run goes on; the replacement is logged (logger
+``sard.ray_backend``, warning) and listed in the iteration's ``workers_replaced`` metric.
 
 :func:`init` connects to the cluster at an address, or starts a local one (``ray.init()``) where none is given, and
 ships the ``sard`` package to the workers (``runtime_env`` ``py_modules``); ``symdesign`` must be installed on
@@ -28,7 +28,7 @@ from typing import Any
 
 import ray
 import torch
-from ray.exceptions import RayActorError
+from ray.exceptions import OutOfMemoryError, RayActorError
 
 import symdesign as sd
 
@@ -100,7 +100,7 @@ class RaySampler:
                 try:
                     parts.append(ray.get(ref))
                     break
-                except RayActorError as exc:
+                except (RayActorError, OutOfMemoryError) as exc:  # the actor or its process died
                     log.warning("rollout worker %d died (%s); replaced it and resampled its share", i,
                                 type(exc).__name__)
                     self.replaced.append(i)

@@ -1,0 +1,179 @@
+"""Rollout workers (sard.workers): worker processes give the in-process workers' batch, runs are reproducible for a
+seed and a worker count, and the experiment grid runs on any Executor (a Dask LocalCluster here)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+import symdesign as sd
+from sard.config import TrainConfig
+from sard.experiments import Grid, run_grid
+from sard.sampler import RolloutBatch
+from sard.train import _TIMING_KEYS, load_checkpoint, make_agent, train
+from sard.workers import ProcessSampler, RolloutWorker, split, worker_seeds
+
+TINY = dict(num_envs=4, batch_size=240, minibatch_size=80, max_episode_steps=30, epochs=2, timesteps=480,
+            gnn=(16,), jsmlp=(16,))
+
+
+def assert_same_batch(a: RolloutBatch, b: RolloutBatch) -> None:
+    assert len(a) == len(b) and a.env_steps == b.env_steps and a.design_steps == b.design_steps
+    for name in ("nodes", "global_features", "mask", "edges", "stage", "point"):
+        assert torch.equal(getattr(a.states, name), getattr(b.states, name)), name
+    assert torch.equal(a.actions, b.actions) and torch.equal(a.log_prob, b.log_prob)
+    for name in ("rewards", "next_index", "terminated", "bootstrap_index"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    assert [(e.ret, e.length, e.terminated) for e in a.episodes] == [(e.ret, e.length, e.terminated)
+                                                                     for e in b.episodes]
+    assert sorted(a.design_actions) == sorted(b.design_actions)
+    assert all(torch.equal(a.design_actions[k], b.design_actions[k]) for k in a.design_actions)
+
+
+def strip(records: list[dict]) -> list[dict]:
+    return [{k: v for k, v in r.items() if k not in _TIMING_KEYS} for r in records]
+
+
+def test_shares_and_seeds() -> None:
+    assert split(240, 2) == [120, 120] and sum(split(8193, 3)) == 8193
+    assert worker_seeds(0, 2) != worker_seeds(1, 2) and worker_seeds(0, 2)[0] != worker_seeds(0, 3)[0]
+    with pytest.raises(ValueError, match="workers"):
+        TrainConfig(num_envs=2, batch_size=60, minibatch_size=60, workers=3)
+    with pytest.raises(ValueError, match="backend"):
+        TrainConfig(backend="spark")
+
+
+def test_worker_processes_give_the_batch_of_in_process_workers() -> None:
+    cfg = TrainConfig(**TINY)
+    agent = make_agent(cfg)
+    point = sd.Dihedral(4).subgroup("K_0")
+    sampler = ProcessSampler(cfg, agent, workers=2)
+    try:
+        remote = sampler.collect(point, seed=3)
+    finally:
+        sampler.close()
+    parts = []
+    for i in range(2):
+        worker = RolloutWorker(cfg, agent, i, 2)
+        parts.append(worker.collect(None, sd.point_to_dict(point), seed=3))
+        worker.close()
+    assert_same_batch(remote, RolloutBatch.cat(parts))
+    assert remote.point == point and len(remote) >= cfg.batch_size
+    assert all(len(p) >= 120 for p in parts) and len(remote.built) == len(remote.episodes)
+
+
+def test_a_run_is_reproducible_for_a_seed_and_a_worker_count(tmp_path: Path) -> None:
+    cfg = TrainConfig(**TINY, workers=2)
+    a = train(cfg, tmp_path / "a", progress=False)
+    b = train(cfg, tmp_path / "b", progress=False)
+    assert len(a) == 2 and strip(a) == strip(b)
+    wa, wb = (load_checkpoint(tmp_path / x / "checkpoint.pt")["agent"] for x in ("a", "b"))
+    assert all(torch.equal(wa[k], wb[k]) for k in wa)
+    one = train(TrainConfig(**TINY, workers=1), tmp_path / "one", progress=False)
+    assert strip(one) != strip(a)  # another worker count: another (equally valid) run
+
+
+def grid(out: Path) -> Grid:
+    return Grid(("sard",), ("LocomotionFlat",), (0, 1), out, config={**TINY, "gnn": [16], "jsmlp": [16]})
+
+
+def run_files(root: Path) -> dict[str, object]:
+    """Every run file of a grid, the timing fields of the metrics and the checkpoint's bytes left out."""
+    out: dict[str, object] = {}
+    for path in sorted(root.rglob("*")):
+        rel = path.relative_to(root).as_posix()
+        if path.is_dir() or "tensorboard" in rel:
+            continue
+        if path.name == "metrics.jsonl":
+            out[rel] = strip([json.loads(ln) for ln in path.read_text().splitlines()])
+        elif path.name == "checkpoint.pt":
+            out[rel] = {k: v.tolist() for k, v in load_checkpoint(path)["agent"].items()}
+        else:
+            out[rel] = path.read_bytes()
+    return out
+
+
+@pytest.fixture(scope="module")
+def serial_grid(tmp_path_factory: pytest.TempPathFactory) -> dict[str, object]:
+    root = tmp_path_factory.mktemp("serial")
+    run_grid(grid(root), progress=False)
+    return run_files(root)
+
+
+def test_the_grid_on_a_dask_cluster_writes_the_serial_grid_files(serial_grid, tmp_path: Path) -> None:
+    distributed = pytest.importorskip("distributed")
+    # one thread: runs sharing a process must not run at once (torch's global generator is per process)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        results = run_grid(grid(tmp_path), progress=False, executor=client.get_executor())
+    assert [r["action"] for r in results] == ["trained", "trained"]
+    assert run_files(tmp_path) == serial_grid
+
+
+# ----------------------------------------------------------------------------------------------- Ray
+@pytest.fixture(scope="module")
+def ray_cluster():
+    ray = pytest.importorskip("ray")  # the cluster extra
+    from sard import ray_backend
+
+    ray_backend.init(num_cpus=2)  # a local cluster, as ray.init() starts where no address is given
+    yield ray
+    ray.shutdown()
+
+
+def test_ray_actors_give_the_local_batch_and_a_killed_actor_is_replaced(ray_cluster) -> None:
+    from sard.ray_backend import RaySampler
+
+    cfg = TrainConfig(**TINY, workers=2)
+    agent = make_agent(cfg)
+    point = sd.Dihedral(4).subgroup("K_0")
+    local = ProcessSampler(cfg, agent, workers=2)
+    try:
+        expected = local.collect(point, seed=3)
+    finally:
+        local.close()
+    sampler = RaySampler(TrainConfig(**TINY, workers=2, backend="ray"), agent)
+    try:
+        assert_same_batch(sampler.collect(point, seed=3), expected)
+        assert sampler.replaced == []
+        weights, where, refs = sampler.dispatch(point, seed=3)
+        ray_cluster.kill(sampler.actors[0])  # mid-iteration: its share is in flight
+        assert_same_batch(sampler.gather(weights, where, 3, refs), expected)  # resampled: the batch is complete
+        assert sampler.replaced == [0]
+    finally:
+        sampler.close()
+
+
+def test_a_ray_run_equals_the_local_run_and_survives_a_killed_actor(ray_cluster, tmp_path: Path, monkeypatch,
+                                                                    caplog) -> None:
+    from sard.ray_backend import RaySampler
+
+    local = train(TrainConfig(**TINY, workers=2), tmp_path / "local", progress=False)
+    dispatch, calls = RaySampler.dispatch, []
+
+    def kill_in_the_second_iteration(self, point, seed):
+        out = dispatch(self, point, seed)
+        calls.append(seed)
+        if len(calls) == 2:
+            ray_cluster.kill(self.actors[1])
+        return out
+
+    monkeypatch.setattr(RaySampler, "dispatch", kill_in_the_second_iteration)
+    with caplog.at_level("WARNING", logger="sard.ray_backend"):
+        remote = train(TrainConfig(**TINY, workers=2, backend="ray"), tmp_path / "ray", progress=False)
+    assert [r["workers_replaced"] for r in remote] == [[], [1]]
+    assert "rollout worker 1 died" in caplog.text
+    assert remote[-1]["total_steps"] >= TINY["timesteps"]
+    assert strip([{**r, "workers_replaced": []} for r in remote]) == strip(local)
+
+
+def test_the_grid_on_a_ray_cluster_writes_the_serial_grid_files(ray_cluster, serial_grid, tmp_path: Path) -> None:
+    from sard.ray_backend import RayExecutor
+
+    results = run_grid(grid(tmp_path), progress=False, executor=RayExecutor())
+    assert [r["action"] for r in results] == ["trained", "trained"]
+    assert run_files(tmp_path) == serial_grid
