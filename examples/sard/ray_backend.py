@@ -2,7 +2,7 @@
 ``cluster`` extra: ``pip install "symdesign[cluster]"``). Only ``backend = "ray"`` and :class:`RayExecutor` import
 this module, so the core and the default pipeline never import Ray.
 
-:class:`RaySampler` starts ``workers`` actors, each a :class:`~sard.workers.RolloutWorker` (a vectorised env on its
+:class:`RaySampler` starts ``workers`` actors, each a :class:`~sard.sampler.RolloutWorker` (a vectorised env on its
 slice of the environments and a policy copy). Each iteration the learner puts its weights in the object store once
 (``ray.put``), every actor collects its share with them, and the learner gathers the shares and concatenates them
 in worker order: the same batch as the local backend with as many workers (:mod:`sard.workers`).
@@ -34,8 +34,7 @@ import symdesign as sd
 
 from .config import TrainConfig
 from .policies import Agent
-from .sampler import RolloutBatch
-from .workers import RolloutWorker
+from .sampler import RolloutBatch, RolloutWorker
 
 __all__ = ["RayExecutor", "RaySampler", "init"]
 
@@ -56,7 +55,7 @@ def init(address: str = "", num_cpus: int | None = None) -> None:
 
 @ray.remote(num_cpus=1)
 class _Actor(RolloutWorker):
-    """A :class:`~sard.workers.RolloutWorker` as a Ray actor, one torch thread."""
+    """A :class:`~sard.sampler.RolloutWorker` as a Ray actor, one torch thread."""
 
     def __init__(self, cfg: dict[str, Any], agent: Agent, index: int, workers: int) -> None:
         torch.set_num_threads(1)

@@ -60,7 +60,8 @@ from .policies import (
 )
 from .vec_env import SardVectorEnv
 
-__all__ = ["Episode", "RolloutBatch", "Sampler", "initial_design", "keeps_starting"]
+__all__ = ["Episode", "RolloutBatch", "RolloutWorker", "Sampler", "initial_design", "keeps_starting", "split",
+           "worker_seeds"]
 
 
 def initial_design(n: int) -> sd.DesignGraph:
@@ -428,3 +429,63 @@ class Sampler:
         if self.venv is not None:
             self.venv.close()
             self.venv = None
+
+
+def split(total: int, parts: int) -> list[int]:
+    """``total`` in ``parts`` near-equal shares, the larger first.
+
+    >>> split(32, 2), split(10, 3)
+    ([16, 16], [4, 3, 3])
+    """
+    total, parts = check_int(total, "total", low=0), check_int(parts, "parts", low=1)
+    q, r = divmod(total, parts)
+    return [q + (i < r) for i in range(parts)]
+
+
+def worker_seeds(seed: int, workers: int) -> list[tuple[int, int]]:
+    """Per worker, the torch seed of its sampling and the seed of its environments' resets.
+
+    >>> a = worker_seeds(7, 2); a == worker_seeds(7, 2), len(set(a))
+    (True, 2)
+    """
+    states = [np.random.SeedSequence([check_int(seed, "seed", low=0), i, workers]).generate_state(2)
+              for i in range(check_int(workers, "workers", low=1))]
+    return [(int(s[0]), int(s[1])) for s in states]
+
+
+class RolloutWorker:
+    """Worker ``index`` of ``workers``: a :class:`~sard.sampler.Sampler` on its slice of the environments, with
+    ``agent`` (its own copy, except in the learner's process).
+
+    Examples
+    --------
+    >>> from sard.train import make_agent
+    >>> cfg = TrainConfig(num_envs=2, batch_size=40, minibatch_size=40, max_episode_steps=10)
+    >>> w = RolloutWorker(cfg, make_agent(cfg), index=1, workers=2)
+    >>> batch = w.collect(None, sd.point_to_dict(sd.Dihedral(4).trivial), seed=0); w.close()
+    >>> len(batch) >= 20, w.sampler.num_envs
+    (True, 1)
+    """
+
+    def __init__(self, cfg: TrainConfig, agent: Agent, index: int, workers: int) -> None:
+        self.workers = check_int(workers, "workers", low=1)
+        self.index = check_int(index, "index", low=0, high=self.workers - 1)
+        if cfg.num_envs < self.workers:
+            raise ValueError(f"workers ({self.workers}) must be <= num_envs ({cfg.num_envs}): each worker steps at "
+                             f"least one environment")
+        self.sampler = Sampler(cfg, agent, num_envs=split(cfg.num_envs, self.workers)[self.index],
+                               batch_size=split(cfg.batch_size, self.workers)[self.index])
+
+    def collect(self, weights: dict[str, torch.Tensor] | None, point: dict[str, object], seed: int) -> RolloutBatch:
+        """Load ``weights`` (a state dict; ``None`` keeps the agent's) and collect this worker's share under
+        ``point`` (a :func:`symdesign.point_to_dict`) for the iteration seed ``seed``."""
+        if weights is not None:
+            self.sampler.agent.load_state_dict(weights)
+        torch_seed, env_seed = worker_seeds(seed, self.workers)[self.index]
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(torch_seed)
+            return self.sampler.collect(sd.point_from_dict(point), env_seed)
+
+    def close(self) -> None:
+        """Close the environments."""
+        self.sampler.close()

@@ -1,14 +1,15 @@
 """Rollout workers: one PPO batch collected by several samplers at once, each a slice of the environments with its
 own copy of the policy.
 
-Worker ``i`` of ``W`` runs a :class:`~sard.sampler.Sampler` on ``split(num_envs, W)[i]`` environments and
-collects ``split(batch_size, W)[i]`` transitions under the sampler's rule (every episode it starts finishes, so its
-share holds at least that many). Its randomness depends only on the iteration's seed and ``(i, W)``
-(:func:`worker_seeds`): torch's generator is seeded for the worker's sampling and restored afterwards, so the
-learner's own generator (the minibatch order) is untouched, and a batch is the same whether the worker runs in this
-process, in a local worker process or as a Ray actor (:mod:`sard.ray_backend`). The learner concatenates the shares
-in worker order (:meth:`~sard.sampler.RolloutBatch.cat`). With a fixed seed and the same worker count a run is
-reproducible; a different worker count gives a different (equally valid) batch.
+Worker ``i`` of ``W`` (a :class:`~sard.sampler.RolloutWorker`) runs a :class:`~sard.sampler.Sampler` on
+``split(num_envs, W)[i]`` environments and collects ``split(batch_size, W)[i]`` transitions under the sampler's rule
+(every episode it starts finishes, so its share holds at least that many). Its randomness depends only on the
+iteration's seed and ``(i, W)`` (:func:`~sard.sampler.worker_seeds`): torch's generator is seeded for the worker's
+sampling and restored afterwards, so the learner's own generator (the minibatch order) is untouched, and a batch is
+the same whether the worker runs in this process, in a local worker process or as a Ray actor
+(:mod:`sard.ray_backend`). The learner concatenates the shares in worker order
+(:meth:`~sard.sampler.RolloutBatch.cat`). With a fixed seed and the same worker count a run is reproducible; a
+different worker count gives a different (equally valid) batch.
 
 Backends (:func:`make_sampler`, from :attr:`~sard.config.TrainConfig.backend` and ``workers``):
 
@@ -31,7 +32,6 @@ import pickle
 from multiprocessing.connection import Connection
 from typing import Any, Protocol
 
-import numpy as np
 import torch
 
 import symdesign as sd
@@ -39,10 +39,9 @@ from symdesign.validation import check_int
 
 from .config import TrainConfig
 from .policies import Agent
-from .sampler import RolloutBatch, Sampler
+from .sampler import RolloutBatch, RolloutWorker
 
-__all__ = ["BatchSampler", "LocalSampler", "ProcessSampler", "RolloutWorker", "learner_threads", "make_sampler",
-           "split", "worker_seeds"]
+__all__ = ["BatchSampler", "LocalSampler", "ProcessSampler", "learner_threads", "make_sampler"]
 
 
 def learner_threads(cfg: TrainConfig) -> int:
@@ -52,66 +51,6 @@ def learner_threads(cfg: TrainConfig) -> int:
     (3, True)
     """
     return cfg.threads or os.cpu_count() or 1
-
-
-def split(total: int, parts: int) -> list[int]:
-    """``total`` in ``parts`` near-equal shares, the larger first.
-
-    >>> split(32, 2), split(10, 3)
-    ([16, 16], [4, 3, 3])
-    """
-    total, parts = check_int(total, "total", low=0), check_int(parts, "parts", low=1)
-    q, r = divmod(total, parts)
-    return [q + (i < r) for i in range(parts)]
-
-
-def worker_seeds(seed: int, workers: int) -> list[tuple[int, int]]:
-    """Per worker, the torch seed of its sampling and the seed of its environments' resets.
-
-    >>> a = worker_seeds(7, 2); a == worker_seeds(7, 2), len(set(a))
-    (True, 2)
-    """
-    states = [np.random.SeedSequence([check_int(seed, "seed", low=0), i, workers]).generate_state(2)
-              for i in range(check_int(workers, "workers", low=1))]
-    return [(int(s[0]), int(s[1])) for s in states]
-
-
-class RolloutWorker:
-    """Worker ``index`` of ``workers``: a :class:`~sard.sampler.Sampler` on its slice of the environments, with
-    ``agent`` (its own copy, except in the learner's process).
-
-    Examples
-    --------
-    >>> from sard.train import make_agent
-    >>> cfg = TrainConfig(num_envs=2, batch_size=40, minibatch_size=40, max_episode_steps=10)
-    >>> w = RolloutWorker(cfg, make_agent(cfg), index=1, workers=2)
-    >>> batch = w.collect(None, sd.point_to_dict(sd.Dihedral(4).trivial), seed=0); w.close()
-    >>> len(batch) >= 20, w.sampler.num_envs
-    (True, 1)
-    """
-
-    def __init__(self, cfg: TrainConfig, agent: Agent, index: int, workers: int) -> None:
-        self.workers = check_int(workers, "workers", low=1)
-        self.index = check_int(index, "index", low=0, high=self.workers - 1)
-        if cfg.num_envs < self.workers:
-            raise ValueError(f"workers ({self.workers}) must be <= num_envs ({cfg.num_envs}): each worker steps at "
-                             f"least one environment")
-        self.sampler = Sampler(cfg, agent, num_envs=split(cfg.num_envs, self.workers)[self.index],
-                               batch_size=split(cfg.batch_size, self.workers)[self.index])
-
-    def collect(self, weights: dict[str, torch.Tensor] | None, point: dict[str, object], seed: int) -> RolloutBatch:
-        """Load ``weights`` (a state dict; ``None`` keeps the agent's) and collect this worker's share under
-        ``point`` (a :func:`symdesign.point_to_dict`) for the iteration seed ``seed``."""
-        if weights is not None:
-            self.sampler.agent.load_state_dict(weights)
-        torch_seed, env_seed = worker_seeds(seed, self.workers)[self.index]
-        with torch.random.fork_rng(devices=[]):
-            torch.manual_seed(torch_seed)
-            return self.sampler.collect(sd.point_from_dict(point), env_seed)
-
-    def close(self) -> None:
-        """Close the environments."""
-        self.sampler.close()
 
 
 class BatchSampler(Protocol):
@@ -233,10 +172,7 @@ class ProcessSampler:
     """
 
     def __init__(self, cfg: TrainConfig, agent: Agent, workers: int) -> None:
-        self.workers = check_int(workers, "workers", low=1)
-        if cfg.num_envs < self.workers:
-            raise ValueError(f"workers ({self.workers}) must be <= num_envs ({cfg.num_envs}): each worker steps at "
-                             f"least one environment")
+        self.workers = check_int(workers, "workers", low=1, high=cfg.num_envs)
         self.agent = agent
         self.replaced: list[int] = []
         self.processes = _acquire(self.workers)

@@ -13,9 +13,9 @@ import torch
 import symdesign as sd
 from sard.config import TrainConfig
 from sard.experiments import Grid, run_grid
-from sard.sampler import RolloutBatch
+from sard.sampler import RolloutBatch, RolloutWorker, split, worker_seeds
 from sard.train import _TIMING_KEYS, load_checkpoint, make_agent, train
-from sard.workers import ProcessSampler, RolloutWorker, split, worker_seeds
+from sard.workers import ProcessSampler
 
 TINY = dict(num_envs=4, batch_size=240, minibatch_size=80, max_episode_steps=30, epochs=2, timesteps=480,
             gnn=(16,), jsmlp=(16,))
