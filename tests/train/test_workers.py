@@ -47,15 +47,20 @@ def test_shares_and_seeds() -> None:
         TrainConfig(backend="spark")
 
 
+def process_batch(cfg: TrainConfig, agent: object, point: sd.Point, seed: int) -> RolloutBatch:
+    """The batch of two local worker processes."""
+    sampler = ProcessSampler(cfg, agent, workers=2)
+    try:
+        return sampler.collect(point, seed=seed)
+    finally:
+        sampler.close()
+
+
 def test_worker_processes_give_the_batch_of_in_process_workers() -> None:
     cfg = TrainConfig(**TINY)
     agent = make_agent(cfg)
     point = sd.Dihedral(4).subgroup("K_0")
-    sampler = ProcessSampler(cfg, agent, workers=2)
-    try:
-        remote = sampler.collect(point, seed=3)
-    finally:
-        sampler.close()
+    remote = process_batch(cfg, agent, point, 3)
     parts = []
     for i in range(2):
         worker = RolloutWorker(cfg, agent, i, 2)
@@ -131,11 +136,7 @@ def test_ray_actors_give_the_local_batch_and_a_killed_actor_is_replaced(ray_clus
     cfg = TrainConfig(**TINY, workers=2)
     agent = make_agent(cfg)
     point = sd.Dihedral(4).subgroup("K_0")
-    local = ProcessSampler(cfg, agent, workers=2)
-    try:
-        expected = local.collect(point, seed=3)
-    finally:
-        local.close()
+    expected = process_batch(cfg, agent, point, 3)
     sampler = RaySampler(TrainConfig(**TINY, workers=2, backend="ray"), agent)
     try:
         assert_same_batch(sampler.collect(point, seed=3), expected)
