@@ -18,7 +18,8 @@ Figures (issue 14's targets in brackets):
    steps/s and the efficiency (rate / (workers x the one-worker rate)); the bytes sent per iteration (weights to
    every worker, the batch back) and the time of one weight broadcast (``ray.put`` of the state dict).
 
-Each figure is the best of ``--repeat`` measurements (the machine may be shared: the load average is printed).
+Each figure is the best of ``--repeat`` measurements, the configurations measured in turns (the machine may be
+shared: the load average is printed).
 """
 
 from __future__ import annotations
@@ -45,20 +46,26 @@ def load() -> str:
     return "load average " + ", ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
-def sampling(cfg: TrainConfig, repeat: int) -> tuple[float, RolloutBatch]:
-    """Best env steps/s of ``repeat`` batches (after one warm-up batch) and the last batch."""
-    sampler = make_sampler(cfg, make_agent(cfg))
-    point = sd.Dihedral(cfg.n).trivial
+def sampling(configs: list[TrainConfig], repeat: int) -> tuple[list[float], RolloutBatch]:
+    """Best env steps/s of ``repeat`` batches of each configuration (after one warm-up batch each), measured in turns
+    (so a change of the machine's load hits all alike), and the first configuration's last batch."""
+    samplers = [make_sampler(cfg, make_agent(cfg)) for cfg in configs]
+    point = sd.Dihedral(configs[0].n).trivial
+    best = [0.0] * len(configs)
+    first: RolloutBatch | None = None
     try:
-        sampler.collect(point, seed=0)
-        best = 0.0
+        for sampler in samplers:
+            sampler.collect(point, seed=0)
         for i in range(repeat):
-            t = time.perf_counter()
-            batch = sampler.collect(point, seed=1 + i)
-            best = max(best, batch.env_steps / (time.perf_counter() - t))
+            for k, sampler in enumerate(samplers):
+                t = time.perf_counter()
+                batch = sampler.collect(point, seed=1 + i)
+                best[k] = max(best[k], batch.env_steps / (time.perf_counter() - t))
+                first = batch if k == 0 else first
     finally:
-        sampler.close()
-    return best, batch
+        for sampler in samplers:
+            sampler.close()
+    return best, first
 
 
 def update(cfg: TrainConfig, batch: RolloutBatch, threads: int, repeat: int) -> float:
@@ -82,27 +89,26 @@ def update(cfg: TrainConfig, batch: RolloutBatch, threads: int, repeat: int) -> 
     return best
 
 
-def end_to_end(cfg: TrainConfig, repeat: int) -> float:
-    """Best transitions/s of ``train`` over a whole run (wall clock from its first iteration)."""
-    best = 0.0
+def end_to_end(configs: list[TrainConfig], repeat: int) -> list[float]:
+    """Best transitions/s of ``train`` over a whole run (wall clock from its first iteration), in turns."""
+    best = [0.0] * len(configs)
     for _ in range(repeat):
-        with tempfile.TemporaryDirectory() as out:
-            records = train(cfg, out, progress=False)
-        best = max(best, records[-1]["total_steps"] / records[-1]["wall_seconds"])
+        for k, cfg in enumerate(configs):
+            with tempfile.TemporaryDirectory() as out:
+                records = train(cfg, out, progress=False)
+            best[k] = max(best[k], records[-1]["total_steps"] / records[-1]["wall_seconds"])
     return best
 
 
 def scaling(base: TrainConfig, repeat: int, ray_too: bool) -> None:
     """Sampling env steps/s with 1 and 2 workers per backend, the efficiency, bytes and broadcast time."""
     rows = [("local", 1), ("local", 2)] + ([("ray", 1), ("ray", 2)] if ray_too else [])
-    one: dict[str, float] = {}
-    for backend, workers in rows:
-        cfg = TrainConfig(**{**base.to_dict(), "backend": backend, "workers": workers, "gnn": base.gnn,
-                             "jsmlp": base.jsmlp})
-        rate, batch = sampling(cfg, repeat)
-        one.setdefault(backend, rate)
+    configs = [TrainConfig(**{**base.to_dict(), "backend": backend, "workers": workers, "gnn": base.gnn,
+                              "jsmlp": base.jsmlp}) for backend, workers in rows]
+    rates, batch = sampling(configs, repeat)
+    for (backend, workers), rate in zip(rows, rates):
         print(f"[scaling] {backend:5s} {workers} worker(s): {rate:7,.0f} env steps/s, efficiency "
-              f"{rate / (workers * one[backend]):.2f}  ({load()})", flush=True)
+              f"{rate / (workers * rates[0]):.2f} (against one local worker)  ({load()})", flush=True)
     state = make_agent(base).state_dict()
     weights = len(pickle.dumps(state))
     print(f"[scaling] per iteration: weights {weights / 1e6:.2f} MB to every worker, the batch back "
@@ -129,16 +135,15 @@ def main() -> None:
     print(f"CPU default: {new.num_envs} envs, batch {new.batch_size}, minibatch {new.minibatch_size}, {new.epochs} "
           f"epochs; old: 1 process, 1 thread; new: {new.workers} rollout workers, {threads} learner thread(s); "
           f"{os.cpu_count()} CPUs, {load()}", flush=True)
-    s_old, batch = sampling(old, args.repeat)
-    s_new, _ = sampling(new, args.repeat)
+    (s_old, s_new), batch = sampling([old, new], args.repeat)
     print(f"[sampling] old {s_old:,.0f} env steps/s, new {s_new:,.0f} env steps/s; ratio {s_new / s_old:.2f}  "
           f"[target >= 5,000]  ({load()})", flush=True)
     u_old, u_new = update(old, batch, 1, args.repeat), update(new, batch, threads, args.repeat)
     print(f"[update] one PPO update of {len(batch)} transitions: old {u_old:.2f} s, new {u_new:.2f} s; ratio "
           f"{u_old / u_new:.2f}  ({load()})", flush=True)
     iterations = 3 * new.batch_size
-    e_old = end_to_end(TrainConfig(**OLD, timesteps=iterations), args.repeat)
-    e_new = end_to_end(TrainConfig(timesteps=iterations), args.repeat)
+    e_old, e_new = end_to_end([TrainConfig(**OLD, timesteps=iterations), TrainConfig(timesteps=iterations)],
+                              args.repeat)
     print(f"[end to end, 3 iterations] old {e_old:,.0f} transitions/s, new {e_new:,.0f} transitions/s; ratio "
           f"{e_new / e_old:.2f}  [target >= 2]  ({load()})", flush=True)
     if args.scaling:
