@@ -80,8 +80,14 @@ class LocalSampler:
         self.replaced: list[int] = []
 
     def collect(self, point: sd.Point, seed: int) -> RolloutBatch:
-        """The iteration's batch (module docstring)."""
-        return self.worker.collect(None, sd.point_to_dict(point), seed)
+        """The iteration's batch (module docstring), sampled with one torch thread as every worker's is (the
+        learner's threads are for the update; on small per-tick batches more threads only contend)."""
+        threads = torch.get_num_threads()
+        torch.set_num_threads(1)
+        try:
+            return self.worker.collect(None, sd.point_to_dict(point), seed)
+        finally:
+            torch.set_num_threads(threads)
 
     def close(self) -> None:
         """Close the environments."""
