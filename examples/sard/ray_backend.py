@@ -73,6 +73,10 @@ class RaySampler:
         The workers replaced during the last :meth:`collect`.
     """
 
+    #: Replacements of one worker within one batch before :meth:`gather` gives up (a failure that persists, e.g.
+    #: a node out of memory, is raised rather than retried forever).
+    MAX_REPLACEMENTS = 3
+
     def __init__(self, cfg: TrainConfig, agent: Agent) -> None:
         init(cfg.ray_address)
         self.cfg, self.agent, self.workers = cfg, agent, cfg.workers
@@ -91,7 +95,8 @@ class RaySampler:
         return weights, where, [a.collect.remote(weights, where, seed) for a in self.actors]
 
     def gather(self, weights: Any, point: dict[str, object], seed: int, refs: list[Any]) -> RolloutBatch:
-        """The shares in worker order; a dead actor is replaced and its share collected again."""
+        """The shares in worker order; a dead actor is replaced and its share collected again (at most
+        :attr:`MAX_REPLACEMENTS` times per worker and batch, then the error is raised)."""
         self.replaced = []
         parts = []
         for i, ref in enumerate(refs):
@@ -100,6 +105,9 @@ class RaySampler:
                     parts.append(ray.get(ref))
                     break
                 except (RayActorError, OutOfMemoryError) as exc:  # the actor or its process died
+                    if self.replaced.count(i) == self.MAX_REPLACEMENTS:
+                        raise RuntimeError(f"rollout worker {i} died {self.MAX_REPLACEMENTS + 1} times in one "
+                                           f"batch ({type(exc).__name__}); giving up") from exc
                     log.warning("rollout worker %d died (%s); replaced it and resampled its share", i,
                                 type(exc).__name__)
                     self.replaced.append(i)
