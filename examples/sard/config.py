@@ -49,7 +49,7 @@ from .mjcf_import import ImportedRobot, import_ant
 __all__ = ["TrainConfig", "load_toml", "save_toml"]
 
 _POSITIVE_INTS = ("n", "K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
-                  "batch_size", "minibatch_size", "epochs", "threads", "timesteps", "evaluate_every",
+                  "batch_size", "minibatch_size", "epochs", "workers", "timesteps", "evaluate_every",
                   "evaluation_episodes")
 #: Upper bounds of the design and symmetry spaces (checked before either is built).
 _INT_HIGH = {"n": 64, "K": 100, "max_depth": 64, "max_children": 64}
@@ -109,7 +109,14 @@ class TrainConfig:
     control_log_std, attribute_log_std : float
         Initial log standard deviations of the Gaussian heads (learned, state-independent).
     threads : int
-        ``torch.set_num_threads`` for the run (1 is fastest for these small networks on a laptop).
+        ``torch.set_num_threads`` of the learner (the PPO update); 0: one per CPU core.
+    backend, workers, ray_address
+        Where the batch is sampled (:mod:`sard.workers`): ``backend = "local"`` runs ``workers`` rollout workers,
+        in the learner's process if 1, else in as many local processes; ``"ray"`` runs ``workers`` Ray actors
+        (:mod:`sard.ray_backend`, needs the ``cluster`` extra) on the cluster at ``ray_address`` (``""``: a local
+        cluster started by ``ray.init()``). Each worker steps a slice of the ``num_envs`` environments
+        (``workers <= num_envs``). A run is reproducible for a given seed and worker count; the local and the Ray
+        backend give the same run.
     design : str
         ``""`` (default): the design policy designs every episode's robot. Otherwise control only on one given
         design (:meth:`fixed_robot`): ``"ant"`` for gymnasium's Ant (:func:`sard.import_ant`, built in its
@@ -152,6 +159,9 @@ class TrainConfig:
     attribute_log_std: float = -0.5
     threads: int = 1
     design: str = ""
+    backend: str = "local"
+    workers: int = 2
+    ray_address: str = ""
 
     def __post_init__(self) -> None:
         for name, value in _checked_fields(self).items():
@@ -166,6 +176,9 @@ class TrainConfig:
         point = self.symmetry_point()  # validates symmetry against K and n
         if self.symmetry.startswith("fixed:"):
             object.__setattr__(self, "symmetry", f"fixed:{point.name}")
+        if self.workers > self.num_envs:
+            raise ValueError(f"TrainConfig.workers ({self.workers}) must be <= num_envs ({self.num_envs}): each "
+                             f"worker steps at least one environment")
         if self.design:
             if self.symmetry != "none":
                 raise ValueError(f"TrainConfig.design = {self.design!r} trains control only on a given design, which "
@@ -313,7 +326,7 @@ class TrainConfig:
 def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
     """Every field of ``cfg`` checked alone (type, range) and in its canonical Python type; raises naming the field."""
     out: dict[str, Any] = {}
-    for name in ("task", "symmetry", "estimator", "candidates", "design"):
+    for name in ("task", "symmetry", "estimator", "candidates", "design", "backend", "ray_address"):
         if not isinstance(getattr(cfg, name), str):
             raise TypeError(f"TrainConfig.{name} must be a str, got {getattr(cfg, name)!r} of type "
                             f"{type(getattr(cfg, name)).__name__}")
@@ -323,6 +336,9 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
         if getattr(cfg, name) not in choices:
             raise ValueError(f"TrainConfig.{name} must be one of {choices}, got {getattr(cfg, name)!r}")
     out["trend_window"] = check_int(cfg.trend_window, "TrainConfig.trend_window", low=2)
+    if cfg.backend not in ("local", "ray"):
+        raise ValueError(f"TrainConfig.backend must be 'local' or 'ray', got {cfg.backend!r}")
+    out["threads"] = check_int(cfg.threads, "TrainConfig.threads (0: one per CPU core)", low=0)
     for name in _POSITIVE_INTS:
         out[name] = check_int(getattr(cfg, name), f"TrainConfig.{name}", low=1, high=_INT_HIGH.get(name))
     out["seed"] = check_int(cfg.seed, "TrainConfig.seed", low=0)

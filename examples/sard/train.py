@@ -20,8 +20,9 @@ exploration of unvisited neighbours included) is a training step. The metrics gi
 ``design_steps`` of training, and ``evaluation_steps`` (this iteration's) and ``total_evaluation_steps`` of the
 evaluations.
 
-**The search's value of a batch** is the mean return of the episodes that finished inside it; if none did (a batch
-shorter than an episode), the mean partial return of the cut episodes.
+**The search's value of a batch** is the mean return of its episodes, every one complete (the sampler's rule, see
+:mod:`sard.sampler`); the metrics give the batch's real size (``batch_transitions``) and the rollout workers
+replaced during it (``workers_replaced``, :mod:`sard.workers`).
 
 **A run directory** (``--out``, :mod:`sard.rundir`) has one writer, which holds its lock file ``run.lock`` for the
 run's life (a second run on it fails at once, naming the holder). It holds ``config.toml``, ``metrics.jsonl`` (one
@@ -73,7 +74,7 @@ from .policies import NODE_INPUT_DIM, Agent, point_features
 from .ppo import gae, make_optimiser, ppo_update, rollout_values
 from .progress import Progress
 from .rundir import CHECKPOINT_FORMAT, load_checkpoint, save_checkpoint
-from .sampler import Sampler
+from .workers import learner_threads, make_sampler
 
 __all__ = ["CHECKPOINT_FORMAT", "Best", "config_differences", "load_checkpoint", "main", "make_agent", "make_search",
            "resume_config", "save_checkpoint", "task_global_dim", "train"]
@@ -167,11 +168,10 @@ def _prepare_out(cfg: TrainConfig, run: rundir.RunDir, resume: bool) -> dict[str
         return None
     state = run.load_checkpoint()
     saved = TrainConfig.from_dict(state["config"])
-    diff = [f.name for f in dataclasses.fields(cfg) if f.name != "timesteps" and getattr(cfg, f.name) !=
-            getattr(saved, f.name)]
+    diff = config_differences(saved, cfg)
     if diff:
-        raise ValueError(f"cannot resume {os.fspath(out)!r} with a different configuration: fields {diff} differ "
-                         f"(only timesteps may change)")
+        raise ValueError(f"cannot resume {os.fspath(out)!r} with a different configuration (only "
+                         f"{', '.join(RESUME_MAY_CHANGE)} may change): {'; '.join(diff)}")
     save_toml(cfg, out / "config.toml")
     run.truncate_metrics(state["iteration"])  # drops iterations after the checkpoint (a run killed between writes)
     return state
@@ -230,7 +230,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
     """:func:`train` in the run directory ``run``, held by this process."""
     out = run.path
     state = _prepare_out(cfg, run, resume)
-    torch.set_num_threads(cfg.threads)
+    torch.set_num_threads(learner_threads(cfg))
     agent = make_agent(cfg)
     optimiser = make_optimiser(agent, cfg)
     search = make_search(cfg)
@@ -243,7 +243,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
         iteration, env_steps, design_steps = state["iteration"], state["env_steps"], state["design_steps"]
         evaluation_steps = state["evaluation_steps"]
         best = None if state["best"] is None else Best.from_dict(state["best"])
-    sampler = Sampler(cfg, agent)
+    sampler = make_sampler(cfg, agent)
     evaluator = Evaluator(cfg, agent, cfg.evaluation_episodes) if search.estimator == "neighbours" and \
         not search.fixed else None
     writer = _open_tensorboard(out)
@@ -264,7 +264,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
                            boot, cfg.gamma, cfg.gae_lambda)
             stats = ppo_update(agent, optimiser, rollout, adv, ret, cfg)
             t2 = time.perf_counter()
-            returns = [e.ret for e in rollout.episodes] or rollout.cut_returns
+            returns = [e.ret for e in rollout.episodes]
             mean_return = float(np.mean(returns))
             search.report(point, mean_return)
             eval_env, eval_design = _evaluate_due(search, evaluator, cfg, iteration)
@@ -283,6 +283,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
                 "design_steps": design_steps, "batch_env_steps": rollout.env_steps,
                 "batch_design_steps": rollout.design_steps, "evaluation_steps": eval_env + eval_design,
                 "evaluation_env_steps": eval_env, "total_evaluation_steps": evaluation_steps,
+                "batch_transitions": len(rollout), "workers_replaced": list(sampler.replaced),
                 "episodes": len(rollout.episodes), "mean_return": mean_return,
                 "max_return": float(max(returns)), "mean_length": float(np.mean([e.length for e in rollout.episodes]))
                 if rollout.episodes else None,
@@ -343,14 +344,21 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="run directory (default runs/<task>-<symmetry>-s<seed>)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its checkpoint")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--backend", choices=("local", "ray"), help="where rollout workers run (sard.workers)")
+    p.add_argument("--workers", type=int, help="rollout workers (processes or Ray actors)")
+    p.add_argument("--ray-address", dest="ray_address", help="an existing Ray cluster (default: start a local one)")
     return p
 
 
+#: The fields a resumed run may change: the budget, and where and how it runs (not what it computes).
+RESUME_MAY_CHANGE = ("timesteps", "backend", "workers", "ray_address", "threads")
+
 #: The TrainConfig fields the command line sets with a flag of the same name.
-_FLAG_FIELDS = ("task", "timesteps", "seed", "symmetry", "K", "estimator", "candidates", "design")
+_FLAG_FIELDS = ("task", "timesteps", "seed", "symmetry", "K", "estimator", "candidates", "design", "backend",
+                "workers", "ray_address")
 
 
-def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Sequence[str] = ("timesteps",),
+def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Sequence[str] = RESUME_MAY_CHANGE,
                        ) -> list[str]:
     """The fields where ``requested`` differs from ``saved``, each as ``"field: saved <value>, given <value>"``.
 
@@ -363,23 +371,28 @@ def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Seque
 
 
 def resume_config(saved: TrainConfig, requested: TrainConfig, timesteps: int | None) -> TrainConfig:
-    """The configuration to resume a run with: ``saved`` with a new budget ``timesteps`` (``None``: the saved one).
+    """The configuration to resume a run with: ``saved`` with a new budget ``timesteps`` (``None``: the saved one)
+    and ``requested``'s execution settings (backend, workers, Ray address, threads: a run may move to a cluster).
 
     ``requested`` is what the resuming command asks for (the command the run was started with is accepted as it
-    is); any field but ``timesteps`` that differs from ``saved`` is an error naming it and both values.
+    is); any other field that differs from ``saved`` is an error naming it and both values.
 
     >>> resume_config(TrainConfig(seed=1), TrainConfig(seed=1, timesteps=5), None).timesteps
     600000
-    >>> resume_config(TrainConfig(seed=1), TrainConfig(seed=2), 10)
+    >>> resume_config(TrainConfig(seed=1), TrainConfig(seed=1, workers=1), None).workers
+    1
+    >>> resume_config(TrainConfig(seed=1), TrainConfig(seed=2), 10)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: cannot resume with a different configuration (only timesteps may change): seed: saved 1, given 2
+    ValueError: cannot resume with a different configuration (only timesteps, ... may change): seed: saved 1, given 2
     """
     diff = config_differences(saved, requested)
     if diff:
-        raise ValueError(f"cannot resume with a different configuration (only timesteps may change): "
-                         f"{'; '.join(diff)}")
-    return saved if timesteps is None else TrainConfig.from_dict({**saved.to_dict(), "timesteps": timesteps})
+        raise ValueError(f"cannot resume with a different configuration (only {', '.join(RESUME_MAY_CHANGE)} may "
+                         f"change): {'; '.join(diff)}")
+    moved = {name: getattr(requested, name) for name in RESUME_MAY_CHANGE if name != "timesteps"}
+    return TrainConfig.from_dict({**saved.to_dict(), **moved,
+                                  "timesteps": saved.timesteps if timesteps is None else timesteps})
 
 
 def _config_from_args(args: argparse.Namespace) -> TrainConfig:
