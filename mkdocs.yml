@@ -15,6 +15,7 @@ nav:
   - One search over several n: multi-n.md
   - MuJoCo pipeline: mujoco.md
   - Training and experiments: training.md
+  - Scaling out: scaling.md
   - Architecture: architecture.md
   - API reference: api.md
   - Errata: errata.md
