@@ -89,8 +89,9 @@ class Cyclic:
             M[:, 2, 2] = 1.0
         return M
 
-    def permutations(self) -> np.ndarray:
-        return (np.arange(self.n)[:, None] + np.arange(self.n)[None, :]) % self.n
+    def permutations(self, indices: object = None) -> np.ndarray:
+        k = np.arange(self.n) if indices is None else np.asarray(indices)
+        return (k[:, None] + np.arange(self.n)[None, :]) % self.n
 
     def subgroups(self) -> tuple[Rot, ...]:
         return tuple(Rot(self, d) for d in reversed(sd.divisors(self.n)))  # by increasing order

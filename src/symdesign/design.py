@@ -16,9 +16,12 @@ from typing import Any
 
 import numpy as np
 
+from .group import check_n
 from .validation import check_int
 
 __all__ = [
+    "MAX_ATTRIBUTE_DIM",
+    "MAX_DEPTH",
     "Address",
     "DesignGraph",
     "DesignNode",
@@ -28,6 +31,17 @@ __all__ = [
 ]
 
 Address = tuple[int, ...]
+
+#: The deepest node a design may hold (root slots have depth 1): checked on load (:meth:`DesignGraph.from_dict`,
+#: :meth:`DesignGraph.from_json`) and on growth (:meth:`DesignGraph.add_child`, :meth:`DesignGraph.set_subtree`,
+#: :func:`apply_skeleton_actions`); every walk over a tree iterates, so any design within it works everywhere.
+MAX_DEPTH = 1024
+
+#: The widest ``scalar_dim`` a design may have.
+MAX_ATTRIBUTE_DIM = 4096
+
+_KEYS = ("n", "scalar_dim", "vector_dim", "nodes")
+_NODE_KEYS = ("address", "scalars", "vectors")
 
 
 class SkeletonAction(IntEnum):
@@ -48,8 +62,34 @@ class _Node:
 
     def copy(self) -> _Node:
         out = _Node(self.scalars.copy(), self.vectors.copy())
-        out.children = [c.copy() for c in self.children]
+        stack = [(self, out)]
+        while stack:
+            src, dst = stack.pop()
+            dst.children = [_Node(c.scalars.copy(), c.vectors.copy()) for c in src.children]
+            stack.extend(zip(src.children, dst.children))
         return out
+
+
+def _height(children: Sequence[Any]) -> int:
+    """The number of levels below a node with these children (0 for a leaf), iteratively."""
+    height, level = 0, list(children)
+    while level:
+        height += 1
+        level = [c for node in level for c in node.children]
+    return height
+
+
+def _rebuild(root: Any, make: Any) -> Any:
+    """``make(node, children)`` applied bottom-up over a tree of objects with ``.children``, without recursion."""
+    order, stack = [], [root]
+    while stack:
+        node = stack.pop()
+        order.append(node)
+        stack.extend(node.children)
+    built: dict[int, Any] = {}
+    for node in reversed(order):
+        built[id(node)] = make(node, [built.pop(id(c)) for c in node.children])
+    return built[id(root)]
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,8 +119,8 @@ class DesignNode:
     children: tuple[DesignNode, ...] = ()
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "scalars", np.asarray(self.scalars, dtype=np.float64))
-        object.__setattr__(self, "vectors", np.asarray(self.vectors, dtype=np.float64))
+        object.__setattr__(self, "scalars", _real_array(self.scalars, "scalars"))
+        object.__setattr__(self, "vectors", _real_array(self.vectors, "vectors"))
         object.__setattr__(self, "children", tuple(self.children))
         for i, c in enumerate(self.children):
             if not isinstance(c, DesignNode):
@@ -94,7 +134,7 @@ class DesignNode:
         >>> DesignNode([2.0], [1.0, 2.0]).moved(np.diag([1.0, -1.0])).vectors
         array([ 1., -2.])
         """
-        return DesignNode(self.scalars.copy(), M @ self.vectors, tuple(c.moved(M) for c in self.children))
+        return _rebuild(self, lambda node, kids: DesignNode(node.scalars.copy(), M @ node.vectors, tuple(kids)))
 
     @property
     def size(self) -> int:
@@ -105,7 +145,11 @@ class DesignNode:
         >>> DesignNode([], [0.0, 0.0]).size
         1
         """
-        return 1 + sum(c.size for c in self.children)
+        size, level = 0, [self]
+        while level:
+            size += len(level)
+            level = [c for node in level for c in node.children]
+        return size
 
 
 def _check_address(address: object, name: str = "address") -> Address:
@@ -119,8 +163,31 @@ def _check_address(address: object, name: str = "address") -> Address:
     return tuple(out)
 
 
+def _check_vector_dim(vector_dim: object, name: str) -> int:
+    value = check_int(vector_dim, name)
+    if value not in (2, 3):
+        raise ValueError(f"{name} must be 2 or 3, got {value}")
+    return value
+
+
+def _real_array(values: object, name: str) -> np.ndarray:
+    """``values`` as a float64 array: real numbers only (a ``TypeError`` naming ``name`` for complex, bool, text)."""
+    if hasattr(values, "detach"):
+        if values.is_complex() or str(values.dtype) == "torch.bool":  # type: ignore[union-attr]
+            raise TypeError(f"{name} must hold real numbers, got a {values.dtype} tensor")  # type: ignore[union-attr]
+        values = values.detach().cpu().numpy()  # type: ignore[union-attr]
+    try:
+        arr = np.asarray(values)
+    except (TypeError, ValueError) as err:
+        raise TypeError(f"{name} must be an array of real numbers ({err})") from None
+    if arr.dtype.kind not in "iuf":
+        what = {"c": "complex", "b": "bool"}.get(arr.dtype.kind, "non-numeric")
+        raise TypeError(f"{name} must hold real numbers, got {what} values of dtype {arr.dtype}")
+    return arr.astype(np.float64)
+
+
 def _as_attr(values: object, width: int, name: str) -> np.ndarray:
-    arr = np.asarray(values, dtype=np.float64)
+    arr = _real_array(values, name)
     if arr.shape != (width,):
         raise ValueError(f"{name} must have shape ({width},), got {arr.shape}")
     if not np.all(np.isfinite(arr)):
@@ -154,11 +221,9 @@ class DesignGraph:
     """
 
     def __init__(self, n: int, scalar_dim: int = 0, vector_dim: int = 3) -> None:
-        self.n = check_int(n, "n", low=1)
-        self.scalar_dim = check_int(scalar_dim, "scalar_dim", low=0)
-        if vector_dim not in (2, 3):
-            raise ValueError(f"vector_dim must be 2 or 3, got {vector_dim!r}")
-        self.vector_dim = int(vector_dim)
+        self.n = check_n(n)
+        self.scalar_dim = check_int(scalar_dim, "scalar_dim", low=0, high=MAX_ATTRIBUTE_DIM)
+        self.vector_dim = _check_vector_dim(vector_dim, "vector_dim")
         self._slots: list[_Node | None] = [self._new_node() for _ in range(self.n)]
         self._order: tuple[tuple[Address, _Node], ...] | None = None
 
@@ -285,6 +350,8 @@ class DesignGraph:
         if not addr:
             raise ValueError("address () is the torso: its children are the n fixed root slots; use add_slot(j)")
         node = self._get(addr)
+        if len(addr) >= MAX_DEPTH:
+            raise ValueError(f"address {addr} is at depth {len(addr)} = MAX_DEPTH: a child would exceed it")
         node.children.append(self._new_node())
         self._touch()
         return addr + (len(node.children) - 1,)
@@ -374,7 +441,7 @@ class DesignGraph:
         ):
             if values is None:
                 continue
-            arr = _to_numpy(values)
+            arr = _to_numpy(values, name)
             if arr.shape != (len(walk), width):
                 raise ValueError(f"{name} must have shape ({len(walk)}, {width}) (nodes x width), got {arr.shape}")
             if not np.all(np.isfinite(arr)):
@@ -432,6 +499,9 @@ class DesignGraph:
             return
         if not isinstance(tree, DesignNode):
             raise TypeError(f"tree must be a DesignNode or None, got {type(tree).__name__}")
+        if len(addr) + _height(tree.children) > MAX_DEPTH:
+            raise ValueError(f"tree at {addr} reaches depth {len(addr) + _height(tree.children)}, beyond "
+                             f"MAX_DEPTH = {MAX_DEPTH}")
         node = self._attach(tree, f"tree at {addr}")
         if len(addr) == 1:
             if addr[0] >= self.n:
@@ -448,10 +518,13 @@ class DesignGraph:
         self._touch()
 
     def _attach(self, tree: DesignNode, name: str) -> _Node:
-        node = _Node(_as_attr(tree.scalars, self.scalar_dim, f"scalars of the {name}"),
-                     _as_attr(tree.vectors, self.vector_dim, f"vectors of the {name}"))
-        node.children = [self._attach(c, name) for c in tree.children]
-        return node
+        def make(t: DesignNode, kids: list[_Node]) -> _Node:
+            node = _Node(_as_attr(t.scalars, self.scalar_dim, f"scalars of the {name}"),
+                         _as_attr(t.vectors, self.vector_dim, f"vectors of the {name}"))
+            node.children = kids
+            return node
+
+        return _rebuild(tree, make)
 
     def node_attributes(self, address: Address) -> tuple[np.ndarray, np.ndarray]:
         """``(scalars, vectors)`` of one node (copies).
@@ -573,34 +646,34 @@ class DesignGraph:
         """
         if not isinstance(data, dict):
             raise TypeError(f"data must be a dict, got {type(data).__name__}")
+        unknown = sorted(map(str, set(data) - set(_KEYS)))
+        if unknown:
+            raise ValueError(f"data has unknown keys {unknown}; expected {list(_KEYS)}")
         for key in ("n", "nodes"):
             if key not in data:
                 raise ValueError(f"data is missing the key {key!r}")
-        out = cls(data["n"], data.get("scalar_dim", 0), data.get("vector_dim", 3))
+        out = cls(check_n(data["n"], "data['n']"),
+                  check_int(data.get("scalar_dim", 0), "data['scalar_dim']", low=0, high=MAX_ATTRIBUTE_DIM),
+                  _check_vector_dim(data.get("vector_dim", 3), "data['vector_dim']"))
         out._slots = [None] * out.n
-        entries = sorted(
-            ((_check_address(e["address"], "data['nodes'][i]['address']"), e) for e in data["nodes"]),
-            key=lambda x: (len(x[0]), x[0]),
-        )
-        for addr, e in entries:
-            if not addr:
-                raise ValueError("data['nodes'] must not list the torso ()")
+        for addr, e in _node_entries(data["nodes"]):
+            where = f"data['nodes'] entry {addr}"
             node = _Node(
-                _as_attr(e.get("scalars", [0.0] * out.scalar_dim), out.scalar_dim, f"scalars of {addr}"),
-                _as_attr(e.get("vectors", [0.0] * out.vector_dim), out.vector_dim, f"vectors of {addr}"),
+                _as_attr(e.get("scalars", [0.0] * out.scalar_dim), out.scalar_dim, f"scalars of {where}"),
+                _as_attr(e.get("vectors", [0.0] * out.vector_dim), out.vector_dim, f"vectors of {where}"),
             )
             if len(addr) == 1:
                 if addr[0] >= out.n:
-                    raise ValueError(f"root slot {addr[0]} is out of range for n = {out.n}")
+                    raise ValueError(f"{where}: root slot {addr[0]} is out of range for n = {out.n}")
                 out._slots[addr[0]] = node
             else:
                 try:
                     parent = out._find(addr[:-1])
                 except KeyError as err:
-                    raise ValueError(f"node {addr} is listed but its parent {addr[:-1]} is not") from err
+                    raise ValueError(f"{where} is listed but its parent {addr[:-1]} is not") from err
                 if addr[-1] != len(parent.children):
                     raise ValueError(
-                        f"child indices must be compact: {addr} listed after {len(parent.children)} siblings"
+                        f"child indices must be compact: {where} listed after {len(parent.children)} siblings"
                     )
                 parent.children.append(node)
         out._touch()
@@ -625,7 +698,15 @@ class DesignGraph:
         >>> DesignGraph.from_json(DesignGraph(3).to_json()).n
         3
         """
-        return cls.from_dict(json.loads(text))
+        if not isinstance(text, str):
+            raise TypeError(f"text must be a str of JSON, got {type(text).__name__}")
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as err:
+            raise ValueError(f"text is not valid JSON: {err}") from None
+        except RecursionError:
+            raise ValueError("text nests JSON too deeply to be a design") from None
+        return cls.from_dict(data)
 
     def to_networkx(self) -> Any:
         """A ``networkx.DiGraph`` with the torso ``()`` as root, edges parent -> child, attributes on nodes.
@@ -669,18 +750,43 @@ class DesignGraph:
         return cls.from_dict({"n": meta["n"], "scalar_dim": sd, "vector_dim": vd, "nodes": nodes})
 
 
+def _node_entries(nodes: object) -> list[tuple[Address, dict[str, Any]]]:
+    """The validated ``data['nodes']`` entries ``(address, entry)``, parents first (by depth, then address)."""
+    if not isinstance(nodes, list):
+        raise TypeError(f"data['nodes'] must be a list of node dicts, got {type(nodes).__name__}")
+    seen: dict[Address, dict[str, Any]] = {}
+    for i, e in enumerate(nodes):
+        name = f"data['nodes'][{i}]"
+        if not isinstance(e, dict):
+            raise TypeError(f"{name} must be a dict with an 'address', got {type(e).__name__}")
+        unknown = sorted(map(str, set(e) - set(_NODE_KEYS)))
+        if unknown:
+            raise ValueError(f"{name} has unknown keys {unknown}; expected {list(_NODE_KEYS)}")
+        if "address" not in e:
+            raise ValueError(f"{name} is missing the key 'address'")
+        addr = _check_address(e["address"], f"{name}['address']")
+        if not addr:
+            raise ValueError(f"{name}['address'] must not be the torso ()")
+        if len(addr) > MAX_DEPTH:
+            raise ValueError(f"{name}['address'] has depth {len(addr)}, beyond MAX_DEPTH = {MAX_DEPTH}")
+        if addr in seen:
+            raise ValueError(f"{name}['address'] {addr} is listed twice")
+        seen[addr] = e
+    return sorted(seen.items(), key=lambda x: (len(x[0]), x[0]))
+
+
 def _detach(node: _Node) -> DesignNode:
-    return DesignNode(node.scalars.copy(), node.vectors.copy(), tuple(_detach(c) for c in node.children))
+    return _rebuild(node, lambda x, kids: DesignNode(x.scalars.copy(), x.vectors.copy(), tuple(kids)))
 
 
-def _to_numpy(values: object) -> np.ndarray:
-    if hasattr(values, "detach"):
-        return values.detach().cpu().numpy()  # type: ignore[union-attr]
-    return np.asarray(values, dtype=np.float64)
+def _to_numpy(values: object, name: str = "values") -> np.ndarray:
+    return _real_array(values, name)
 
 
 def _check_actions(design: DesignGraph, actions: object) -> np.ndarray:
-    a = np.asarray(_to_numpy(actions) if hasattr(actions, "detach") else actions)
+    a = np.asarray(actions.detach().cpu().numpy() if hasattr(actions, "detach") else actions)  # type: ignore
+    if a.dtype.kind not in "iuf":
+        raise TypeError(f"actions must be integers 0 (NoChange), 1 (AddJoint) or 2 (DelJoint), got dtype {a.dtype}")
     if a.shape != (len(design),):
         raise ValueError(f"actions must have shape ({len(design)},) (one per node), got {a.shape}")
     if not np.issubdtype(a.dtype, np.integer):
@@ -698,7 +804,8 @@ def skeleton_action_mask(
 ) -> np.ndarray:
     """Which actions are legal at each node: a bool array ``(len(nodes), 3)`` (NoChange, AddJoint, DelJoint).
 
-    AddJoint needs depth < ``max_depth`` and fewer than ``max_children`` children; DelJoint needs a leaf (and,
+    AddJoint needs depth < ``max_depth`` (and < :data:`MAX_DEPTH`) and fewer than ``max_children`` children;
+    DelJoint needs a leaf (and,
     unless ``delete_root_slots``, not a root slot). NoChange is always legal.
 
     Examples
@@ -710,7 +817,7 @@ def skeleton_action_mask(
     walk = design._walk()
     mask = np.ones((len(walk), 3), dtype=bool)
     for i, (a, node) in enumerate(walk):
-        mask[i, 1] = (max_depth is None or len(a) < max_depth) and (
+        mask[i, 1] = len(a) < min(MAX_DEPTH, MAX_DEPTH if max_depth is None else max_depth) and (
             max_children is None or len(node.children) < max_children
         )
         mask[i, 2] = not node.children and (delete_root_slots or len(a) > 1)

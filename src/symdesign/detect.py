@@ -19,13 +19,14 @@ import numpy as np
 from .design import DesignGraph, DesignNode, _to_numpy
 from .group import Dihedral, FiniteGroup, FiniteSubgroup
 from .lattice import Point, point_endpoints
-from .maps import image_table, project_vectors, symmetrize_scalars
+from .maps import project_vectors, symmetrize_scalars
+from .validation import check_real
 
 __all__ = ["is_symmetric", "stabilizer", "symmetric_elements", "symmetrize"]
 
 
 def _attrs(design: DesignGraph, values: Any, default: np.ndarray, name: str) -> np.ndarray:
-    arr = default if values is None else _to_numpy(values)
+    arr = default if values is None else _to_numpy(values, name)
     if arr.ndim != 2 or arr.shape[0] != len(design):
         raise ValueError(f"{name} must have shape ({len(design)}, width) with one row per node, got {arr.shape}")
     if not np.all(np.isfinite(arr)):
@@ -47,29 +48,80 @@ def _group_for(design: DesignGraph, group: FiniteGroup | None, layout: str) -> F
     return group
 
 
-def _symmetric_mask(
-    design: DesignGraph, group: FiniteGroup, vectors: Any, scalars: Any, atol: float
-) -> np.ndarray:
-    if not isinstance(design, DesignGraph):
-        raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
-    if design.n != group.n:
-        raise ValueError(f"design has n = {design.n} root slots but the group is {group.name}")
-    if not (isinstance(atol, (int, float)) and atol >= 0):
-        raise ValueError(f"atol must be a float >= 0, got {atol!r}")
-    z = _attrs(design, vectors, design.vectors, "vectors")
-    s = _attrs(design, scalars, design.scalars, "scalars")
-    if z.shape[1] not in (2, 3):
-        raise ValueError(f"vectors must have width 2 or 3, got {z.shape[1]}")
-    images = image_table(design.skeleton_key, group.permutations())  # (2n, N)
-    ok = (images >= 0).all(axis=1)
-    if len(design) == 0:
+#: Entries per block of slot-permutation rows (or image rows) held at once: the checks use ``O(N + n)`` memory.
+_BLOCK = 2**18
+
+
+def _blocks(indices: np.ndarray, width: int) -> list[np.ndarray]:
+    """``indices`` cut into blocks of rows that hold at most ``_BLOCK`` entries of ``width`` each."""
+    step = max(1, _BLOCK // max(width, 1))
+    return [indices[i:i + step] for i in range(0, len(indices), step)]
+
+
+class _Checker:
+    """Which elements of ``group`` a design is symmetric under, each element checked once, on demand, in
+    blocks (never a ``len(G) x N`` table): ``O(N)`` work per element, ``O(N + n)`` memory per block."""
+
+    def __init__(self, design: DesignGraph, group: FiniteGroup, vectors: Any, scalars: Any, atol: object) -> None:
+        if not isinstance(design, DesignGraph):
+            raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
+        if design.n != group.n:
+            raise ValueError(f"design has n = {design.n} root slots but the group is {group.name}")
+        self.atol = check_real(atol, "atol", finite=False)
+        if self.atol < 0:
+            raise ValueError(f"atol must be a float >= 0, got {atol!r}")
+        self.z = _attrs(design, vectors, design.vectors, "vectors")
+        self.s = _attrs(design, scalars, design.scalars, "scalars")
+        if self.z.shape[1] not in (2, 3):
+            raise ValueError(f"vectors must have width 2 or 3, got {self.z.shape[1]}")
+        self.group = group
+        nodes = design.nodes
+        paths: dict[tuple[int, ...], int] = {}
+        self.slot = np.array([a[0] for a in nodes], dtype=np.int64)
+        self.pid = np.array([paths.setdefault(a[1:], len(paths)) for a in nodes], dtype=np.int64)
+        self.width = max(len(paths), 1)
+        self.table = None
+        if group.n * self.width <= _BLOCK:  # (slot, path) -> node as a dense table, else a sorted key search
+            self.table = np.full((group.n, self.width), -1, dtype=np.intp)
+            self.table[self.slot, self.pid] = np.arange(len(nodes))
+        keys = self.slot * self.width + self.pid
+        self.order = np.argsort(keys, kind="stable")
+        self.keys = keys[self.order]
+        self.known = np.full(len(group), -1, dtype=np.int8)  # -1 unknown, 0 fails, 1 passes
+
+    def images(self, indices: np.ndarray) -> np.ndarray:
+        """``images[g, v]``: the node index of ``alpha_g(v)`` (``-1`` where the design lacks it)."""
+        perms = self.group.permutations(indices)
+        if self.table is not None:
+            return self.table[perms[:, self.slot], self.pid[None, :]]
+        want = perms[:, self.slot] * self.width + self.pid[None, :]
+        pos = np.minimum(np.searchsorted(self.keys, want), max(len(self.keys) - 1, 0))
+        if not len(self.keys):
+            return np.zeros((len(indices), 0), dtype=np.intp)
+        return np.where(self.keys[pos] == want, self.order[pos], -1)
+
+    def _evaluate(self, indices: np.ndarray) -> np.ndarray:
+        images = self.images(indices)
+        ok = (images >= 0).all(axis=1)
+        if images.shape[1]:
+            idx = np.where(images >= 0, images, 0)
+            M = self.group.matrices(self.z.shape[1])[indices]
+            moved = self.z[None] @ M.transpose(0, 2, 1)  # M(g) z_v, shape (g, N, width)
+            ok &= (np.abs(self.z[idx] - moved) <= self.atol).all(axis=(1, 2))
+            if self.s.shape[1]:
+                ok &= (np.abs(self.s[idx] - self.s[None]) <= self.atol).all(axis=(1, 2))
         return ok
-    idx = np.where(images >= 0, images, 0)
-    M = group.matrices(z.shape[1])
-    moved = np.einsum("gab,vb->gva", M, z)  # M(g) z_v
-    ok &= (np.abs(z[idx] - moved) <= atol).all(axis=(1, 2))
-    ok &= (np.abs(s[idx] - s[None]) <= atol).all(axis=(1, 2)) if s.shape[1] else True
-    return ok
+
+    def passes(self, indices: Any, stop_early: bool = False) -> np.ndarray:
+        """Whether each element at ``indices`` passes; with ``stop_early``, blocks stop at the first failure
+        (the rest may stay unchecked and read as passing: only ``.all()`` of the answer is meaningful)."""
+        indices = np.asarray(indices, dtype=np.intp)
+        todo = np.unique(indices[self.known[indices] < 0])
+        for block in _blocks(todo, len(self.slot) + self.group.n):
+            self.known[block] = self._evaluate(block)
+            if stop_early and not self.known[block].all():
+                break
+        return self.known[indices] != 0
 
 
 def symmetric_elements(
@@ -88,7 +140,7 @@ def symmetric_elements(
     (e, pi_0)
     """
     group = _group_for(design, group, layout)
-    mask = _symmetric_mask(design, group, vectors, scalars, atol)
+    mask = _Checker(design, group, vectors, scalars, atol).passes(np.arange(len(group)))
     return tuple(g for g, m in zip(group.elements, mask) if m)
 
 
@@ -108,8 +160,7 @@ def is_symmetric(
     (True, False)
     """
     lo, _, _ = point_endpoints(H)
-    mask = _symmetric_mask(design, lo.group, vectors, scalars, atol)
-    return bool(mask[lo.element_indices].all())
+    return bool(_Checker(design, lo.group, vectors, scalars, atol).passes(lo.element_indices, stop_early=True).all())
 
 
 def stabilizer(
@@ -135,9 +186,9 @@ def stabilizer(
     'H_{2,0}'
     """
     group = _group_for(design, group, layout)
-    mask = _symmetric_mask(design, group, vectors, scalars, atol)
+    check = _Checker(design, group, vectors, scalars, atol)
     for K in reversed(group.subgroups()):
-        if mask[K.element_indices].all():
+        if (check.known[K.element_indices] != 0).all() and check.passes(K.element_indices, stop_early=True).all():
             return K
     raise AssertionError("unreachable: the trivial subgroup always passes")
 
@@ -173,19 +224,33 @@ def symmetrize(design: DesignGraph, point: Point, scalar_mode: str = "representa
     group = hi.group
     if design.n != group.n:
         raise ValueError(f"design has n = {design.n} root slots but the point lives in {group.name}")
-    perms = group.permutations()[hi.element_indices]
-    M = group.matrices(design.vector_dim)[hi.element_indices]
+    elems = np.asarray(hi.element_indices, dtype=np.intp)
+    M = group.matrices(design.vector_dim)
+    rep, mover = _representatives(group, elems)
     out = design.copy()
-    for j in range(design.n):
-        r = int(perms[:, j].min())  # the representative slot of j's orbit
-        if r == j:
-            continue
-        g = int(np.argmax(perms[:, r] == j))  # an element with sigma_g(r) = j
-        out.set_subtree((j,), _merge(_slot_tree(design, r), _slot_tree(design, j), M[g]))
+    for j in np.flatnonzero(rep != np.arange(design.n)):
+        r = int(rep[j])
+        out.set_subtree((int(j),), _merge(_slot_tree(design, r), _slot_tree(design, int(j)), M[mover[j]]))
     vectors = project_vectors(out, point, out.vectors)
     scalars = symmetrize_scalars(out, point, out.scalars, mode=scalar_mode) if out.scalar_dim else None
     out.set_attributes(scalars=scalars, vectors=vectors)
     return out
+
+
+def _representatives(group: FiniteGroup, elems: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each slot ``j``: its orbit's representative ``r`` (the smallest slot) and the first element ``g`` of
+    ``elems`` with ``sigma_g(r) = j``, from permutation rows in blocks (``O(n)`` memory per block)."""
+    n = group.n
+    rep = np.arange(n)
+    for block in _blocks(elems, n):
+        rep = np.minimum(rep, group.permutations(block).min(axis=0))
+    mover = np.full(n, -1, dtype=np.intp)
+    for block in _blocks(elems, n):
+        hit = group.permutations(block)[:, rep] == np.arange(n)[None, :]
+        first = np.argmax(hit, axis=0)
+        new = (mover < 0) & hit[first, np.arange(n)]
+        mover[new] = block[first[new]]
+    return rep, mover
 
 
 def _slot_tree(design: DesignGraph, j: int) -> DesignNode | None:
@@ -193,11 +258,18 @@ def _slot_tree(design: DesignGraph, j: int) -> DesignNode | None:
 
 
 def _merge(rep: DesignNode | None, own: DesignNode | None, M: np.ndarray) -> DesignNode | None:
-    """The representative's subtree moved by ``M``, keeping ``own``'s attributes where ``own`` has the node."""
+    """The representative's subtree moved by ``M``, keeping ``own``'s attributes where ``own`` has the node
+    (iteratively: any depth)."""
     if rep is None:
         return None
-    if own is None:
-        return rep.moved(M)
-    children = tuple(_merge(c, own.children[i] if i < len(own.children) else None, M)
-                     for i, c in enumerate(rep.children))
-    return DesignNode(own.scalars, own.vectors, children)  # type: ignore[arg-type]
+    order, stack = [], [(rep, own)]
+    while stack:
+        r, o = stack.pop()
+        order.append((r, o))
+        if o is not None:
+            stack.extend((c, o.children[i] if i < len(o.children) else None) for i, c in enumerate(r.children))
+    built: dict[int, DesignNode] = {}
+    for r, o in reversed(order):
+        built[id(r)] = r.moved(M) if o is None else DesignNode(
+            o.scalars, o.vectors, tuple(built.pop(id(c)) for c in r.children))  # type: ignore[arg-type]
+    return built[id(rep)]

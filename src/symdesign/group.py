@@ -33,6 +33,8 @@ if TYPE_CHECKING:
     from .lattice import Lattice
 
 __all__ = [
+    "MAX_N",
+    "MAX_PERMUTATION_TABLE",
     "Dihedral",
     "FiniteGroup",
     "FiniteSubgroup",
@@ -47,6 +49,34 @@ __all__ = [
 
 Layout = Literal["plus", "cross"]
 _LAYOUTS = ("plus", "cross")
+
+#: The largest supported number of root slots ``n`` (of groups, designs, and of :func:`divisors` and
+#: :func:`prime_factors`): every object of the library stays linear in ``n`` (``Dih_n`` has ``sum_{d | n} (1 + d)``
+#: subgroups, at most about ``4.5 n`` here) and each call is answered in well under a second. A larger ``n`` is refused
+#: up front with a ``ValueError`` naming ``n`` and this bound.
+MAX_N = 2**16
+
+#: The most entries (``len(G) x n``) :meth:`Dihedral.permutations` builds as one table; beyond it, ask for the rows of
+#: the elements needed (``permutations(indices)``), which is what the library does.
+MAX_PERMUTATION_TABLE = 2**27
+
+
+def check_n(n: object, name: str = "n") -> int:
+    """``n`` as an int in ``[1, MAX_N]`` (a number of root slots).
+
+    Examples
+    --------
+    >>> check_n(4)
+    4
+    >>> check_n(2**61)
+    Traceback (most recent call last):
+    ...
+    ValueError: n must be an int <= 65536 (symdesign.group.MAX_N), got 2305843009213693952
+    """
+    n = check_int(n, name, low=1)
+    if n > MAX_N:
+        raise ValueError(f"{name} must be an int <= {MAX_N} (symdesign.group.MAX_N), got {n}")
+    return n
 
 
 # ----------------------------------------------------------------------------------------- the interface
@@ -138,8 +168,9 @@ class FiniteGroup(Protocol):
     def matrices(self, dim: int = 2) -> np.ndarray:
         """``M(g)`` for every element, shape ``(len(G), dim, dim)``, dim 2 or 3 (``blockdiag(M, 1)``)."""
 
-    def permutations(self) -> np.ndarray:
-        """``sigma_g`` for every element, shape ``(len(G), n)``: row ``g`` maps slot ``j`` to ``sigma_g(j)``."""
+    def permutations(self, indices: Any = None) -> np.ndarray:
+        """``sigma_g`` for the elements at ``indices`` (default: every element), shape ``(len(indices), n)``: row
+        ``g`` maps slot ``j`` to ``sigma_g(j)``."""
 
     def subgroups(self) -> Sequence[Any]:
         """All subgroups, by increasing order (the trivial first, the whole group last)."""
@@ -213,7 +244,7 @@ def divisors(n: int) -> tuple[int, ...]:
     >>> divisors(12)
     (1, 2, 3, 4, 6, 12)
     """
-    n = check_int(n, "n", low=1)
+    n = check_n(n)
     small, large = [], []
     for d in range(1, math.isqrt(n) + 1):
         if n % d == 0:
@@ -233,7 +264,7 @@ def prime_factors(n: int) -> tuple[int, ...]:
     >>> prime_factors(1)
     ()
     """
-    n = check_int(n, "n", low=1)
+    n = check_n(n)
     out, p = [], 2
     while p * p <= n:
         if n % p == 0:
@@ -266,9 +297,14 @@ class GroupElement:
     __slots__ = ("group", "k", "s", "_hash")
 
     def __init__(self, group: Dihedral, k: int, s: int) -> None:
+        if not isinstance(group, Dihedral):
+            raise TypeError(f"group must be a Dihedral, got {type(group).__name__}")
+        s = check_int(s, "s")
+        if s not in (0, 1):
+            raise ValueError(f"s must be 0 or 1, got {s}")
         self.group = group
-        self.k = int(k) % group.n
-        self.s = int(s)
+        self.k = check_int(k, "k") % group.n
+        self.s = s
         self._hash = hash((group.n, group.layout, self.k, self.s))
 
     def __setattr__(self, name: str, value: object) -> None:
@@ -366,7 +402,7 @@ class GroupElement:
         >>> Dihedral(4, layout="cross").reflection(0).permutation
         (3, 2, 1, 0)
         """
-        return tuple(int(x) for x in self.group.permutations()[self.group.index(self)])
+        return tuple(int(x) for x in self.group.permutations([self.group.index(self)])[0])
 
     def permutation_matrix(self) -> np.ndarray:
         """The n x n matrix ``P_g`` with ``P_g e_j = e_{sigma_g(j)}`` (the appendix's convention).
@@ -413,7 +449,7 @@ class Dihedral:
     layout: Layout
 
     def __new__(cls, n: int, layout: Layout = "plus") -> Dihedral:
-        n = check_int(n, "n", low=1)
+        n = check_n(n)
         if layout not in _LAYOUTS:
             raise ValueError(f"layout must be one of {_LAYOUTS}, got {layout!r}")
         key = (n, layout)
@@ -422,7 +458,7 @@ class Dihedral:
             self.n = n
             self.layout = layout
             self._subgroups = None
-            self._by_name = None
+            self._made: dict[tuple[str, int, int], Subgroup] = {}
             _GROUPS[key] = self
         return _GROUPS[key]
 
@@ -509,7 +545,7 @@ class Dihedral:
         >>> Dihedral(5).identity
         e
         """
-        return self.elements[0]
+        return self.element(0, 0)
 
     def element(self, k: int, s: int) -> GroupElement:
         """The element ``rho^k pi^s``.
@@ -519,10 +555,7 @@ class Dihedral:
         >>> Dihedral(4).element(3, 1)
         pi_3
         """
-        k = check_int(k, "k")
-        if s not in (0, 1):
-            raise ValueError(f"s must be 0 or 1, got {s!r}")
-        return self.elements[int(k) % self.n + self.n * int(s)]
+        return GroupElement(self, k, s)
 
     def rotation(self, k: int) -> GroupElement:
         """``rho^k``, the counter-clockwise rotation by ``2 pi k / n``.
@@ -577,8 +610,12 @@ class Dihedral:
             cache[dim] = M
         return cache[dim]
 
-    def permutations(self) -> np.ndarray:
-        """All slot permutations in :attr:`elements` order, shape ``(2n, n)``: row ``g`` maps ``j -> sigma_g(j)``.
+    def permutations(self, indices: Any = None) -> np.ndarray:
+        """Slot permutations in :attr:`elements` order, shape ``(len(indices), n)``: row ``g`` maps
+        ``j -> sigma_g(j)``; ``indices`` (positions in :attr:`elements`) default to every element.
+
+        Rows are computed on demand, ``O(n)`` each; the whole table (``2n x n``) is built only up to
+        :data:`MAX_PERMUTATION_TABLE` entries.
 
         Examples
         --------
@@ -589,16 +626,30 @@ class Dihedral:
                [0, 2, 1],
                [1, 0, 2],
                [2, 1, 0]])
+        >>> Dihedral(20000).permutations([1])[0, :4]
+        array([1, 2, 3, 4])
         """
-        if "_perms" not in self.__dict__:
-            n = self.n
-            k = np.arange(n)[:, None]
-            j = np.arange(n)[None, :]
-            shift = 0 if self.layout == "plus" else 1
-            P = np.concatenate([(j + k) % n, (k - shift - j) % n]).astype(np.intp)
-            P.flags.writeable = False
-            self.__dict__["_perms"] = P
-        return self.__dict__["_perms"]
+        n = self.n
+        if indices is None:
+            if 2 * n * n > MAX_PERMUTATION_TABLE:
+                raise ValueError(f"permutations() of {self!r} would be a {2 * n} x {n} table, beyond "
+                                 f"MAX_PERMUTATION_TABLE = {MAX_PERMUTATION_TABLE} entries; ask for the rows needed: "
+                                 f"permutations(indices)")
+            if "_perms" not in self.__dict__:
+                P = self.permutations(np.arange(2 * n))
+                P.flags.writeable = False
+                self.__dict__["_perms"] = P
+            return self.__dict__["_perms"]
+        idx = np.asarray(indices)
+        if idx.ndim != 1 or not (np.issubdtype(idx.dtype, np.integer) or idx.size == 0):
+            raise TypeError(f"indices must be a 1-d sequence of element positions, got shape {idx.shape} of "
+                            f"dtype {idx.dtype}")
+        if idx.size and (idx.min() < 0 or idx.max() >= 2 * n):
+            raise ValueError(f"indices must lie in [0, {2 * n}) (positions in elements), got {idx.min()}..{idx.max()}")
+        k, s = (idx % n)[:, None], (idx // n)[:, None]
+        j = np.arange(n)[None, :]
+        shift = 0 if self.layout == "plus" else 1
+        return np.where(s == 0, (j + k) % n, (k - shift - j) % n).astype(np.intp)
 
     def slot_angles(self) -> np.ndarray:
         """The angle of each root slot, ``theta0 + 2 pi j / n``.
@@ -634,11 +685,10 @@ class Dihedral:
         if self._subgroups is None:
             subs = []
             for d in reversed(divisors(self.n)):  # order n/d increasing
-                subs.append(Subgroup(self, "cyclic", d, 0))
-                subs.extend(Subgroup(self, "dihedral", d, i) for i in range(d))
+                subs.append(self._lookup("cyclic", d, 0))
+                subs.extend(self._lookup("dihedral", d, i) for i in range(d))
             subs.sort(key=lambda H: (H.order, H.kind != "cyclic"))
             self._subgroups = tuple(subs)
-            self._by_name = {H.name: H for H in subs}
         return self._subgroups
 
     def cyclic(self, d: int) -> Subgroup:
@@ -670,13 +720,11 @@ class Dihedral:
         return self._lookup("dihedral", d, int(i))
 
     def _lookup(self, kind: str, d: int, i: int) -> Subgroup:
-        self.subgroups()
-        return self._by_key()[(kind, d, i)]
-
-    def _by_key(self) -> dict[tuple[str, int, int], Subgroup]:
-        if "_keys" not in self.__dict__:
-            self.__dict__["_keys"] = {(H.kind, H.d, H.i): H for H in self.subgroups()}
-        return self.__dict__["_keys"]
+        """The subgroup ``(kind, d, i)`` (already validated), made once: single lookups never enumerate."""
+        key = (kind, d, i)
+        if key not in self._made:
+            self._made[key] = Subgroup(self, kind, d, i)
+        return self._made[key]
 
     def subgroup(self, name: str) -> Subgroup:
         """Look a subgroup up by its paper name: ``"H_d"``, ``"K_i"`` or ``"H_{d,i}"``.
@@ -691,22 +739,12 @@ class Dihedral:
         """
         if not isinstance(name, str):
             raise TypeError(f"name must be a str such as 'H_4', 'K_0' or 'H_{{2,0}}', got {type(name).__name__}")
-        self.subgroups()
-        key = re.sub(r"\s+", "", name)
-        m = re.fullmatch(r"H_\{?(\d+),(\d+)\}?", key)
-        if m:
-            key = f"H_{{{int(m[1])},{int(m[2])}}}"
-        else:
-            m = re.fullmatch(r"([HK])_\{?(\d+)\}?", key)
-            if m:
-                key = f"{m[1]}_{int(m[2])}"
-        if key not in self._by_name:
-            raise ValueError(
-                f"name {name!r} is not a subgroup of {self!r}; its subgroups are "
-                + ", ".join(H.name for H in self.subgroups()[:12])
-                + (", ..." if len(self.subgroups()) > 12 else "")
-            )
-        return self._by_name[key]
+        key = _parse_name(re.sub(r"\s+", "", name)[:64], self.n)
+        if key is None:
+            few = ", ".join(H.name for H in self.subgroups()[:12]) if self.n <= 64 else "H_d, K_i, H_{d,i}"
+            raise ValueError(f"name {name[:80]!r} is not a subgroup of {self!r}; its subgroups are {few}"
+                             + (", ..." if self.n > 4 else ""))
+        return self._lookup(*key)
 
     @property
     def trivial(self) -> Subgroup:
@@ -762,7 +800,7 @@ class Dihedral:
         >>> Dihedral(2).covering_pairs()[:3]
         [(H_2, H_1), (H_2, K_0), (H_2, K_1)]
         """
-        keys = self._by_key()
+        keys = self._made
         primes = {d: prime_factors(d) for d in {H.d for H in self.subgroups()}}
         pairs = []
         for H in self.subgroups():
@@ -974,6 +1012,21 @@ class Subgroup:
 
 
 register_group_family("dihedral", Dihedral)
+
+
+def _parse_name(key: str, n: int) -> tuple[str, int, int] | None:
+    """``(kind, d, i)`` of the subgroup of ``Dih_n`` named ``key`` (``H_d``, ``K_i``, ``H_{d,i}``), else None."""
+    m = re.fullmatch(r"H_\{?(\d+),(\d+)\}?", key)
+    if m:
+        d, i = int(m[1]), int(m[2])
+        return ("dihedral", d, i) if d < n and n % d == 0 and i < d else None
+    m = re.fullmatch(r"([HK])_\{?(\d+)\}?", key)
+    if not m:
+        return None
+    x = int(m[2])
+    if m[1] == "K":
+        return ("dihedral", n, x) if x < n else None
+    return ("cyclic", x, 0) if 1 <= x <= n and n % x == 0 else None
 
 
 def _subgroup_from_key(group: Dihedral, kind: str, d: int, i: int) -> Subgroup:

@@ -535,6 +535,8 @@ def _kind(x: Any) -> str:
 
 
 def _check_values(x: Any, num_nodes: int, name: str, check_finite: bool) -> Any:
+    if (x.is_complex() if _kind(x) == "torch" else np.iscomplexobj(x)):
+        raise TypeError(f"{name} must hold real numbers, got complex values")
     if _kind(x) == "numpy":
         x = np.asarray(x)
         if not np.issubdtype(x.dtype, np.floating):

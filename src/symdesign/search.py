@@ -857,23 +857,28 @@ class SymmetrySearch:
         try:
             if state["format"] != _FORMAT:
                 raise ValueError(f"state_dict format {state['format']!r} is not {_FORMAT!r}")
+            for key, kind in (("space", dict), ("settings", dict), ("stats", dict), ("evaluations", dict),
+                              ("history", list), ("window", list)):
+                if not isinstance(state[key], kind):
+                    raise TypeError(f"state_dict[{key!r}] must be a {kind.__name__}, got {type(state[key]).__name__}")
             space = state["space"]
             ours = {"group": self.space.group.key, "K": self.space.K}
             if dict(space) != ours:
                 raise ValueError(f"state_dict is for the space {space}, not this search's {ours}")
             settings = {key: state["settings"][key] for key in self._settings()}
             parse = self.space.point
-            start, current = parse(state["start"]), parse(state["current"])
+            start, current = _field("start", parse, state["start"]), _field("current", parse, state["current"])
             iteration = check_int(state["iteration"], "state_dict['iteration']", low=0)
             rng = rng_from_state(state["rng"], "state_dict['rng']")
-            stats = {parse(name): _load_stats(s, f"state_dict['stats'][{name!r}]", iteration)
-                     for name, s in state["stats"].items()}
-            evaluations = {parse(name): _load_evaluation(s, f"state_dict['evaluations'][{name!r}]", iteration)
-                           for name, s in state["evaluations"].items()}
-            history = _load_history(state["history"], parse, start, current, iteration)
-            window = _load_window(state["window"], parse, iteration)
+            stats = _field("stats", lambda d: {parse(name): _load_stats(s, f"state_dict['stats'][{name!r}]", iteration)
+                                               for name, s in d.items()}, state["stats"])
+            evaluations = _field("evaluations", lambda d: {
+                parse(name): _load_evaluation(s, f"state_dict['evaluations'][{name!r}]", iteration)
+                for name, s in d.items()}, state["evaluations"])
+            history = _field("history", _load_history, state["history"], parse, start, current, iteration)
+            window = _field("window", _load_window, state["window"], parse, iteration)
             probe = SymmetrySearch(self.space)
-            probe._configure(settings)
+            _field("settings", probe._configure, settings)
             if len(window) > probe.trend_window:
                 raise ValueError(f"state_dict['window'] holds {len(window)} rows, more than trend_window = "
                                  f"{probe.trend_window}")
@@ -888,6 +893,27 @@ class SymmetrySearch:
 
 # ----------------------------------------------------------------------------------------------------------------
 # loading a state_dict: each helper validates one field and names it
+
+
+def _field(key: str, load: Any, *args: Any) -> Any:
+    """``load(*args)`` for the field ``state_dict[key]``: any malformed value is a ``ValueError`` or ``TypeError``
+    naming the field (a missing key inside it too).
+
+    Examples
+    --------
+    >>> _field("iteration", int, "x")
+    Traceback (most recent call last):
+    ...
+    ValueError: state_dict['iteration'] is malformed: invalid literal for int() with base 10: 'x'
+    """
+    try:
+        return load(*args)
+    except (ValueError, TypeError) as err:
+        if key in str(err):
+            raise
+        raise type(err)(f"state_dict[{key!r}] is malformed: {err}") from None
+    except (KeyError, IndexError, AttributeError) as err:
+        raise ValueError(f"state_dict[{key!r}] is malformed: {type(err).__name__}: {err}") from None
 
 
 def _load_stats(s: Mapping[str, Any], name: str, iteration: int) -> tuple[int, float, float, float]:

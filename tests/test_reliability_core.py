@@ -1,0 +1,372 @@
+"""Issue 16 (reliability), the core's findings: bounded inputs (5, 7), deep designs (6), numbers that are not bools
+(11), complex inputs (12), search checkpoints (13), plus a hypothesis suite over ``DesignGraph.from_dict`` and
+``SymmetrySearch.load_state_dict`` whose only allowed outcomes are success or a ValueError / TypeError naming the
+field."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+import time
+import tracemalloc
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import symdesign as sd
+from symdesign.design import MAX_ATTRIBUTE_DIM, MAX_DEPTH
+from symdesign.group import MAX_N
+
+
+def _chain(depth: int, n: int = 2, vector_dim: int = 2) -> sd.DesignGraph:
+    """A design whose slot 0 carries a chain reaching ``depth``, built without recursion (from_dict)."""
+    nodes = [{"address": [j], "scalars": [], "vectors": [0.0] * vector_dim} for j in range(n)]
+    nodes += [{"address": [0] + [0] * (d - 1), "scalars": [], "vectors": [0.1 * d] * vector_dim}
+              for d in range(2, depth + 1)]
+    return sd.DesignGraph.from_dict({"n": n, "scalar_dim": 0, "vector_dim": vector_dim, "nodes": nodes})
+
+
+# ------------------------------------------------------------------------------------------ 5. large n
+@pytest.mark.parametrize("call", [
+    lambda: sd.Dihedral(2**61),
+    lambda: sd.Dihedral(2**61).trivial,
+    lambda: sd.divisors(2**61),
+    lambda: sd.prime_factors(2**61 - 1),
+    lambda: sd.DesignGraph(2**61),
+    lambda: sd.SymmetrySearch(sd.SymmetrySpace(sd.Dihedral(2305843009213693952))),
+])
+def test_huge_n_is_refused_at_once_naming_n_and_the_bound(call):
+    start = time.perf_counter()
+    with pytest.raises(ValueError, match=rf"n must be an int <= {MAX_N}"):
+        call()
+    assert time.perf_counter() - start < 1.0
+
+
+def test_the_largest_supported_group_answers_single_lookups_without_enumerating():
+    start = time.perf_counter()
+    G = sd.Dihedral(MAX_N - 1)  # 65535 = 3 * 5 * 17 * 257
+    assert G.trivial.order == 1 and G.whole.order == 2 * G.n
+    assert G.subgroup("K_3").order == 2 and G.subgroup("H_{5,2}").order == 2 * G.n // 5
+    assert G.element(3, 1) == G.reflection(3) and G.identity.is_identity
+    assert time.perf_counter() - start < 0.5
+
+
+def test_permutations_of_a_large_group_are_computed_on_demand():
+    G = sd.Dihedral(20000)
+    with pytest.raises(ValueError, match="permutations"):
+        G.permutations()
+    rows = G.permutations(np.array([1, G.n + 3]))
+    np.testing.assert_array_equal(rows[0, :3], [1, 2, 3])
+    np.testing.assert_array_equal(rows[1, :3], [3, 2, 1])
+    small = sd.Dihedral(6)
+    np.testing.assert_array_equal(small.permutations(np.arange(12)), small.permutations())
+    assert G.rotation(7).permutation[:2] == (7, 8)
+
+
+def test_stabilizer_of_a_design_with_many_slots_does_not_allocate_n_squared():
+    D = sd.DesignGraph(3000, vector_dim=2)  # O(|G| N) time, O(N + n) memory
+    tracemalloc.start()
+    try:
+        H = sd.stabilizer(D)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert H == sd.Dihedral(3000).whole
+    assert peak < 48 * 2**20  # the 2n x n permutation table alone is 144 MB
+
+
+def test_stabilizer_is_unchanged_on_small_designs():
+    G = sd.Dihedral(6)
+    D = sd.DesignGraph(6, vector_dim=2)
+    for j in (0, 2, 4):
+        D.add_child((j,))
+    assert sd.stabilizer(D) == G.subgroup("H_{2,0}")
+    D.set_node((0, 0), vectors=[0.3, 0.1])
+    assert sd.stabilizer(D).order == 1 or sd.stabilizer(D) <= G.subgroup("H_{2,0}")
+    E = sd.symmetrize(D, G.subgroup("H_2"))
+    assert sd.stabilizer(E) >= G.subgroup("H_2")
+
+
+# --------------------------------------------------------------------------------------- 6. deep designs
+def test_designs_at_the_depth_limit_work_everywhere_without_recursion():
+    D = _chain(MAX_DEPTH)
+    G = sd.Dihedral(2)
+    assert int(D.depths().max()) == MAX_DEPTH
+    E = D.copy()
+    assert E == D
+    assert sd.DesignGraph.from_json(D.to_json()) == D
+    tree = D.subtree((0,))
+    assert tree.size == MAX_DEPTH
+    assert tree.moved(np.eye(2)).size == MAX_DEPTH
+    F = sd.DesignGraph(2, vector_dim=2)
+    F.set_subtree((1,), tree)
+    assert len(F) == MAX_DEPTH + 1
+    S = sd.symmetrize(D, G.whole)
+    assert len(S) == 2 * MAX_DEPTH and sd.is_symmetric(S, G.whole)
+    A = sd.apply_skeleton_actions(D, np.zeros(len(D), dtype=int))
+    assert A == D
+    assert sd.orbits(S, G.whole).n_orbits == MAX_DEPTH
+
+
+def test_nge_mutate_works_at_the_depth_limit():
+    from symdesign.adapters.nge import MutationConfig, mutate
+
+    D = _chain(MAX_DEPTH)
+    child, record = mutate(D, sd.Dihedral(2).trivial, np.random.default_rng(0),
+                           MutationConfig(max_depth=MAX_DEPTH, probabilities=(0.0, 0.0, 1.0)))
+    assert child.nodes == D.nodes and record.kind == "perturb"
+
+
+def test_growth_and_loading_beyond_the_depth_limit_are_refused():
+    D = _chain(MAX_DEPTH)
+    deepest = D.nodes[-1]
+    with pytest.raises(ValueError, match="depth"):
+        D.add_child(deepest)
+    mask = sd.skeleton_action_mask(D)
+    assert not mask[D.index(deepest), 1]
+    E = sd.apply_skeleton_actions(D, [1 if a == deepest else 0 for a in D.nodes])
+    assert E == D  # AddJoint at the limit is illegal, as every illegal action: the node is unchanged
+    data = D.to_dict()
+    data["nodes"].append({"address": list(deepest) + [0], "scalars": [], "vectors": [0.0, 0.0]})
+    with pytest.raises(ValueError, match=rf"depth .*{MAX_DEPTH}"):
+        sd.DesignGraph.from_dict(data)
+    tree = sd.DesignNode([], [0.0, 0.0])
+    for _ in range(MAX_DEPTH):
+        tree = sd.DesignNode([], [0.0, 0.0], (tree,))
+    with pytest.raises(ValueError, match="depth"):
+        sd.DesignGraph(2, vector_dim=2).set_subtree((0,), tree)
+
+
+# ---------------------------------------------------------------------------------- 7. hostile design files
+@pytest.mark.parametrize("text, field", [
+    ('{"n": 1000000000, "nodes": []}', "n"),
+    ('{"n": 2, "scalar_dim": 10000000000000, "nodes": []}', "scalar_dim"),
+    ('{"n": 2, "scalar_dim": 1e400, "nodes": []}', "scalar_dim"),
+    ('{"n": 2, "nodes": ' + "[" * 100000 + "]" * 100000 + "}", "JSON"),
+    ('{"n": 2, "scalr_dim": 1, "nodes": []}', "scalr_dim"),
+    ('{"n": 2, "nodes": [{"address": [0], "vectors": [0, 0, 0], "colour": 1}]}', "colour"),
+    ('{"n": 2, "nodes": [{"address": [0]}, {"address": [0]}]}', "address"),
+    ('{"n": 2, "nodes": [{"vectors": [0, 0, 0]}]}', "address"),
+    ('{"n": 2, "nodes": [{"address": 0}]}', "address"),
+    ('{"n": 2, "nodes": [{"address": [0], "vectors": "xyz"}]}', "vectors"),
+    ('{"n": 2, "nodes": [{"address": [0], "vectors": [1, 2]}]}', "vectors"),
+    ('{"n": 2, "nodes": [{"address": [0], "scalars": {"a": 1}}]}', "scalars"),
+    ('{"n": 2, "nodes": [[0]]}', "nodes"),
+    ('{"n": 2, "nodes": {"address": [0]}}', "nodes"),
+    ('{"n": "2", "nodes": []}', "n"),
+    ('{"n": true, "nodes": []}', "n"),
+    ('{"n": 2, "vector_dim": 2.0, "nodes": []}', "vector_dim"),
+    ('[1, 2]', "data"),
+    ('{"n": 2, "nodes": []', "JSON"),
+])
+def test_hostile_design_files_give_a_clear_error_naming_the_field(text, field):
+    with pytest.raises((ValueError, TypeError), match=field):
+        sd.DesignGraph.from_json(text)
+
+
+def test_from_json_takes_only_text():
+    with pytest.raises(TypeError, match="text"):
+        sd.DesignGraph.from_json(b"{}")  # type: ignore[arg-type]
+
+
+def test_attribute_widths_are_bounded():
+    with pytest.raises(ValueError, match="scalar_dim"):
+        sd.DesignGraph(2, scalar_dim=MAX_ATTRIBUTE_DIM + 1)
+    assert sd.DesignGraph(2, scalar_dim=MAX_ATTRIBUTE_DIM).scalar_dim == MAX_ATTRIBUTE_DIM
+
+
+# ------------------------------------------------------------------------------ 11. bools are not numbers
+@pytest.mark.parametrize("fn", [sd.stabilizer, sd.symmetric_elements,
+                                lambda D, atol: sd.is_symmetric(D, sd.Dihedral(4).whole, atol=atol)])
+def test_atol_refuses_bools_and_accepts_numpy_floats(fn):
+    D = sd.DesignGraph(4, vector_dim=2)
+    with pytest.raises(TypeError, match="atol"):
+        fn(D, atol=True)
+    fn(D, atol=np.float32(1e-6))
+    fn(D, atol=np.int64(0))
+
+
+def test_group_elements_are_built_valid_only():
+    G = sd.Dihedral(4)
+    with pytest.raises(ValueError, match="s must be 0 or 1"):
+        sd.GroupElement(G, 1, 5)
+    with pytest.raises(TypeError, match="k"):
+        sd.GroupElement(G, True, 0)
+    with pytest.raises(TypeError, match="s"):
+        G.element(1, True)
+    with pytest.raises(TypeError, match="group"):
+        sd.GroupElement("Dih_4", 1, 0)  # type: ignore[arg-type]
+    assert sd.GroupElement(G, np.int64(5), np.int64(1)) == G.reflection(1)
+
+
+def test_bool_actions_are_refused_numpy_ints_accepted():
+    D = sd.DesignGraph(2)
+    with pytest.raises(TypeError, match="actions"):
+        sd.apply_skeleton_actions(D, np.array([True, False]))
+    with pytest.raises(TypeError, match="actions"):
+        sd.apply_skeleton_actions(D, [True, False])
+    assert len(sd.apply_skeleton_actions(D, np.array([1, 0], dtype=np.int8))) == 3
+
+
+def test_numpy_integers_are_accepted_as_counts():
+    S = sd.SymmetrySpace(sd.Dihedral(np.int64(4)), K=np.int64(3))
+    assert S.K == 3 and isinstance(S.K, int)
+    D = sd.DesignGraph(np.int32(3), scalar_dim=np.int64(1), vector_dim=np.int64(2))
+    assert (D.n, D.scalar_dim, D.vector_dim) == (3, 1, 2)
+    with pytest.raises(TypeError, match="vector_dim"):
+        sd.DesignGraph(3, vector_dim=True)
+
+
+# ------------------------------------------------------------------------------------- 12. complex inputs
+def test_complex_attributes_are_refused_naming_the_argument():
+    D = sd.DesignGraph(2, scalar_dim=1, vector_dim=2)
+    with pytest.raises(TypeError, match="vectors"):
+        D.set_attributes(vectors=np.ones((2, 2)) * 1j)
+    with pytest.raises(TypeError, match="scalars"):
+        D.set_attributes(scalars=np.ones((2, 1), dtype=complex))
+    with pytest.raises(TypeError, match="vectors"):
+        D.set_node((0,), vectors=[1 + 1j, 0])
+    with pytest.raises(TypeError, match="vectors"):
+        sd.DesignNode([0.0], [1j, 0.0])
+    assert np.array_equal(D.vectors, np.zeros((2, 2)))
+
+
+def test_project_vectors_refuses_complex_values():
+    D = sd.DesignGraph(2, vector_dim=2)
+    with pytest.raises(TypeError, match="vectors|z"):
+        sd.project_vectors(D, sd.Dihedral(2).whole, np.ones((2, 2)) * (1 + 1j))
+
+
+# --------------------------------------------------------------------------- 13. search checkpoints load strictly
+def _search_state() -> dict:
+    S = sd.SymmetrySpace(sd.Dihedral(4), K=2)
+    search = sd.SymmetrySearch(S, epsilon=0.5, seed=1)
+    for _ in range(4):
+        search.report(search.current, 1.0)
+        search.step()
+    return search.state_dict()
+
+
+@pytest.mark.parametrize("edit, field", [
+    (lambda s: s.update(history=[]), "history"),
+    (lambda s: s["history"][0].__setitem__(2, float("nan")), "history"),
+    (lambda s: s.update(iteration=s["iteration"] + 3), "iteration|history"),
+    (lambda s: s.update(iteration=-1), "iteration"),
+    (lambda s: s.update(iteration=True), "iteration"),
+    (lambda s: next(iter(s["stats"].values())).__setitem__("latest", float("nan")), "latest"),
+    (lambda s: next(iter(s["stats"].values())).__setitem__("ema_iteration", 10**6), "ema_iteration"),
+    (lambda s: s["rng"].__setitem__("bit_generator", "seed"), "rng"),
+])
+def test_search_load_state_dict_refuses_inconsistent_states(edit, field):
+    state = _search_state()
+    edit(state)
+    search = sd.SymmetrySearch(sd.SymmetrySpace(sd.Dihedral(4), K=2), seed=7)
+    before = search.state_dict()
+    with pytest.raises((ValueError, TypeError), match=field):
+        search.load_state_dict(state)
+    assert search.state_dict() == before
+
+
+# ------------------------------------------------------------------------------------ hypothesis suites
+def _mutations(value: object) -> st.SearchStrategy:
+    """Values that replace a field: wrong types, edge numbers, nested junk."""
+    junk = st.recursive(
+        st.none() | st.booleans() | st.integers(-3, 10**12) | st.floats(allow_nan=True) | st.text(max_size=4),
+        lambda inner: st.lists(inner, max_size=3) | st.dictionaries(st.text(max_size=3), inner, max_size=3),
+        max_leaves=6,
+    )
+    return junk
+
+
+def _paths(obj: object, prefix: tuple = ()) -> list[tuple]:
+    out = [prefix]
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            out += _paths(v, prefix + (k,))
+    elif isinstance(obj, list):
+        for i, v in enumerate(obj):
+            out += _paths(v, prefix + (i,))
+    return out
+
+
+def _set(obj: object, path: tuple, value: object) -> object:
+    if not path:
+        return value
+    parent = obj
+    for key in path[:-1]:
+        parent = parent[key]
+    parent[path[-1]] = value
+    return obj
+
+
+def _names_a_field(err: Exception, path: tuple) -> bool:
+    text = str(err)
+    keys = [str(k) for k in path if isinstance(k, str)]
+    return bool(text) and (not keys or any(k in text for k in keys) or "data" in text or "state" in text)
+
+
+def _fuzz(data, base: dict, load) -> None:
+    state = copy.deepcopy(base)
+    for _ in range(data.draw(st.integers(1, 3))):
+        paths = _paths(state)
+        path = data.draw(st.sampled_from(paths))
+        action = data.draw(st.sampled_from(["replace", "delete", "add"]))
+        if action == "delete" and path and isinstance(_get(state, path[:-1]), (dict, list)):
+            parent = _get(state, path[:-1])
+            del parent[path[-1]]
+        elif action == "add" and isinstance(_get(state, path), dict):
+            _get(state, path)[data.draw(st.text(max_size=5))] = data.draw(_mutations(None))
+        else:
+            state = _set(state, path, data.draw(_mutations(None)))
+    try:
+        load(state)
+    except (ValueError, TypeError) as err:
+        assert _names_a_field(err, path), f"{type(err).__name__}: {err} does not name a field of {path}"
+
+
+def _get(obj: object, path: tuple) -> object:
+    for key in path:
+        obj = obj[key]
+    return obj
+
+
+def _design_dict() -> dict:
+    D = sd.DesignGraph(3, scalar_dim=1, vector_dim=2)
+    D.add_child((0,))
+    D.add_child((0, 0))
+    D.set_node((0, 0), scalars=[0.5], vectors=[0.1, 0.2])
+    return D.to_dict()
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data())
+def test_hypothesis_design_from_dict_succeeds_or_names_the_field(data):
+    _fuzz(data, _design_dict(), sd.DesignGraph.from_dict)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data())
+def test_hypothesis_search_load_state_dict_succeeds_or_names_the_field(data):
+    base = _search_state()
+    search = sd.SymmetrySearch(sd.SymmetrySpace(sd.Dihedral(4), K=2), seed=7)
+    before = search.state_dict()
+
+    def load(state: dict) -> None:
+        try:
+            search.load_state_dict(state)
+        except (ValueError, TypeError):
+            assert search.state_dict() == before, "a failed load changed the search"
+            raise
+        search.load_state_dict(before)
+
+    _fuzz(data, base, load)
+
+
+def test_json_floats_that_overflow_are_refused():
+    text = json.dumps({"n": 2, "nodes": [{"address": [0], "vectors": [1e308, 0, 0]}]}).replace("1e+308", "1e999")
+    with pytest.raises(ValueError, match="vectors"):
+        sd.DesignGraph.from_json(text)
+    assert math.isfinite(sd.DesignGraph.from_json(sd.DesignGraph(1).to_json()).vectors.sum())
