@@ -54,6 +54,7 @@ from .mutation import (
     mutate_population,
     random_population,
 )
+from .pool import WorkerDied, WorkerPool
 from .selection import cull_and_refill, ranking, tournament
 
 __all__ = [
@@ -64,6 +65,8 @@ __all__ = [
     "MutationConfig",
     "SerialExecutor",
     "TargetFitness",
+    "WorkerDied",
+    "WorkerPool",
     "append_record",
     "check_population",
     "cull_and_refill",

@@ -62,10 +62,16 @@ class EvolutionConfig:
         Best individuals carried over unchanged by the tournament policy.
     timeout : float or None
         Seconds to wait for each evaluation's result (in submission order, so an evaluation gets at least this
-        long once the one before it is in); ``None`` waits forever. :class:`SerialExecutor` runs an evaluation to
-        completion at submission, so timeouts need a pool or a cluster.
+        long once the one before it is in); ``None`` waits forever. A timed-out evaluation is cancelled: with a
+        :class:`~symdesign.adapters.nge.WorkerPool` its worker is killed and replaced; other executors cannot stop
+        a running call. :class:`SerialExecutor` runs an evaluation to completion at submission, so timeouts need a
+        pool or a cluster.
     seed : int
         Seed of the loop's generator (selection and mutation). The search has its own seed.
+    on_invalid : {"fail", "raise"}
+        What a fitness that is not a finite real number (NaN, inf, a string, ...) or malformed params are:
+        ``"fail"`` records a failed evaluation (the individual ranks last, the run goes on, a resume too);
+        ``"raise"`` stops the run with the error.
 
     Examples
     --------
@@ -80,6 +86,7 @@ class EvolutionConfig:
     elite: int = 1
     timeout: float | None = None
     seed: int = 0
+    on_invalid: str = "fail"
 
     def __post_init__(self) -> None:
         check_int(self.generations, "generations", low=0)
@@ -91,6 +98,8 @@ class EvolutionConfig:
         if self.timeout is not None:
             check_real(self.timeout, "timeout", low=0.0, low_open=True)
         check_int(self.seed, "seed", low=0)
+        if self.on_invalid not in ("fail", "raise"):
+            raise ValueError(f"on_invalid must be 'fail' or 'raise', got {self.on_invalid!r}")
 
 
 class SerialExecutor(Executor):
@@ -145,6 +154,75 @@ def _as_result(value: Any, design: sd.DesignGraph, where: str) -> tuple[float, n
     return fitness, params
 
 
+_STATE_KEYS = ("config", "mutation", "generation", "evaluations", "population", "fitness", "params", "rng",
+               "search", "point", "history")
+
+
+def _load_config(cls: type, data: object, name: str) -> Any:
+    """``cls(**data)`` with a message naming the field: unknown keys and bad values alike."""
+    if not isinstance(data, dict):
+        raise TypeError(f"{name} must be a dict, got {type(data).__name__}")
+    try:
+        return cls(**data)
+    except TypeError as err:
+        raise TypeError(f"{name} is malformed: {err}") from None
+    except ValueError as err:
+        raise ValueError(f"{name} is malformed: {err}") from None
+
+
+def _load_list(state: dict[str, Any], key: str, size: int | None = None) -> list[Any]:
+    value = state[key]
+    if not isinstance(value, list):
+        raise TypeError(f"state['{key}'] must be a list, got {type(value).__name__}")
+    if size is not None and len(value) != size:
+        raise ValueError(f"state['{key}'] holds {len(value)} entries for a population of {size}")
+    return value
+
+
+def _load_params(p: object, design: sd.DesignGraph, name: str) -> np.ndarray | None:
+    if p is None:
+        return None
+    if not isinstance(p, dict) or set(p) != {"shape", "values"}:
+        raise ValueError(f"{name} must be None or a dict with 'shape' and 'values'")
+    try:
+        arr = np.array(p["values"], dtype=np.float64).reshape(p["shape"])
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"{name} is malformed: {err}") from None
+    if arr.ndim < 1 or arr.shape[0] != len(design):
+        raise ValueError(f"{name} has shape {arr.shape}, not one row per node of its design ({len(design)})")
+    return arr
+
+
+def _load_run(state: dict[str, Any], point: Point, mutation: MutationConfig) -> _State:
+    """The loop's run state from a checkpoint, checked for consistency (every message names the field)."""
+    generation = check_int(state["generation"], "state['generation']", low=-1)
+    evaluations = check_int(state["evaluations"], "state['evaluations']", low=0)
+    data = _load_list(state, "population")
+    population = []
+    for i, d in enumerate(data):
+        try:
+            population.append(sd.DesignGraph.from_dict(d))
+        except (TypeError, ValueError) as err:
+            raise type(err)(f"state['population'][{i}] is malformed: {err}") from None
+    if not population:
+        raise ValueError("state['population'] must hold at least one design")
+    try:
+        check_population(population, "state['population']", point)
+        _check_bounds(population, mutation)
+    except ValueError as err:
+        raise ValueError(f"state['population'] does not fit the checkpoint: {err}") from None
+    fitness = [None if f is None else check_real(f, f"state['fitness'][{i}]")
+               for i, f in enumerate(_load_list(state, "fitness", len(population)))]
+    params = [_load_params(p, D, f"state['params'][{i}]")
+              for i, (p, D) in enumerate(zip(_load_list(state, "params", len(population)), population))]
+    history = _load_list(state, "history", generation + 1)
+    if not all(isinstance(r, dict) for r in history):
+        raise TypeError("state['history'] must hold one dict per generation")
+    if evaluations < (len(population) if generation >= 0 else 0):
+        raise ValueError(f"state['evaluations'] = {evaluations} is fewer than generation 0 alone needs")
+    return _State(population, fitness, params, generation, evaluations, [dict(r) for r in history])
+
+
 def _check_bounds(population: list[sd.DesignGraph], config: MutationConfig) -> None:
     for i, D in enumerate(population):
         depth = int(D.depths().max(initial=0))
@@ -181,7 +259,8 @@ class Evolution:
         ``evaluate(design, inherited) -> fitness`` or ``(fitness, params)``: a finite real fitness (higher is
         better) and optional per-node controller parameters (leading axis: the design's nodes) for the children
         to inherit; ``inherited`` is ``None`` in generation 0. It must be picklable for a process pool. An
-        exception (or a timeout) is recorded and the individual ranks last; a NaN or inf fitness is an error.
+        exception (or a timeout) is recorded and the individual ranks last; so is a fitness that is not a finite
+        real number, unless ``config.on_invalid == "raise"``.
     population : sequence of DesignGraph
         The initial population (its size is kept), within the depth and child-count bounds (attributes are
         brought into their bounds by the first mutation).
@@ -375,20 +454,34 @@ class Evolution:
     # ---------------------------------------------------------------------------------------------- the loop
     def _evaluate(self, designs: list[sd.DesignGraph], inherited: list[np.ndarray | None],
                   offset: int) -> tuple[list[float | None], list[np.ndarray | None], list[dict[str, Any]]]:
-        futures = [self.executor.submit(self.evaluate, D, p) for D, p in zip(designs, inherited)]
+        futures = [self._submit(D, p) for D, p in zip(designs, inherited)]
         self._s.evaluations += len(futures)
         fitness: list[float | None] = []
         params: list[np.ndarray | None] = []
         errors = []
         for i, (D, (value, error)) in enumerate(zip(designs, _collect(futures, self.config.timeout))):
+            f, p = None, None
             if error is None:
-                f, p = _as_result(value, D, f"population[{offset + i}] of generation {self._s.generation + 1}")
-            else:
-                f, p = None, None
+                try:
+                    f, p = _as_result(value, D, f"population[{offset + i}] of generation {self._s.generation + 1}")
+                except (TypeError, ValueError) as err:
+                    if self.config.on_invalid == "raise":
+                        raise
+                    error = f"{type(err).__name__}: {err}"
+            if error is not None:
                 errors.append({"index": offset + i, "error": error})
             fitness.append(f)
             params.append(p)
         return fitness, params, errors
+
+    def _submit(self, design: sd.DesignGraph, inherited: np.ndarray | None) -> Any:
+        try:
+            return self.executor.submit(self.evaluate, design, inherited)
+        except Exception as err:
+            if type(err).__name__ in ("BrokenProcessPool", "BrokenExecutor"):
+                raise RuntimeError(f"the executor is broken ({err}): a worker died and took the pool down; use "
+                                   f"symdesign.adapters.nge.WorkerPool, which replaces dead workers") from err
+            raise
 
     def _select(self) -> tuple[np.ndarray, np.ndarray]:
         f = self._fitness_array()
@@ -526,19 +619,26 @@ class Evolution:
         """
         if not isinstance(state, dict) or state.get("format") != _FORMAT:
             raise ValueError(f"state must be a dict from Evolution.state_dict() (format {_FORMAT!r})")
+        missing = sorted(set(_STATE_KEYS) - set(state))
+        if missing:
+            raise ValueError(f"state is missing the keys {missing}")
         if (state["search"] is None) != (self.search is None):
             raise ValueError("state and this loop must both have a search, or both a fixed point")
-        self.config = EvolutionConfig(**state["config"])
-        self.mutation = MutationConfig(**state["mutation"])
+        config = _load_config(EvolutionConfig, state["config"], "state['config']")
+        mutation = _load_config(MutationConfig, state["mutation"], "state['mutation']")
+        if self.search is not None:
+            search = SymmetrySearch.from_state_dict(self.search.state_dict())  # a probe: the real load comes last
+            search.load_state_dict(state["search"])
+            point = search.current
+        else:
+            point = sd.point_from_dict(state["point"], "state['point']")
+        rng = rng_from_state(state["rng"], "state['rng']")
+        s = _load_run(state, point, mutation)
         if self.search is not None:
             self.search.load_state_dict(state["search"])
         else:
-            self._fixed = sd.point_from_dict(state["point"], "state['point']")
-        self._rng = rng_from_state(state["rng"], "state['rng']")
-        params = [None if p is None else np.array(p["values"], dtype=np.float64).reshape(p["shape"])
-                  for p in state["params"]]
-        self._s = _State([sd.DesignGraph.from_dict(d) for d in state["population"]], list(state["fitness"]),
-                         params, state["generation"], state["evaluations"], [dict(r) for r in state["history"]])
+            self._fixed = point
+        self.config, self.mutation, self._rng, self._s = config, mutation, rng, s
 
     @classmethod
     def resume(cls, checkpoint: str | os.PathLike, evaluate: Callable[[sd.DesignGraph, Any], Any],
@@ -563,7 +663,8 @@ class Evolution:
         search = None if state["search"] is None else SymmetrySearch.from_state_dict(state["search"])
         population = [sd.DesignGraph.from_dict(d) for d in state["population"]]
         point = None if search is not None else sd.point_from_dict(state["point"], "state['point']")
-        evo = cls(evaluate, population, EvolutionConfig(**state["config"]), MutationConfig(**state["mutation"]),
+        evo = cls(evaluate, population, _load_config(EvolutionConfig, state["config"], "state['config']"),
+                  _load_config(MutationConfig, state["mutation"], "state['mutation']"),
                   search=search, point=point, executor=executor, checkpoint=checkpoint, annotate=annotate)
         evo.load_state_dict(state)
         if history is not None:

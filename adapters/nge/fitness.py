@@ -16,7 +16,8 @@ from typing import Any
 import numpy as np
 
 import symdesign as sd
-from symdesign.design import Address
+from symdesign.design import MAX_DEPTH, Address
+from symdesign.validation import check_int, check_real
 
 __all__ = ["TargetFitness"]
 
@@ -41,6 +42,11 @@ class TargetFitness:
     target: sd.DesignGraph
     node_penalty: float = 1.0
 
+    def __post_init__(self) -> None:
+        if not isinstance(self.target, sd.DesignGraph):
+            raise TypeError(f"target must be a DesignGraph, got {type(self.target).__name__}")
+        object.__setattr__(self, "node_penalty", check_real(self.node_penalty, "node_penalty", low=0.0))
+
     @classmethod
     def radial(cls, group: sd.Dihedral, depth: int = 2, scalar_dim: int = 1, vector_dim: int = 3,
                radius: float = 0.6, drop: float = 0.3, scalar: float = 0.5) -> TargetFitness:
@@ -54,6 +60,9 @@ class TargetFitness:
         >>> sd.stabilizer(TargetFitness.radial(sd.Dihedral(4)).target).name
         'H_{1,0}'
         """
+        depth = check_int(depth, "depth", low=1, high=MAX_DEPTH)
+        radius, drop, scalar = (check_real(x, name) for x, name in ((radius, "radius"), (drop, "drop"),
+                                                                     (scalar, "scalar")))
         D = sd.DesignGraph(group.n, scalar_dim, vector_dim)
         for j in range(group.n):
             address: Address = (j,)

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 import symdesign as sd
-from symdesign.design import Address
+from symdesign.design import MAX_DEPTH, Address
 from symdesign.lattice import Point
 from symdesign.validation import check_int, check_real
 
@@ -38,6 +38,9 @@ __all__ = [
     "mutate_population",
     "random_population",
 ]
+
+#: The largest ``sigma`` and ``max_vector_norm`` a :class:`MutationConfig` takes.
+MAX_SCALE = 1e6
 
 #: The mutation kinds, in the order of :attr:`MutationConfig.probabilities`.
 MUTATIONS = ("add_limb", "delete_limb", "perturb")
@@ -54,7 +57,7 @@ class MutationConfig:
         A kind that is infeasible for a design (nothing to add to within the bounds, no leaf to delete) is left out
         and the others renormalised; if none is left the child is a perturbation.
     max_depth : int
-        Deepest node allowed (root slots have depth 1).
+        Deepest node allowed (root slots have depth 1), at most :data:`symdesign.design.MAX_DEPTH`.
     max_children : int
         Most children a node may have.
     scalar_bounds : tuple of 2 floats
@@ -63,7 +66,9 @@ class MutationConfig:
         Every vector attribute is scaled into the ball of this radius after the maps (a norm bound commutes with
         the orthogonal ``M(g)``, so it keeps symmetry; a box bound would not).
     sigma : float
-        Standard deviation of the Gaussian noise of a perturbation (and of a new limb around its parent's values).
+        Standard deviation of the Gaussian noise of a perturbation (and of a new limb around its parent's values),
+        in ``[0, MAX_SCALE]`` (``MAX_SCALE = 1e6``; so is ``max_vector_norm``: larger values overflow the norm
+        bound and zero every vector).
     scalar_mode : {"representative", "mean"}
         The scalar map (:func:`symdesign.symmetrize_scalars`).
 
@@ -96,13 +101,13 @@ class MutationConfig:
         bounds = tuple(check_real(x, f"scalar_bounds[{i}]") for i, x in enumerate(self.scalar_bounds))
         if len(bounds) != 2 or bounds[0] > bounds[1]:
             raise ValueError(f"scalar_bounds must be (low, high) with low <= high, got {self.scalar_bounds}")
-        check_real(self.max_vector_norm, "max_vector_norm", low=0.0, low_open=True)
-        check_real(self.sigma, "sigma", low=0.0)
+        check_real(self.max_vector_norm, "max_vector_norm", low=0.0, high=MAX_SCALE, low_open=True)
+        check_real(self.sigma, "sigma", low=0.0, high=MAX_SCALE)
         if self.scalar_mode not in ("representative", "mean"):
             raise ValueError(f"scalar_mode must be 'representative' or 'mean', got {self.scalar_mode!r}")
         object.__setattr__(self, "probabilities", p)
         object.__setattr__(self, "scalar_bounds", bounds)
-        object.__setattr__(self, "max_depth", check_int(self.max_depth, "max_depth", low=1))
+        object.__setattr__(self, "max_depth", check_int(self.max_depth, "max_depth", low=1, high=MAX_DEPTH))
         object.__setattr__(self, "max_children", check_int(self.max_children, "max_children", low=0))
 
 
@@ -250,7 +255,7 @@ def _through_closure(record: Mutation, parent: sd.DesignGraph, closed: sd.Design
     """``record`` with ``parent_index`` into ``parent`` rather than its closed copy: a node the closure copied from
     the representative slot's subtree maps to that node."""
     _, upper, _ = sd.point_endpoints(point)
-    perms = upper.group.permutations()[upper.element_indices]
+    perms = upper.group.permutations(upper.element_indices)
     index = {a: i for i, a in enumerate(parent.nodes)}
     source = np.array([index[a] if a in index else index[(int(perms[:, a[0]].min()), *a[1:])] for a in closed.nodes])
     kept = record.parent_index >= 0

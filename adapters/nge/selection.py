@@ -16,6 +16,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from symdesign.validation import check_int, check_real
+
 __all__ = ["cull_and_refill", "ranking", "tournament"]
 
 
@@ -44,6 +46,7 @@ def cull_and_refill(fitness: Sequence[float], rng: np.random.Generator,
     >>> kept, sorted(set(parents) - set(kept))
     (array([1, 2]), [])
     """
+    cull_fraction = check_real(cull_fraction, "cull_fraction", low=0.0, high=1.0, low_open=True, high_open=True)
     f = np.asarray(fitness, dtype=np.float64)
     n_cull = min(max(int(round(cull_fraction * len(f))), 1), len(f) - 1)
     if n_cull < 1:
@@ -66,6 +69,8 @@ def tournament(fitness: Sequence[float], rng: np.random.Generator, size: int = 3
     >>> elites, len(parents)
     (array([1]), 3)
     """
+    size = check_int(size, "size", low=1)
+    elite = check_int(elite, "elite", low=0)
     f = np.asarray(fitness, dtype=np.float64)
     if not 0 <= elite < len(f):
         raise ValueError(f"elite must lie in [0, {len(f)}) for a population of {len(f)}, got {elite}")

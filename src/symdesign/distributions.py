@@ -477,14 +477,18 @@ def _block_log_prob(blocks: dict[str, Any], loc: torch.Tensor, scale: torch.Tens
     """Log-density (or entropy) of each block's coordinates ``c ~ N(H mu, H diag(sigma^2) H^T)``.
 
     Blocks of one or two coordinates (every block at a subgroup point) use closed forms; larger blocks (at
-    midpoints) a batched Cholesky factorisation."""
+    midpoints) a batched Cholesky factorisation. Each block is computed in units of its largest scale, so tiny
+    scales (float32 below 1e-19, whose squares underflow) stay finite as in torch's ``Normal``."""
     nodes, Hf, kmask, d = blocks["nodes"], blocks["H_flat"], blocks["kmask"], blocks["d"]
     nb, K = kmask.shape
     L = nodes.shape[1]
     flat = nodes.reshape(-1)
-    var = (scale**2).index_select(-2, flat).reshape(*scale.shape[:-2], nb, L * d) * blocks["lmask_flat"]
-    cov = (Hf * var[..., None, :]) @ Hf.transpose(-1, -2) + blocks["pad_eye"]  # (..., nb, K, K)
+    sc = scale.index_select(-2, flat).reshape(*scale.shape[:-2], nb, L * d) * blocks["lmask_flat"]
+    unit = sc.amax(-1, keepdim=True).clamp_min(torch.finfo(sc.dtype).tiny)  # (..., nb, 1)
+    var = (sc / unit) ** 2
+    cov = (Hf * var[..., None, :]) @ Hf.transpose(-1, -2) + blocks["pad_eye"]  # (..., nb, K, K), in units**2
     k = blocks["k"]
+    log_units = 2 * k * torch.log(unit[..., 0])  # logdet(cov in true units) - logdet(cov in units)
     if K == 1:
         logdet = torch.log(cov[..., 0, 0])
     elif K == 2:
@@ -494,13 +498,14 @@ def _block_log_prob(blocks: dict[str, Any], loc: torch.Tensor, scale: torch.Tens
     else:
         chol = torch.linalg.cholesky(cov)
         logdet = 2 * torch.log(torch.diagonal(chol, dim1=-2, dim2=-1)).sum(-1)
+    logdet_true = logdet + log_units
     if entropy:
-        return 0.5 * logdet + 0.5 * k * (1 + _LOG_2PI)
+        return 0.5 * logdet_true + 0.5 * k * (1 + _LOG_2PI)
     mu = loc.index_select(-2, flat).reshape(*loc.shape[:-2], nb, L * d, 1)
     mean = (Hf @ mu)[..., 0]  # (..., nb, K)
     rep = blocks["coord_rep"]
     y = value.index_select(-2, rep.reshape(-1)).reshape(*value.shape[:-2], nb, K, d)
-    diff = ((blocks["A"] * y).sum(-1) - mean) * kmask
+    diff = ((blocks["A"] * y).sum(-1) - mean) * kmask / unit
     if K == 1:
         quad = diff[..., 0] ** 2 / cov[..., 0, 0]
     elif K == 2:
@@ -508,4 +513,4 @@ def _block_log_prob(blocks: dict[str, Any], loc: torch.Tensor, scale: torch.Tens
         quad = (c * x0 * x0 - 2 * b * x0 * x1 + a * x1 * x1) / det
     else:
         quad = (torch.linalg.solve_triangular(chol, diff[..., None], upper=False)[..., 0] ** 2).sum(-1)
-    return -0.5 * quad - 0.5 * logdet - 0.5 * k * _LOG_2PI
+    return -0.5 * quad - 0.5 * logdet_true - 0.5 * k * _LOG_2PI

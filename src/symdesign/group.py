@@ -219,9 +219,14 @@ def group_from_key(key: object, name: str = "key") -> FiniteGroup:
         raise ValueError(f"{name} must be a dict with a 'family' entry, got {key!r}")
     rest = dict(key)
     family = rest.pop("family")
-    if family not in _FAMILIES:
+    if not isinstance(family, str) or family not in _FAMILIES:
         raise ValueError(f"{name}['family'] must be one of {sorted(_FAMILIES)}, got {family!r}")
-    return _FAMILIES[family](**rest)
+    if not all(isinstance(k, str) for k in rest):
+        raise TypeError(f"{name} must have str keys, got {sorted(map(repr, rest))}")
+    try:
+        return _FAMILIES[family](**rest)
+    except (TypeError, ValueError) as err:
+        raise type(err)(f"{name} does not name a {family} group: {err}") from None
 
 
 def is_subgroup(obj: object) -> bool:
