@@ -274,7 +274,7 @@ def assert_g_symmetric(design: DesignGraph, point: Point, vectors: Any = None, s
     s = design.scalars if scalars is None else _np(scalars)
     rtol, atol = tolerance(dtype)
     scale = max(1.0, float(np.abs(z).max(initial=0.0)), float(np.abs(s).max(initial=0.0)))
-    images = image_table(design.skeleton_key, lo.group.permutations()[lo.element_indices])
+    images = image_table(design.skeleton_key, lo.group.permutations(lo.element_indices))
     Ms = lo.group.matrices(z.shape[1])[lo.element_indices]
     for g, img, M in zip(lo.elements, images, Ms):
         assert (img >= 0).all(), f"skeleton not closed under {g!r} of {lo.name}"
@@ -292,7 +292,7 @@ def _group_actions(design: DesignGraph, point: Point, dim: int) -> list[tuple[An
     lo, _, _ = point_endpoints(point)
     if design.n != lo.group.n:
         raise ValueError(f"design has n = {design.n} root slots but the point lives in {lo.group.name}")
-    perms = lo.group.permutations()[lo.element_indices]
+    perms = lo.group.permutations(lo.element_indices)
     images = image_table(design.skeleton_key, perms)
     Ms = lo.group.matrices(dim)[lo.element_indices]
     out = []

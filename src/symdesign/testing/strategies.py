@@ -157,7 +157,7 @@ def symmetric_designs(draw: st.DrawFn, H: Subgroup, max_depth: int = 3, max_chil
     group = H.group
     vd = draw(st.sampled_from([2, 3])) if vector_dim is None else vector_dim
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
-    perms = group.permutations()[H.element_indices]
+    perms = group.permutations(H.element_indices)
     M = group.matrices(vd)[H.element_indices]
     D = DesignGraph(group.n, scalar_dim, vd)
     for r in range(group.n):
