@@ -389,12 +389,13 @@ def test_bad_input_gives_clear_errors():
         MutationConfig(probabilities=(0.3, 0.3, 0.3))
     with pytest.raises(ValueError, match="probabilities must be non-negative"):
         MutationConfig(probabilities=(1.2, -0.2, 0.0))
+    RAISE = EvolutionConfig(on_invalid="raise")  # the default, "fail", records these as failed evaluations
     with pytest.raises(ValueError, match="evaluate returned a non-finite fitness nan"):
-        Evolution(lambda D, p: float("nan"), random_population(G4, 2)).step()
+        Evolution(lambda D, p: float("nan"), random_population(G4, 2), RAISE).step()
     with pytest.raises(ValueError, match="leading axis must be the nodes"):
-        Evolution(lambda D, p: (1.0, np.zeros(1)), random_population(G4, 2)).step()
+        Evolution(lambda D, p: (1.0, np.zeros(1)), random_population(G4, 2), RAISE).step()
     with pytest.raises(TypeError, match="evaluate must return a real fitness"):
-        Evolution(lambda D, p: "good", random_population(G4, 2)).step()
+        Evolution(lambda D, p: "good", random_population(G4, 2), RAISE).step()
     with pytest.raises(ValueError, match="Dih_4"):
         Evolution(FIT, random_population(sd.Dihedral(3), 2), point=G4.trivial)
     with pytest.raises(ValueError, match="max_depth"):
