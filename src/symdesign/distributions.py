@@ -417,7 +417,10 @@ class SymmetricNormal:
         kind = self.kind
         N, D = loc.shape[-2], loc.shape[-1]
         lo = _orbit_tensors(batch, False, kind, D, loc)
-        cov = batch.orbit_sums(scale * scale, kind=kind, variance=True)
+        # in units of the batch's largest scale, so that tiny scales (float32 below 1e-19, whose squares
+        # underflow) stay finite as in torch's Normal; logdet and quad are corrected back to true units
+        unit = scale.detach().amax(dim=(-2, -1), keepdim=True).clamp_min(torch.finfo(scale.dtype).tiny)
+        cov = batch.orbit_sums((scale / unit) ** 2, kind=kind, variance=True)
         log_m, k_lo, two, one = lo["log_m"], lo["k"], lo["two"], lo["one"]
         if kind == "vector":
             s00, s01, s11 = cov[..., 0], cov[..., 1], cov[..., 2]
@@ -429,7 +432,7 @@ class SymmetricNormal:
         else:
             logdet = torch.zeros_like(cov[..., 0])
             scalar_cov = cov
-        logdet = logdet + (log_m[..., None] + torch.log(scalar_cov)).sum(-1)
+        logdet = logdet + (log_m[..., None] + torch.log(scalar_cov)).sum(-1) + 2 * k_lo * torch.log(unit[..., 0])
         if entropy:
             orbit_terms = 0.5 * logdet + 0.5 * k_lo * (1 + _LOG_2PI)
         else:
@@ -437,7 +440,7 @@ class SymmetricNormal:
             if batch.has_midpoints:
                 t = self._t(loc)
                 u = (value - t * _upper_map(batch, value, kind)) / (1 - t)
-            diff = u.index_select(-2, lo["reps"]) - batch.orbit_sums(loc, kind=kind)
+            diff = (u.index_select(-2, lo["reps"]) - batch.orbit_sums(loc, kind=kind)) / unit
             if kind == "vector":
                 d0, d1 = diff[..., 0], diff[..., 1]
                 quad = torch.where(two, (s11 * d0 * d0 - 2 * s01 * d0 * d1 + s00 * d1 * d1) / det,

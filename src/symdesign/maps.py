@@ -160,7 +160,7 @@ def orbits_of_skeleton(skeleton_key: tuple, subgroup: FiniteSubgroup) -> Orbits:
     nodes: tuple[Address, ...] = skeleton_key[1:]
     N = len(nodes)
     elem = subgroup.element_indices
-    perms = subgroup.group.permutations()[elem]  # (|H|, n)
+    perms = subgroup.group.permutations(elem)  # (|H|, n): only the subgroup's rows
     images = image_table(skeleton_key, perms)  # (|H|, N)
     if N and (images < 0).any():
         g, v = np.argwhere(images < 0)[0]
@@ -721,6 +721,8 @@ def _kind(x: Any) -> str:
 
 
 def _check_values(x: Any, num_nodes: int, name: str, check_finite: bool) -> Any:
+    if (x.is_complex() if _kind(x) == "torch" else np.iscomplexobj(x)):
+        raise TypeError(f"{name} must hold real numbers, got complex values")
     if _kind(x) == "numpy":
         x = np.asarray(x)
         if not np.issubdtype(x.dtype, np.floating):

@@ -87,7 +87,8 @@ def grid(out: Path) -> Grid:
 
 
 def run_files(root: Path) -> dict[str, object]:
-    """Every run file of a grid, the timing fields of the metrics and the checkpoint's bytes left out."""
+    """Every run file of a grid, the timing fields of the metrics and the checkpoints' bytes left out (their
+    weights compared)."""
     out: dict[str, object] = {}
     for path in sorted(root.rglob("*")):
         rel = path.relative_to(root).as_posix()
@@ -95,7 +96,7 @@ def run_files(root: Path) -> dict[str, object]:
             continue
         if path.name == "metrics.jsonl":
             out[rel] = strip([json.loads(ln) for ln in path.read_text().splitlines()])
-        elif path.name == "checkpoint.pt":
+        elif path.name in ("checkpoint.pt", "checkpoint.prev"):
             out[rel] = {k: v.tolist() for k, v in load_checkpoint(path)["agent"].items()}
         else:
             out[rel] = path.read_bytes()
