@@ -25,9 +25,10 @@ reset noise            uniform ``+-0.1`` on every robot ``qpos`` and ``qvel``, t
 
 Which task applies which termination is the task class's :attr:`SardEnv.terminations` (the published choice:
 Locomotion falling, floor and edge; EscapeBowl floor and rotation; the others falling, floor and rotation).
-A project safety net on top: when the simulation diverges (MuJoCo's ``BADQACC`` warning, after which it resets the
-state, or a joint speed above :data:`DIVERGED_QVEL`) the episode terminates, the step earns only the control cost,
-and ``info["unstable"]`` is set.
+A project safety net on top: when the simulation diverges (MuJoCo's ``BADQPOS``, ``BADQVEL`` or ``BADQACC``
+warning, after which it resets the state, or a joint speed above :data:`DIVERGED_QVEL`) the episode terminates, the
+step earns only the control cost, and ``info["unstable"]`` is set. A NaN or infinite action is refused
+(``TaskConfig.invalid_action``); complex or bool actions are a ``TypeError``.
 
 Every reward term is reported in ``info`` under ``reward_<name>`` (gymnasium's convention): the task's terms,
 ``reward_alive`` and ``reward_ctrl`` (negative); the step's reward is their sum.
@@ -70,7 +71,9 @@ class TaskConfig:
     """The episode rules common to all tasks (module docstring; defaults: the published SARD code's).
 
     ``fall_fraction``, ``rotation_limit``, ``edge_margin``: ``None`` switches the rule off; ``torso_contact``:
-    ``False`` switches it off. ``crop``: the heightfield crop's extent ``(behind, ahead, side)`` in metres
+    ``False`` switches it off. ``invalid_action``: what a NaN or infinite action does, ``"raise"`` (a
+    ``ValueError`` naming the entry) or ``"terminate"`` (the episode ends with reward 0, ``info["invalid_action"]``
+    and ``info["unstable"]`` set). ``crop``: the heightfield crop's extent ``(behind, ahead, side)`` in metres
     (:func:`sard.observations.crop_offsets`). ``bounds``, ``build``: the robot builder's settings.
 
     Examples
@@ -91,6 +94,7 @@ class TaskConfig:
     edge_margin: float | None = 1.0
     reset_noise: float = 0.1
     reset_noise_torso: bool = True
+    invalid_action: str = "raise"
     crop: tuple[float, float, float] = (1.0, 4.0, 4.0)
     bounds: robots.AttributeBounds = field(default_factory=robots.AttributeBounds)
     build: robots.BuildConfig = field(default_factory=robots.BuildConfig)
@@ -107,6 +111,8 @@ class TaskConfig:
             v = getattr(self, name)
             if v is not None and not v >= 0:
                 raise ValueError(f"TaskConfig.{name} must be >= 0 or None (off), got {v!r}")
+        if self.invalid_action not in ("raise", "terminate"):
+            raise ValueError(f"TaskConfig.invalid_action must be 'raise' or 'terminate', got {self.invalid_action!r}")
         if not isinstance(self.torso_contact, bool):
             raise ValueError(f"TaskConfig.torso_contact must be a bool, got {self.torso_contact!r}")
         if len(self.crop) != 3 or not all(v > 0 for v in self.crop):
@@ -304,22 +310,38 @@ class SardEnv(gymnasium.Env):
 
     def advance(self, action: Any) -> tuple[float, bool, bool, dict[str, Any]]:
         """The physics part of :meth:`step`: ``(reward, terminated, truncated, info)`` without the observation."""
-        a = np.asarray(action, dtype=np.float64)
+        raw = np.asarray(action)
+        if raw.dtype.kind not in "iuf":  # complex, bool, text, objects: never cast silently
+            raise TypeError(f"action must be real numbers, got an array of dtype {raw.dtype}")
+        a = raw.astype(np.float64)
         if a.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
+        finite = np.isfinite(a)
+        if not finite.all():
+            if self.config.invalid_action == "raise":
+                i = int(np.flatnonzero(~finite)[0])
+                raise ValueError(f"action[{i}] is not finite ({a[i]}); TaskConfig.invalid_action='terminate' ends "
+                                 f"the episode instead")
+            self._steps += 1
+            return 0.0, True, False, {"unstable": True, "invalid_action": True}
         before = self.torso_position()
-        badqacc = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number
+        warnings = self._divergence_warnings()
         self.data.ctrl[:] = a  # MuJoCo clamps controls to ctrlrange [-1, 1]; the control cost uses a as given
         mujoco.mj_step(self.model, self.data, self.config.frame_skip)
         self._steps += 1
         reward, terminated, info = self.step_outcome(before, a)
         # a diverged simulation (MuJoCo then resets the state, teleporting the torso) earns no task reward
-        unstable = (self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number != badqacc
+        unstable = (self._divergence_warnings() != warnings
                     or not np.abs(self.data.qvel).max(initial=0.0) <= DIVERGED_QVEL)
-        info["unstable"] = unstable
+        info["unstable"], info["invalid_action"] = unstable, False
         if unstable:
             reward, terminated = info["reward_ctrl"], True
         return reward, terminated, self._steps >= self.config.max_episode_steps, info
+
+    def _divergence_warnings(self) -> tuple[int, ...]:
+        """MuJoCo's counters of the warnings after which it resets a diverged state (bad qpos, qvel, qacc)."""
+        w, kinds = self.data.warning, mujoco.mjtWarning
+        return tuple(int(w[k].number) for k in (kinds.mjWARN_BADQPOS, kinds.mjWARN_BADQVEL, kinds.mjWARN_BADQACC))
 
     def step_outcome(self, before: np.ndarray, action: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
         """Reward (the sum of the terms), termination and info after the physics of one step."""

@@ -323,3 +323,42 @@ def test_bad_inputs(quad_design):
         sard_env.TaskConfig(max_episode_steps=0)
     with pytest.raises(ValueError, match="render_mode"):
         tasks.LocomotionFlatEnv(quad_design, render_mode="human")
+
+
+def _standing_env(**config: object) -> tasks.LocomotionFlatEnv:
+    D = sd.DesignGraph(4, 3, 3)
+    D.set_attributes(vectors=[[0.6, 0.0, -0.5], [0.0, 0.6, -0.5], [-0.6, 0.0, -0.5], [0.0, -0.6, -0.5]])
+    env = tasks.make_task("LocomotionFlat", D, config=sard_env.TaskConfig(**config))
+    env.reset(seed=0)
+    return env
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_non_finite_actions_are_refused_by_default(bad: float) -> None:
+    # issue 16, finding 10: NaN or infinite actions gave reward NaN / -inf with terminated=False
+    env = _standing_env()
+    action = np.zeros(4)
+    action[2] = bad
+    with pytest.raises(ValueError, match=r"action\[2\] is not finite"):
+        env.step(action)
+
+
+def test_non_finite_actions_terminate_when_asked() -> None:
+    env = _standing_env(invalid_action="terminate")
+    _, reward, terminated, truncated, info = env.step(np.array([0.0, np.nan, 0.0, 0.0]))
+    assert terminated and not truncated and reward == 0.0
+    assert info["invalid_action"] and info["unstable"]
+    _, reward, terminated, _, info = _standing_env(invalid_action="terminate").step(np.zeros(4))
+    assert np.isfinite(reward) and not info["invalid_action"]
+
+
+@pytest.mark.parametrize("action", [np.zeros(4, dtype=complex), np.zeros(4, dtype=bool)])
+def test_complex_and_bool_actions_are_refused(action: np.ndarray) -> None:
+    # issue 16, findings 11 and 12: complex actions were cast to real, bool actions accepted
+    with pytest.raises(TypeError, match="action must be real numbers"):
+        _standing_env().step(action)
+
+
+def test_invalid_action_setting_is_checked() -> None:
+    with pytest.raises(ValueError, match="TaskConfig.invalid_action must be 'raise' or 'terminate'"):
+        sard_env.TaskConfig(invalid_action="ignore")
