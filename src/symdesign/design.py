@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from .group import check_n
-from .validation import check_int
+from .validation import check_int, check_real_array
 
 __all__ = [
     "MAX_ATTRIBUTE_DIM",
@@ -119,8 +119,8 @@ class DesignNode:
     children: tuple[DesignNode, ...] = ()
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "scalars", _real_array(self.scalars, "scalars"))
-        object.__setattr__(self, "vectors", _real_array(self.vectors, "vectors"))
+        object.__setattr__(self, "scalars", check_real_array(self.scalars, "scalars"))
+        object.__setattr__(self, "vectors", check_real_array(self.vectors, "vectors"))
         object.__setattr__(self, "children", tuple(self.children))
         for i, c in enumerate(self.children):
             if not isinstance(c, DesignNode):
@@ -170,24 +170,8 @@ def _check_vector_dim(vector_dim: object, name: str) -> int:
     return value
 
 
-def _real_array(values: object, name: str) -> np.ndarray:
-    """``values`` as a float64 array: real numbers only (a ``TypeError`` naming ``name`` for complex, bool, text)."""
-    if hasattr(values, "detach"):
-        if values.is_complex() or str(values.dtype) == "torch.bool":  # type: ignore[union-attr]
-            raise TypeError(f"{name} must hold real numbers, got a {values.dtype} tensor")  # type: ignore[union-attr]
-        values = values.detach().cpu().numpy()  # type: ignore[union-attr]
-    try:
-        arr = np.asarray(values)
-    except (TypeError, ValueError) as err:
-        raise TypeError(f"{name} must be an array of real numbers ({err})") from None
-    if arr.dtype.kind not in "iuf":
-        what = {"c": "complex", "b": "bool"}.get(arr.dtype.kind, "non-numeric")
-        raise TypeError(f"{name} must hold real numbers, got {what} values of dtype {arr.dtype}")
-    return arr.astype(np.float64)
-
-
 def _as_attr(values: object, width: int, name: str) -> np.ndarray:
-    arr = _real_array(values, name)
+    arr = check_real_array(values, name)
     if arr.shape != (width,):
         raise ValueError(f"{name} must have shape ({width},), got {arr.shape}")
     if not np.all(np.isfinite(arr)):
@@ -441,7 +425,7 @@ class DesignGraph:
         ):
             if values is None:
                 continue
-            arr = _to_numpy(values, name)
+            arr = check_real_array(values, name)
             if arr.shape != (len(walk), width):
                 raise ValueError(f"{name} must have shape ({len(walk)}, {width}) (nodes x width), got {arr.shape}")
             if not np.all(np.isfinite(arr)):
@@ -777,10 +761,6 @@ def _node_entries(nodes: object) -> list[tuple[Address, dict[str, Any]]]:
 
 def _detach(node: _Node) -> DesignNode:
     return _rebuild(node, lambda x, kids: DesignNode(x.scalars.copy(), x.vectors.copy(), tuple(kids)))
-
-
-def _to_numpy(values: object, name: str = "values") -> np.ndarray:
-    return _real_array(values, name)
 
 
 def _check_actions(design: DesignGraph, actions: object) -> np.ndarray:

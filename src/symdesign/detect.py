@@ -16,17 +16,17 @@ from typing import Any
 
 import numpy as np
 
-from .design import DesignGraph, DesignNode, _to_numpy
+from .design import DesignGraph, DesignNode
 from .group import Dihedral, FiniteGroup, FiniteSubgroup
 from .lattice import Point, point_endpoints
 from .maps import project_vectors, symmetrize_scalars
-from .validation import check_real
+from .validation import check_real, check_real_array
 
 __all__ = ["is_symmetric", "stabilizer", "symmetric_elements", "symmetrize"]
 
 
 def _attrs(design: DesignGraph, values: Any, default: np.ndarray, name: str) -> np.ndarray:
-    arr = default if values is None else _to_numpy(values, name)
+    arr = default if values is None else check_real_array(values, name)
     if arr.ndim != 2 or arr.shape[0] != len(design):
         raise ValueError(f"{name} must have shape ({len(design)}, width) with one row per node, got {arr.shape}")
     if not np.all(np.isfinite(arr)):

@@ -25,7 +25,16 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["BIT_GENERATORS", "check_flag", "check_int", "check_real", "check_seed", "rng_from_state", "rng_state"]
+__all__ = [
+    "BIT_GENERATORS",
+    "check_flag",
+    "check_int",
+    "check_real",
+    "check_real_array",
+    "check_seed",
+    "rng_from_state",
+    "rng_state",
+]
 
 #: The numpy bit generators a saved RNG state may name (an allowlist: a state never names an arbitrary attribute).
 BIT_GENERATORS = ("PCG64", "PCG64DXSM", "MT19937", "Philox", "SFC64")
@@ -97,6 +106,33 @@ def check_real(x: object, name: str, *, low: float | None = None, high: float | 
         hi = "inf" if high is None else high
         raise ValueError(f"{name} must lie in {left}{lo}, {hi}{right}, got {value}")
     return value
+
+
+def check_real_array(values: object, name: str) -> np.ndarray:
+    """``values`` (array-like or a torch tensor) as a float64 numpy array of real numbers; complex, bool and text
+    values are a ``TypeError`` naming ``name`` (never cast silently).
+
+    Examples
+    --------
+    >>> check_real_array([1, 2.5], "scalars")
+    array([1. , 2.5])
+    >>> check_real_array(np.zeros(2, dtype=complex), "vectors")
+    Traceback (most recent call last):
+    ...
+    TypeError: vectors must hold real numbers, got complex values of dtype complex128
+    """
+    if hasattr(values, "detach"):
+        if values.is_complex() or str(values.dtype) == "torch.bool":  # type: ignore[union-attr]
+            raise TypeError(f"{name} must hold real numbers, got a {values.dtype} tensor")  # type: ignore[union-attr]
+        values = values.detach().cpu().numpy()  # type: ignore[union-attr]
+    try:
+        arr = np.asarray(values)
+    except (TypeError, ValueError) as err:
+        raise TypeError(f"{name} must be an array of real numbers ({err})") from None
+    if arr.dtype.kind not in "iuf":
+        what = {"c": "complex", "b": "bool"}.get(arr.dtype.kind, "non-numeric")
+        raise TypeError(f"{name} must hold real numbers, got {what} values of dtype {arr.dtype}")
+    return arr.astype(np.float64)
 
 
 def check_flag(flag: object, name: str) -> bool:
