@@ -66,3 +66,15 @@ def test_the_pipeline_has_no_import_cycle() -> None:
     for node in sorted(graph):
         if node not in state:
             visit(node, [])
+
+
+def test_the_core_adapters_and_benchmarks_import_no_private_name() -> None:
+    root = EXAMPLES.parent
+    paths = [*sorted((root / "src").rglob("*.py")), *sorted((root / "adapters").rglob("*.py")),
+             *sorted((root / "benchmarks").rglob("*.py"))]
+    assert len(paths) > 20
+    for path in paths:
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.module != "__future__":
+                private = [a.name for a in node.names if a.name.startswith("_")]
+                assert not private, f"{path.relative_to(root)} imports private names {private} from {node.module}"
