@@ -3,7 +3,7 @@ the same run, reset time with a cached design, first-compile time of a new desig
 
 Run from the repository root::
 
-    PYTHONPATH=examples .venv/bin/python benchmarks/bench_mujoco.py [--steps 2000] [--envs 32]
+    .venv/bin/python benchmarks/bench_mujoco.py [--steps 2000] [--envs 32]
 
 The design is a 4-slot, 12-limb walker (hip, thigh and shin per leg, D4-symmetric) on flat terrain, frame skip 4,
 uniform random actions. Targets (issue 6): vectorised env >= 50% of the bare loop's env-steps/s; a reset with a

@@ -4,7 +4,7 @@ learner's ``threads``), measured in the same run, with the ratios.
 
 Run from the repository root::
 
-    PYTHONPATH=examples .venv/bin/python benchmarks/bench_train.py [--repeat 2] [--scaling] [--ray]
+    .venv/bin/python benchmarks/bench_train.py [--repeat 2] [--scaling] [--ray]
 
 Figures (issue 14's targets in brackets):
 

@@ -7,7 +7,7 @@ final point, and that point. It writes a Markdown table (``<out>/search_estimato
 
 Run from the repository root::
 
-    PYTHONPATH=examples .venv/bin/python benchmarks/search_estimators.py --timesteps 57344 --out runs/estimators
+    .venv/bin/python benchmarks/search_estimators.py --timesteps 57344 --out runs/estimators
 """
 
 from __future__ import annotations

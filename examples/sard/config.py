@@ -157,7 +157,7 @@ class TrainConfig:
     jsmlp: tuple[int, ...] = (128, 128)
     control_log_std: float = -0.5
     attribute_log_std: float = -0.5
-    threads: int = 1
+    threads: int = 0
     design: str = ""
     backend: str = "local"
     workers: int = 2
