@@ -35,6 +35,7 @@ import dataclasses
 import json
 import os
 import tomllib
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -46,7 +47,7 @@ from symdesign.validation import check_int, check_real
 from . import robots, tasks
 from .mjcf_import import ImportedRobot, import_ant
 
-__all__ = ["TrainConfig", "load_toml", "save_toml"]
+__all__ = ["RESUME_MAY_CHANGE", "TrainConfig", "config_differences", "load_toml", "save_toml"]
 
 _POSITIVE_INTS = ("n", "K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
                   "batch_size", "minibatch_size", "epochs", "workers", "timesteps", "evaluate_every",
@@ -321,6 +322,24 @@ class TrainConfig:
         if preset == "cpu":
             return cls.cpu(**values)
         raise ValueError(f"preset must be 'cpu' or 'paper', got {preset!r}")
+
+
+#: The fields a resumed run may change: the budget, and where and how it runs (not what it computes).
+RESUME_MAY_CHANGE = ("timesteps", "backend", "workers", "ray_address", "threads")
+
+def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Sequence[str] = RESUME_MAY_CHANGE,
+                       ) -> list[str]:
+    """The fields where ``requested`` differs from ``saved``, each as ``"field: saved <value>, given <value>"``
+    (``ignore``: the fields a resumed run may change).
+
+    Examples
+    --------
+    >>> config_differences(TrainConfig(seed=1), TrainConfig(seed=2, timesteps=5))
+    ['seed: saved 1, given 2']
+    """
+    return [f"{f.name}: saved {getattr(saved, f.name)!r}, given {getattr(requested, f.name)!r}"
+            for f in dataclasses.fields(TrainConfig)
+            if f.name not in ignore and getattr(saved, f.name) != getattr(requested, f.name)]
 
 
 def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:

@@ -54,6 +54,7 @@ import numpy as np
 from gymnasium import spaces
 
 import symdesign as sd
+from symdesign.validation import check_real_array
 
 from . import robots
 from .arenas import TaskArena
@@ -310,10 +311,7 @@ class SardEnv(gymnasium.Env):
 
     def advance(self, action: Any) -> tuple[float, bool, bool, dict[str, Any]]:
         """The physics part of :meth:`step`: ``(reward, terminated, truncated, info)`` without the observation."""
-        raw = np.asarray(action)
-        if raw.dtype.kind not in "iuf":  # complex, bool, text, objects: never cast silently
-            raise TypeError(f"action must be real numbers, got an array of dtype {raw.dtype}")
-        a = raw.astype(np.float64)
+        a = check_real_array(action, "action")  # complex, bool, text: a TypeError, never cast silently
         if a.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
         finite = np.isfinite(a)

@@ -68,7 +68,7 @@ from typing import Any
 from symdesign.io import write_text_atomic
 
 from . import robots
-from .config import TrainConfig, load_toml, save_toml
+from .config import TrainConfig, config_differences, load_toml, save_toml
 from .gait import CountingGaitFitness
 from .methods import NGE_METHODS, NGESettings, RunSpec, canonical_methods, method_overrides, slug
 from .report import write_report
@@ -213,10 +213,10 @@ def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
     state = run_state(spec.out, spec.config.timesteps)
     if state != "new":
         saved = TrainConfig.from_dict(load_checkpoint(spec.out / "checkpoint.pt")["config"])
-        diff = sorted(k for k, v in spec.config.to_dict().items() if k != "timesteps" and saved.to_dict()[k] != v)
+        diff = config_differences(saved, spec.config)
         if diff:
-            raise ValueError(f"run directory {os.fspath(spec.out)!r} holds a run with another configuration (fields "
-                             f"{diff} differ); remove it or change the grid's out")
+            raise ValueError(f"run directory {os.fspath(spec.out)!r} holds a run with another configuration "
+                             f"({'; '.join(diff)}); remove it or change the grid's out")
     t0 = time.perf_counter()
     if state != "done":
         spec.out.mkdir(parents=True, exist_ok=True)
@@ -277,13 +277,12 @@ def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
     state = run_state(out, cfg.timesteps, spec.method)
     experiment = {"method": spec.method, "task": spec.task, "seed": spec.seed, "nge": asdict(s)}
     if state != "new":
-        saved = load_toml(out / "config.toml").to_dict()
-        diff = sorted(k for k, v in cfg.to_dict().items() if k != "timesteps" and saved[k] != v)
+        diff = config_differences(load_toml(out / "config.toml"), cfg)
         old = json.loads((out / "experiment.json").read_text()).get("nge")
-        diff += [] if old == asdict(s) else ["nge"]
+        diff += [] if old == asdict(s) else [f"nge: saved {old!r}, given {asdict(s)!r}"]
         if diff:
-            raise ValueError(f"run directory {os.fspath(out)!r} holds a run with another configuration (fields "
-                             f"{diff} differ); remove it or change the grid's out")
+            raise ValueError(f"run directory {os.fspath(out)!r} holds a run with another configuration "
+                             f"({'; '.join(diff)}); remove it or change the grid's out")
     t0 = time.perf_counter()
     if state != "done":
         fitness = _nge_fitness(spec)

@@ -48,7 +48,6 @@ Command line::
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import math
 import os
@@ -68,7 +67,7 @@ from symdesign.io import write_text_atomic
 from symdesign.search import CANDIDATES, ESTIMATORS, SymmetrySearch
 
 from . import robots, rundir, tasks
-from .config import TrainConfig, load_toml, save_toml
+from .config import RESUME_MAY_CHANGE, TrainConfig, config_differences, load_toml, save_toml
 from .evaluation import Evaluator
 from .policies import NODE_INPUT_DIM, Agent, point_features
 from .ppo import gae, make_optimiser, ppo_update, rollout_values
@@ -350,24 +349,9 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-#: The fields a resumed run may change: the budget, and where and how it runs (not what it computes).
-RESUME_MAY_CHANGE = ("timesteps", "backend", "workers", "ray_address", "threads")
-
 #: The TrainConfig fields the command line sets with a flag of the same name.
 _FLAG_FIELDS = ("task", "timesteps", "seed", "symmetry", "K", "estimator", "candidates", "design", "backend",
                 "workers", "ray_address")
-
-
-def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Sequence[str] = RESUME_MAY_CHANGE,
-                       ) -> list[str]:
-    """The fields where ``requested`` differs from ``saved``, each as ``"field: saved <value>, given <value>"``.
-
-    >>> config_differences(TrainConfig(seed=1), TrainConfig(seed=2, timesteps=5))
-    ['seed: saved 1, given 2']
-    """
-    return [f"{f.name}: saved {getattr(saved, f.name)!r}, given {getattr(requested, f.name)!r}"
-            for f in dataclasses.fields(TrainConfig)
-            if f.name not in ignore and getattr(saved, f.name) != getattr(requested, f.name)]
 
 
 def resume_config(saved: TrainConfig, requested: TrainConfig, timesteps: int | None) -> TrainConfig:

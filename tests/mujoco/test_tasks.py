@@ -355,7 +355,7 @@ def test_non_finite_actions_terminate_when_asked() -> None:
 @pytest.mark.parametrize("action", [np.zeros(4, dtype=complex), np.zeros(4, dtype=bool)])
 def test_complex_and_bool_actions_are_refused(action: np.ndarray) -> None:
     # issue 16, findings 11 and 12: complex actions were cast to real, bool actions accepted
-    with pytest.raises(TypeError, match="action must be real numbers"):
+    with pytest.raises(TypeError, match="action must hold real numbers"):
         _standing_env().step(action)
 
 
