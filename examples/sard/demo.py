@@ -30,6 +30,7 @@ from .config import TrainConfig
 from .experiments import run_state
 from .progress import Progress
 from .report import write_report
+from .rundir import read_metrics
 
 __all__ = ["DemoResult", "main", "run_demo"]
 
@@ -72,11 +73,8 @@ class DemoResult:
 
 
 def _last_metrics(out: Path) -> dict[str, Any] | None:
-    path = out / "metrics.jsonl"
-    if not path.exists():
-        return None
-    lines = [ln for ln in path.read_text().splitlines() if ln.strip()]
-    return json.loads(lines[-1]) if lines else None
+    records = read_metrics(out / "metrics.jsonl")
+    return records[-1] if records else None
 
 
 def _steps_done(out: Path) -> int:

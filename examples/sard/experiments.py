@@ -72,6 +72,7 @@ from .config import TrainConfig, config_differences, load_toml, save_toml
 from .gait import CountingGaitFitness
 from .methods import NGE_METHODS, NGESettings, RunSpec, canonical_methods, method_overrides, slug
 from .report import write_report
+from .rundir import read_metrics
 from .tasks import TASKS
 
 __all__ = ["Grid", "load_grid", "main", "run_grid", "run_one", "run_state"]
@@ -190,11 +191,8 @@ def run_state(out: str | os.PathLike, timesteps: int, method: str = "") -> str:
         return "done" if history and history[-1]["env_steps"] >= timesteps else "partial"
     if not (out / "checkpoint.pt").exists():
         return "new"
-    lines = [ln for ln in (out / "metrics.jsonl").read_text().splitlines() if ln.strip()] \
-        if (out / "metrics.jsonl").exists() else []
-    if lines and json.loads(lines[-1])["total_steps"] >= timesteps:
-        return "done"
-    return "partial"
+    records = read_metrics(out / "metrics.jsonl")  # a torn last line (a run killed mid-write) is dropped
+    return "done" if records and records[-1]["total_steps"] >= timesteps else "partial"
 
 
 def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:

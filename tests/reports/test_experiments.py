@@ -8,9 +8,10 @@ from pathlib import Path
 import pytest
 
 from sard.config import TrainConfig
-from sard.experiments import Grid, load_grid, run_grid
+from sard.experiments import Grid, load_grid, run_grid, run_state
 from sard.methods import METHODS, UNAVAILABLE, method_of, method_overrides, slug
 from sard.report import write_report
+from sard.rundir import RunDirWarning
 
 TINY = {"timesteps": 600, "batch_size": 300, "minibatch_size": 100, "num_envs": 4, "max_episode_steps": 50,
         "gnn": [16], "jsmlp": [16]}
@@ -73,10 +74,16 @@ def test_an_unfinished_run_resumes_to_the_larger_budget(tmp_path):
     assert [r["action"] for r in run_grid(grid, progress=False)] == ["trained"]
     out = grid.runs()[0].out
     first = (out / "metrics.jsonl").read_text().splitlines()
+    with (out / "metrics.jsonl").open("a") as f:  # a run killed while writing its metrics leaves a torn line
+        f.write('{"iteration": 99, "total')
+    with pytest.warns(RunDirWarning, match="torn"):
+        assert run_state(out, 300) == "done" and run_state(out, 900) == "partial"
     longer = Grid(("sard",), grid.tasks, grid.seeds, grid.out, {**grid.config, "timesteps": 900})
-    assert [r["action"] for r in run_grid(longer, progress=False)] == ["resumed"]
+    with pytest.warns(RunDirWarning, match="torn"):
+        assert [r["action"] for r in run_grid(longer, progress=False)] == ["resumed"]
     lines = (out / "metrics.jsonl").read_text().splitlines()
     assert lines[:len(first)] == first and len(lines) > len(first)
+    assert [json.loads(ln)["iteration"] for ln in lines] == list(range(1, len(lines) + 1))
     assert json.loads(lines[-1])["total_steps"] >= 900
     other = Grid(("sard",), grid.tasks, grid.seeds, grid.out, {**grid.config, "timesteps": 900, "epochs": 3})
     with pytest.raises(ValueError, match="another configuration.*epochs"):
@@ -144,7 +151,6 @@ def _nge_grid(folder: Path, timesteps: int) -> Path:
 
 
 def test_sard_nge_runs_in_a_grid_reports_and_is_skipped_then_resumed(tmp_path):
-    from sard.experiments import run_state
     from sard.methods import NGE_METHODS
     from sard.report import load_runs, table_markdown
 
