@@ -22,6 +22,9 @@ writes into one output folder:
   reason instead;
 * ``overview.png``: one picture of it all, one row per task: the curves, the symmetry search on the lattice, the
   best robot;
+* ``comparison.md``: SARD against each baseline on each task (:func:`comparison_blocks`): the difference of the
+  means of the final return and of the area under the learning curve, each with its 95% interval and the p-value
+  of Welch's t-test across seeds (:mod:`sard.stats`), and a plain verdict (higher, lower, cannot tell);
 * a table of each searching run's symmetry search (:func:`search_summary`): how many distinct points it trained on,
   how many iterations it held each, its switches, the iteration it settled at and its final point;
 * ``index.md`` and ``index.html``: one page linking and showing all of it, as Markdown and as a self-contained
@@ -47,6 +50,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from scipy import stats as scipy_stats
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
@@ -58,15 +62,14 @@ from .gait import SineGait
 from .methods import METHODS, NGE_METHODS, method_of, slug
 from .observations import pad_observation
 from .page import Block, Bold, Code, Heading, Image, Link, Paragraph, Table, to_html, to_markdown
+from .rundir import read_metrics
+from .stats import Comparison, curve_area, welch
 from .tasks import make_task
 
-__all__ = ["Run", "TableCell", "final_return", "load_runs", "plot_curves", "plot_overview", "plot_symmetry",
-           "render_best", "search_summary", "search_table", "summary_table", "table_blocks", "table_markdown",
-           "write_report"]
+__all__ = ["Run", "TableCell", "comparison_blocks", "comparisons", "curve_areas", "final_return", "load_runs",
+           "plot_curves", "plot_overview", "plot_symmetry", "render_best", "search_summary", "search_table",
+           "summary_table", "table_blocks", "table_markdown", "write_report"]
 
-# Student's t 0.975 quantiles for 1..30 degrees of freedom (beyond: the normal 1.96).
-_T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
-         2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042)
 
 
 @dataclass(frozen=True)
@@ -98,15 +101,15 @@ class TableCell:
 
 
 def _read_run(path: Path) -> Run | None:
-    lines = [ln for ln in (path / "metrics.jsonl").read_text().splitlines() if ln.strip()]
-    if not lines:
+    metrics = read_metrics(path / "metrics.jsonl")  # a torn last line (a run being written, or killed) is dropped
+    if not metrics:
         return None
     cfg = load_toml(path / "config.toml")
     exp_file = path / "experiment.json"
     method = json.loads(exp_file.read_text())["method"] if exp_file.exists() else method_of(cfg)
     best_file = path / "best_design.json"
     best = json.loads(best_file.read_text()) if best_file.exists() else None
-    return Run(path, method, cfg.task, cfg.seed, cfg, tuple(json.loads(ln) for ln in lines), best)
+    return Run(path, method, cfg.task, cfg.seed, cfg, tuple(metrics), best)
 
 
 def load_runs(paths: Iterable[str | os.PathLike]) -> list[Run]:
@@ -193,6 +196,71 @@ def table_markdown(runs: Sequence[Run]) -> str:
     return to_markdown(table_blocks(runs))
 
 
+def curve_areas(runs: Sequence[Run]) -> dict[Path, float]:
+    """Each run's area under its learning curve (:func:`sard.stats.curve_area`: the mean return over training),
+    keyed by its path, over the steps every run of its task has logged (from the latest first iteration to the
+    earliest last one), so the runs of one task compare over the same span.
+
+    >>> curve_areas([])
+    {}
+    """
+    areas: dict[Path, float] = {}
+    for task in sorted({r.task for r in runs}):
+        group = [r for r in runs if r.task == task]
+        start = max(r.metrics[0]["total_steps"] for r in group)
+        end = min(r.metrics[-1]["total_steps"] for r in group)
+        for r in group:
+            steps = [m["total_steps"] for m in r.metrics]
+            returns = [m["mean_return"] for m in r.metrics]
+            areas[r.path] = curve_area(steps, returns, start=min(start, end), end=end)
+    return areas
+
+
+def comparisons(runs: Sequence[Run], reference: str = "sard") -> list[tuple[str, str, Comparison, Comparison]]:
+    """``(task, baseline, final, area)`` for every task and every other method run on it beside ``reference``:
+    Welch's test (:func:`sard.stats.welch`) of ``reference`` minus the baseline on the final return and on the area
+    under the learning curve (:func:`curve_areas`), across seeds. Empty where ``reference`` has no runs.
+
+    >>> comparisons([])
+    []
+    """
+    methods, tasks = _methods_tasks(runs)
+    areas = curve_areas(runs)
+    out = []
+    for task in tasks:
+        ref = [r for r in runs if r.task == task and r.method == reference]
+        if not ref:
+            continue
+        for method in methods:
+            other = [r for r in runs if r.task == task and r.method == method]
+            if method == reference or not other:
+                continue
+            out.append((task, method, welch([final_return(r) for r in ref], [final_return(r) for r in other]),
+                        welch([areas[r.path] for r in ref], [areas[r.path] for r in other])))
+    return out
+
+
+def _difference(c: Comparison) -> str:
+    """``diff (low to high)``, or the difference alone where no interval exists."""
+    if math.isnan(c.p):
+        return f"{c.diff:+.2f}"
+    return f"{c.diff:+.2f} ({c.low:+.2f} to {c.high:+.2f})"
+
+
+def comparison_blocks(runs: Sequence[Run], reference: str = "sard") -> list[Block]:
+    """The table of :func:`comparisons`: per task and baseline, ``reference`` minus the baseline on the final return
+    and on the area under the curve, each with its 95% interval and Welch's two-sided p, and the verdict of each
+    (``higher``, ``lower`` or ``cannot tell`` at p < 0.05). Empty where ``reference`` has no runs."""
+    rows = tuple((task, method, _difference(final), "–" if math.isnan(final.p) else f"{final.p:.3f}",
+                  final.verdict(), _difference(area), "–" if math.isnan(area.p) else f"{area.p:.3f}",
+                  area.verdict())
+                 for task, method, final, area in comparisons(runs, reference))
+    if not rows:
+        return []
+    return [Table(("Task", f"{reference} against", "Final return: difference (95% CI)", "p", "Final return",
+                   "Curve area: difference (95% CI)", "p", "Curve area"), rows)]
+
+
 def search_summary(run: Run) -> SearchSummary:
     """What the run's symmetry search did, from its metrics (one iteration per line, trained at its ``point``):
     :func:`symdesign.search.summarize` of the points trained on, so ``settled_at`` is a metrics iteration.
@@ -253,7 +321,7 @@ def _draw_curves(ax: Any, runs: Sequence[Run], points: int = 60) -> None:
         mean = ys.mean(0)
         (line,) = ax.plot(grid, mean, label=f"{method} (n = {len(group)})")
         if len(group) > 1:
-            t = _T975[len(group) - 2] if len(group) - 1 <= len(_T975) else 1.96
+            t = float(scipy_stats.t.ppf(0.975, len(group) - 1))
             half = t * ys.std(0, ddof=1) / math.sqrt(len(group))
             ax.fill_between(grid, mean - half, mean + half, color=line.get_color(), alpha=0.2, linewidth=0)
     ax.set_xlabel("steps (control + design)")
@@ -484,6 +552,15 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
             "robots' rollouts play that gait."))))
     write_text_atomic(out / "table.md", table_markdown(runs))
     page += [*table_blocks(runs), Paragraph((Link("table.md", "table.md"),))]
+    tests = comparison_blocks(runs)
+    if tests:
+        write_text_atomic(out / "comparison.md", to_markdown(tests))
+        page += [Heading(2, "SARD against each baseline (Welch's t-test across seeds)"), Paragraph((
+            "SARD's mean minus the baseline's, with the 95% interval of the difference and the two-sided p-value of "
+            "Welch's unequal-variance t-test, on the final return and on the area under the learning curve (the "
+            "mean return over the steps every run of the task logged). The verdict is higher or lower where p < "
+            "0.05, otherwise cannot tell: with few seeds a t-test has little power, so cannot tell is not a tie.",)),
+            *tests, Paragraph((Link("comparison.md", "comparison.md"),))]
     gl_message = None
     stills: dict[str, Path] = {}
     if render:

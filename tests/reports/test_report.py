@@ -121,3 +121,33 @@ def test_a_missing_path_and_an_empty_folder_are_named(tmp_path):
         load_runs([tmp_path / "nope"])
     with pytest.raises(ValueError, match="no runs"):
         write_report([tmp_path], tmp_path / "report")
+
+
+def test_the_comparison_table_is_welch_on_the_run_files(runs_dir, report):
+    from scipy import stats as scipy_stats
+
+    finals = _final_returns_from_files(runs_dir)
+    curves = {}
+    for metrics in sorted(runs_dir.glob("*/metrics.jsonl")):
+        records = [json.loads(ln) for ln in metrics.read_text().splitlines()]
+        method = "sard" if metrics.parent.name.startswith("search") else "fixed:H_{2,0}"
+        curves.setdefault(method, []).append(([r["total_steps"] for r in records], [r["mean_return"] for r in records]))
+    start = max(steps[0] for runs in curves.values() for steps, _ in runs)
+    end = min(steps[-1] for runs in curves.values() for steps, _ in runs)
+
+    def area(steps, returns):  # independently: a fine grid between the common start and end
+        grid = np.linspace(start, end, 200_001)
+        return float(np.mean(np.interp(grid, steps, returns)))
+
+    areas = {m: [area(*c) for c in runs] for m, runs in curves.items()}
+    rows = [ln.strip("|").split("|") for ln in (report.parent / "comparison.md").read_text().splitlines()[2:]]
+    assert len(rows) == 1
+    task, baseline, final_diff, final_p, final_verdict, area_diff, area_p, area_verdict = (c.strip() for c in rows[0])
+    assert (task, baseline) == ("LocomotionFlat", "fixed:H_{2,0}")
+    for values, diff, p, verdict in ((finals, final_diff, final_p, final_verdict),
+                                     (areas, area_diff, area_p, area_verdict)):
+        ref = scipy_stats.ttest_ind(values["sard"], values["fixed:H_{2,0}"], equal_var=False)
+        assert diff.startswith(f"{np.mean(values['sard']) - np.mean(values['fixed:H_{2,0}']):+.2f} (")
+        assert p == f"{ref.pvalue:.3f}"
+        assert verdict == ("cannot tell" if ref.pvalue >= 0.05 else "higher" if ref.statistic > 0 else "lower")
+    assert "Welch" in report.read_text() and (report.parent / "comparison.md").read_text() in report.read_text()
