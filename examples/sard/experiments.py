@@ -135,11 +135,16 @@ class Grid:
         self.runs()  # validates every configuration up front
 
     def runs(self) -> list[RunSpec]:
-        """Every run, task-major then method then seed."""
+        """Every run, seed-major (then task, then method): each seed of every cell comes before the next seed, so a
+        grid stopped part-way has compared every method on every task with as many seeds as it finished.
+
+        >>> [(s.seed, s.task) for s in Grid(("sard",), ("PointNav", "Patrol"), (0, 1), Path("runs")).runs()]
+        [(0, 'PointNav'), (0, 'Patrol'), (1, 'PointNav'), (1, 'Patrol')]
+        """
         specs = []
-        for task in self.tasks:
-            for method in self.methods:
-                for seed in self.seeds:
+        for seed in self.seeds:
+            for task in self.tasks:
+                for method in self.methods:
                     fields = {**self.config, **method_overrides(method), "task": task, "seed": seed}
                     try:
                         cfg = TrainConfig.from_dict(fields, preset=self.preset)
