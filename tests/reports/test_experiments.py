@@ -49,12 +49,13 @@ def test_the_grid_trains_both_runs_in_parallel_processes(grid_run):
 def test_the_report_has_every_file_and_the_page_links_them(grid_run):
     _, _, index = grid_run
     out = index.parent
-    expected = {"index.md", "index.html", "table.md", "overview.png"}
+    expected = {"index.md", "index.html", "table.md", "comparison.md", "overview.png"}
     for kind in ("curves", "lattice", "symmetry"):
         expected |= {f"{kind}-LocomotionFlat.png", f"{kind}-LocomotionFlat.svg"}
     for method in ("sard", "transform2act"):
         expected |= {f"best-LocomotionFlat-{method}.{ext}" for ext in ("png", "gif", "xml")}
     assert {p.name for p in out.iterdir()} == expected
+    assert "cannot tell (fewer than 2 seeds)" in (out / "comparison.md").read_text()  # one seed per method
     page = index.read_text()
     for name in expected - {"index.md", "index.html"}:
         assert f"]({name})" in page, name
