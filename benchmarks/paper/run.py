@@ -1,49 +1,95 @@
-"""The reduced-budget comparison of the paper (Table 4 and the learning curves): a grid run and its report.
+"""The paper's comparison (its Figure 3 and Table 4): run the grid, write its report, commit-sized results.
 
-Runs the grid of ``reduced.toml`` (SARD, Transform2Act-like and fixed ``H_{2,0}`` on two tasks x 3 seeds) with
-:func:`sard.experiments.run_grid` (finished runs are skipped, unfinished ones resumed), then writes the report
-(:func:`sard.report.write_report`: ``table.md``, the curves, the symmetry trajectories and the best robots) into
-``<out>/report`` and prints the table.
+Runs the grid of ``comparison.toml`` (SARD, Transform2Act-like, fixed ``H_{2,0}`` and the handcrafted Ant on two
+tasks x 3 seeds) with :func:`sard.experiments.run_grid`: finished runs are skipped, unfinished ones resumed, so
+running this again after raising ``timesteps`` extends every run. Then, over the runs that reached the grid's
+budget, it writes
+
+- ``<results>/report/``: the report (:func:`sard.report.write_report`: ``index.md``, the curves with 95% intervals,
+  the symmetry trajectories, the final-return table, SARD against each baseline with Welch's t-test, the best
+  robots), and
+- ``<results>/runs/<task>/<method>/seed<k>/``: every such run's small files (``metrics.jsonl``, ``config.toml``,
+  ``experiment.json``, ``best_design.json``), without checkpoints, so that the numbers can be committed and checked;
+- ``<results>/status.md``: each run of the grid, and how far the unfinished ones got.
+
+``--no-train`` skips the grid and only collects and reports (what a session does before it stops with runs still
+going in the background).
 
 Run from the repository root::
 
-    PYTHONPATH=examples .venv/bin/python benchmarks/paper/run.py [--grid benchmarks/paper/reduced.toml] [--workers 2]
+    .venv/bin/python benchmarks/paper/run.py [--grid benchmarks/paper/comparison.toml] [--no-train]
 """
 
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from sard.experiments import load_grid, run_grid
+from sard.experiments import Grid, load_grid, run_grid, run_state
+from sard.methods import slug
 from sard.report import write_report
+from sard.rundir import read_metrics
+from symdesign.io import write_text_atomic
 
 HERE = Path(__file__).resolve().parent
+SMALL_FILES = ("metrics.jsonl", "config.toml", "experiment.json", "best_design.json")
+
+
+def collect(grid: Grid, results: Path) -> tuple[list[Path], list[str]]:
+    """Copy the small files of every run of ``grid`` that reached its budget into ``results/runs``; returns the
+    copied run folders and one status line per run of the grid."""
+    copied, status = [], []
+    for spec in grid.runs():
+        state = run_state(spec.out, spec.config.timesteps, spec.method)
+        records = read_metrics(spec.out / "metrics.jsonl")
+        steps = records[-1]["total_steps"] if records else 0
+        status.append(f"| {spec.task} | {spec.method} | {spec.seed} | {state} | {steps:,} of "
+                      f"{spec.config.timesteps:,} |")
+        if state != "done":
+            continue
+        dest = results / "runs" / spec.task / slug(spec.method) / f"seed{spec.seed}"
+        dest.mkdir(parents=True, exist_ok=True)
+        for name in SMALL_FILES:
+            if (spec.out / name).exists():
+                shutil.copyfile(spec.out / name, dest / name)
+        copied.append(spec.out)
+    return copied, status
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the grid and write the report; returns the exit status (2 on bad input)."""
+    """Run the grid, collect and report; returns the exit status (2 on bad input)."""
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--grid", type=Path, default=HERE / "reduced.toml", help="the grid file (default reduced.toml)")
+    p.add_argument("--grid", type=Path, default=HERE / "comparison.toml", help="the grid file")
+    p.add_argument("--results", type=Path, default=HERE / "comparison", help="where the committed results go")
     p.add_argument("--workers", type=int, help="parallel processes (default: the grid file's)")
+    p.add_argument("--no-train", action="store_true", help="only collect the finished runs and write the report")
     p.add_argument("--no-render", action="store_true", help="skip the robot renders in the report")
     args = p.parse_args(argv)
     try:
         grid = load_grid(args.grid)
         t0 = time.perf_counter()
-        results = run_grid(grid, workers=args.workers)
+        if not args.no_train:
+            run_grid(grid, workers=args.workers)
         seconds = time.perf_counter() - t0
-        index = write_report([grid.out], grid.out / "report", render=not args.no_render)
+        if (args.results / "runs").exists():
+            shutil.rmtree(args.results / "runs")  # the copies are rebuilt from the grid's own folders
+        copied, status = collect(grid, args.results)
+        write_text_atomic(args.results / "status.md",
+            "| Task | Method | Seed | State | Steps |\n| --- | --- | --- | --- | --- |\n" + "\n".join(status) + "\n")
+        if not copied:
+            print(f"no run has reached the budget of {grid.runs()[0].config.timesteps:,} steps yet", file=sys.stderr)
+            return 1
+        index = write_report(copied, args.results / "report", render=not args.no_render)
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    trained = sum(r["action"] != "skipped" for r in results)
-    print(f"\n{len(results)} runs ({trained} trained or resumed) in {seconds:.0f} s; steps per run: "
-          f"{grid.runs()[0].config.timesteps}\n")
+    print(f"\n{len(copied)} of {len(status)} runs at the budget; {seconds:.0f} s of training in this call\n")
     print((index.parent / "table.md").read_text())
+    print((index.parent / "comparison.md").read_text() if (index.parent / "comparison.md").exists() else "")
     print(f"report: {index}")
     return 0
 

@@ -199,7 +199,8 @@ def table_markdown(runs: Sequence[Run]) -> str:
 def curve_areas(runs: Sequence[Run]) -> dict[Path, float]:
     """Each run's area under its learning curve (:func:`sard.stats.curve_area`: the mean return over training),
     keyed by its path, over the steps every run of its task has logged (from the latest first iteration to the
-    earliest last one), so the runs of one task compare over the same span.
+    earliest last one), so the runs of one task compare over the same span. Where the curves of a task share no
+    span (a run ends before another begins: only tiny runs do), its areas are NaN and the comparison cannot tell.
 
     >>> curve_areas([])
     {}
@@ -212,7 +213,7 @@ def curve_areas(runs: Sequence[Run]) -> dict[Path, float]:
         for r in group:
             steps = [m["total_steps"] for m in r.metrics]
             returns = [m["mean_return"] for m in r.metrics]
-            areas[r.path] = curve_area(steps, returns, start=min(start, end), end=end)
+            areas[r.path] = curve_area(steps, returns, start=start, end=end) if start <= end else math.nan
     return areas
 
 

@@ -36,8 +36,8 @@ class Comparison:
     """Method A against method B: the means, the difference ``mean_a - mean_b`` with its ``confidence`` interval
     ``[low, high]``, Welch's ``t``, its degrees of freedom ``df`` and the two-sided ``p``; ``n_a``, ``n_b`` seeds.
 
-    Where a side has fewer than 2 values, or a value is NaN (a diverged run), ``t``, ``df``, ``p`` and the interval
-    are NaN and :meth:`verdict` says why it cannot tell.
+    Where a side has fewer than 2 values, or a value is NaN (a diverged run, or a curve area over no common span),
+    ``t``, ``df``, ``p`` and the interval are NaN and :meth:`verdict` says why it cannot tell.
     """
 
     mean_a: float
@@ -67,7 +67,7 @@ class Comparison:
         if min(self.n_a, self.n_b) < 2:
             return "cannot tell (fewer than 2 seeds)"
         if math.isnan(self.p):
-            return "cannot tell (a run's value is NaN)"
+            return "cannot tell (a value is NaN)"
         if self.p >= alpha:
             return "cannot tell"
         return "higher" if self.diff > 0 else "lower"

@@ -47,7 +47,7 @@ def test_welch_interval_by_hand():
 def test_welch_degenerate_cases_say_why():
     assert welch([1.0], [2.0, 3.0]).verdict() == "cannot tell (fewer than 2 seeds)"
     diverged = welch([1.0, float("nan")], [2.0, 3.0])
-    assert math.isnan(diverged.p) and diverged.verdict() == "cannot tell (a run's value is NaN)"
+    assert math.isnan(diverged.p) and diverged.verdict() == "cannot tell (a value is NaN)"
     exact = welch([2.0, 2.0], [1.0, 1.0])
     assert (exact.p, exact.low, exact.high, exact.verdict()) == (0.0, 1.0, 1.0, "higher")
     assert welch([1.0, 1.0], [1.0, 1.0]).p == 1.0

@@ -1,0 +1,70 @@
+"""benchmarks/paper/run.py: the grid's finished runs are collected (small files only) and reported; the unfinished
+ones are listed with how far they got."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+RUN = Path(__file__).resolve().parents[2] / "benchmarks" / "paper" / "run.py"
+TINY = {"batch_size": 300, "minibatch_size": 100, "num_envs": 4, "max_episode_steps": 50, "gnn": [16], "jsmlp": [16],
+        "workers": 1}
+
+
+def _load():
+    spec = importlib.util.spec_from_file_location("paper_run", RUN)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _grid(folder: Path, timesteps: int) -> Path:
+    config = "\n".join(f"{k} = {json.dumps(v)}" for k, v in {**TINY, "timesteps": timesteps}.items())
+    path = folder / "grid.toml"
+    path.write_text(f'out = "runs"\nmethods = ["sard", "transform2act"]\ntasks = ["LocomotionFlat"]\n'
+                    f"seeds = [0, 1]\n\n[config]\n{config}\n")
+    return path
+
+
+def test_the_paper_run_collects_finished_runs_and_reports(tmp_path, capsys):
+    paper = _load()
+    results = tmp_path / "results"
+    assert paper.main(["--grid", str(_grid(tmp_path, 300)), "--results", str(results), "--no-render"]) == 0
+    copied = sorted(p.relative_to(results / "runs").as_posix() for p in (results / "runs").glob("*/*/*"))
+    assert copied == ["LocomotionFlat/sard/seed0", "LocomotionFlat/sard/seed1", "LocomotionFlat/transform2act/seed0",
+                      "LocomotionFlat/transform2act/seed1"]
+    for run in copied:
+        names = {p.name for p in (results / "runs" / run).iterdir()}
+        assert names == set(paper.SMALL_FILES)  # no checkpoint travels
+        assert (results / "runs" / run / "metrics.jsonl").read_text() == \
+            (tmp_path / "runs" / run / "metrics.jsonl").read_text()
+    for name in ("index.md", "table.md", "comparison.md"):
+        assert (results / "report" / name).is_file()
+    assert (results / "status.md").read_text().count("| done |") == 4
+    assert "Welch" in (results / "report" / "index.md").read_text()
+    assert "4 of 4 runs at the budget" in capsys.readouterr().out
+
+    # a larger budget, not trained: nothing is at it, every run is listed as partial and the copies are gone
+    assert paper.main(["--grid", str(_grid(tmp_path, 10**6)), "--results", str(results), "--no-train"]) == 1
+    status = (results / "status.md").read_text()
+    assert status.count("| partial |") == 4 and "of 1,000,000 |" in status
+    assert not (results / "runs").exists()
+    assert "no run has reached the budget of 1,000,000 steps" in capsys.readouterr().err
+
+
+def test_the_paper_run_names_a_bad_grid(tmp_path, capsys):
+    bad = tmp_path / "grid.toml"
+    bad.write_text('out = "runs"\nmethods = ["nope"]\ntasks = ["LocomotionFlat"]\nseeds = [0]\n')
+    assert _load().main(["--grid", str(bad), "--results", str(tmp_path / "r"), "--no-train"]) == 2
+    assert "nope" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", ["comparison.toml"])
+def test_the_committed_grid_loads(name):
+    from sard.experiments import load_grid
+
+    grid = load_grid(RUN.parent / name)
+    assert {s.config.timesteps for s in grid.runs()} == {grid.runs()[0].config.timesteps} and len(grid.runs()) == 24
