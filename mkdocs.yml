@@ -18,6 +18,7 @@ nav:
   - Scaling out: scaling.md
   - Architecture: architecture.md
   - API reference: api.md
+  - "Results: the paper's claim tested": results.md
   - Errata: errata.md
 plugins:
   - search

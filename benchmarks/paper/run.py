@@ -13,7 +13,9 @@ budget, it writes
 - ``<results>/status.md``: each run of the grid, and how far the unfinished ones got.
 
 ``--no-train`` skips the grid and only collects and reports (what a session does before it stops with runs still
-going in the background).
+going in the background). ``--doc docs/results.md`` then writes the tables into that page, between its markers
+``<!-- grid:NAME -->`` and ``<!-- /grid:NAME -->`` (NAME: ``status``, ``table``, ``comparison``), so every number
+on the page comes from this command.
 
 Run from the repository root::
 
@@ -37,6 +39,7 @@ from symdesign.io import write_text_atomic
 
 HERE = Path(__file__).resolve().parent
 SMALL_FILES = ("metrics.jsonl", "config.toml", "experiment.json", "best_design.json")
+STATUS_HEADER = "| Task | Method | Seed | State | Steps |\n| --- | --- | --- | --- | --- |\n"
 
 
 def collect(grid: Grid, results: Path) -> tuple[list[Path], list[str]]:
@@ -60,6 +63,18 @@ def collect(grid: Grid, results: Path) -> tuple[list[Path], list[str]]:
     return copied, status
 
 
+def update_doc(text: str, sections: dict[str, str]) -> str:
+    """``text`` with the lines between ``<!-- grid:NAME -->`` and ``<!-- /grid:NAME -->`` replaced by
+    ``sections[NAME]``, for every NAME; a missing marker is a ``ValueError`` naming it."""
+    for name, body in sections.items():
+        start, end = f"<!-- grid:{name} -->\n", f"<!-- /grid:{name} -->"
+        i, j = text.find(start), text.find(end)
+        if i < 0 or j < i:
+            raise ValueError(f"the page has no section {start.strip()} ... {end}")
+        text = text[: i + len(start)] + body.rstrip("\n") + "\n" + text[j:]
+    return text
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the grid, collect and report; returns the exit status (2 on bad input)."""
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -68,6 +83,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--workers", type=int, help="parallel processes (default: the grid file's)")
     p.add_argument("--no-train", action="store_true", help="only collect the finished runs and write the report")
     p.add_argument("--no-render", action="store_true", help="skip the robot renders in the report")
+    p.add_argument("--gif-steps", type=int, default=0,
+                   help="control steps in each best robot's GIF (default 0: stills only, small enough for git)")
+    p.add_argument("--doc", type=Path, help="a page to write the tables into (between its grid: markers)")
     args = p.parse_args(argv)
     try:
         grid = load_grid(args.grid)
@@ -78,12 +96,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         if (args.results / "runs").exists():
             shutil.rmtree(args.results / "runs")  # the copies are rebuilt from the grid's own folders
         copied, status = collect(grid, args.results)
-        write_text_atomic(args.results / "status.md",
-            "| Task | Method | Seed | State | Steps |\n| --- | --- | --- | --- | --- |\n" + "\n".join(status) + "\n")
+        write_text_atomic(args.results / "status.md", STATUS_HEADER + "\n".join(status) + "\n")
         if not copied:
             print(f"no run has reached the budget of {grid.runs()[0].config.timesteps:,} steps yet", file=sys.stderr)
             return 1
-        index = write_report(copied, args.results / "report", render=not args.no_render)
+        index = write_report(copied, args.results / "report", render=not args.no_render, gif_steps=args.gif_steps)
+        if args.doc is not None:
+            report = index.parent
+            comparison = report / "comparison.md"
+            write_text_atomic(args.doc, update_doc(args.doc.read_text(), {
+                "status": (args.results / "status.md").read_text(), "table": (report / "table.md").read_text(),
+                "comparison": comparison.read_text() if comparison.exists() else "(no comparison yet)\n"}))
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -55,6 +55,7 @@ from scipy import stats as scipy_stats
 import symdesign as sd
 from symdesign.io import write_text_atomic
 from symdesign.search import SearchRecord, SearchSummary, summarize
+from symdesign.validation import check_int
 
 from .config import TrainConfig, load_toml
 from .env import TaskConfig
@@ -482,20 +483,25 @@ def _gait(run: Run, env: Any) -> Callable[[Any], np.ndarray] | None:
     return SineGait(np.array(gait["params"], dtype=np.float64), gait["frequency"], env.dt)
 
 
-def render_best(run: Run, png: str | os.PathLike, gif: str | os.PathLike, steps: int = 80) -> int:
-    """Render ``run``'s best design: a still to ``png`` and a rollout of the run's controller to ``gif`` (of a
-    sard-nge run: its best evolved sine gait); returns the number of GIF frames. Raises
-    :class:`sard.render.RenderUnavailable` where no GL backend works."""
+def render_best(run: Run, png: str | os.PathLike, gif: str | os.PathLike | None, steps: int = 80) -> int:
+    """Render ``run``'s best design: a still to ``png`` and a rollout of ``steps`` control steps of the run's
+    controller to ``gif`` (of a sard-nge run: its best evolved sine gait); returns the number of GIF frames (0, and
+    no GIF, where ``gif`` is ``None`` or ``steps`` is 0). Raises :class:`sard.render.RenderUnavailable` where no GL
+    backend works."""
     from .render import save_png, save_rollout
 
+    check_int(steps, "steps", low=0)
     if run.best is None:
         raise ValueError(f"run {os.fspath(run.path)!r} has no best_design.json")
     design = sd.DesignGraph.from_dict(run.best["design"])
     fixed = run.config.fixed_robot()  # a control-only run (e.g. the Ant) is built with its own settings
     extra = {} if fixed is None else {"config": TaskConfig(bounds=fixed.bounds, build=fixed.config)}
-    env = make_task(run.task, design, render_mode="rgb_array", max_episode_steps=steps, **extra)
+    # a still alone steps no physics: its env needs some episode length all the same
+    env = make_task(run.task, design, render_mode="rgb_array", max_episode_steps=steps or 1, **extra)
     try:
         save_png(env, png, seed=run.seed)
+        if gif is None or steps == 0:
+            return 0
         policy = _gait(run, env)
         if policy is None:
             policy = _controller(run, design, run.best["point"])
@@ -522,13 +528,14 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
     render : bool
         Render the best robots (a PNG and a GIF each); without GL the page says why instead.
     gif_steps : int
-        Control steps in each GIF.
+        Control steps in each GIF; 0 renders the stills only (no GIF, e.g. for results kept in git).
 
     Raises
     ------
     ValueError
         If no run with at least one finished iteration is found.
     """
+    check_int(gif_steps, "gif_steps", low=0)
     paths = [Path(p) for p in paths]
     runs = load_runs(paths)
     if not runs:
@@ -620,9 +627,10 @@ def _task_section(runs: Sequence[Run], task: str, methods: Sequence[str], out: P
         still, gif = _rel(stem.with_suffix(".png"), out), _rel(stem.with_suffix(".gif"), out)
         files: list[Any] = [Link("MJCF", _rel(stem.with_suffix(".xml"), out))]
         if render and gl_message is None:
-            render_best(best, stem.with_suffix(".png"), stem.with_suffix(".gif"), steps=gif_steps)
-            files += [" ", Link("PNG", still), " ", Link("GIF", gif)]
-            renders.append(Paragraph((Image(method, still), " ", Image(f"{method} rollout", gif))))
+            render_best(best, stem.with_suffix(".png"), stem.with_suffix(".gif") if gif_steps else None, gif_steps)
+            files += [" ", Link("PNG", still)] + ([" ", Link("GIF", gif)] if gif_steps else [])
+            renders.append(Paragraph((Image(method, still),) + ((" ", Image(f"{method} rollout", gif)) if gif_steps
+                                                                else ())))
             if top is None or best.best["return"] > top[0]:
                 top = (best.best["return"], stem.with_suffix(".png"))
         rows.append((method, f"{best.best['return']:.2f}", Code(str(best.best["point"])), str(best.best["iteration"]),

@@ -32,7 +32,18 @@ def _grid(folder: Path, timesteps: int) -> Path:
 def test_the_paper_run_collects_finished_runs_and_reports(tmp_path, capsys):
     paper = _load()
     results = tmp_path / "results"
-    assert paper.main(["--grid", str(_grid(tmp_path, 300)), "--results", str(results), "--no-render"]) == 0
+    doc = tmp_path / "results.md"
+    doc.write_text("# Results\n\n" + "".join(f"<!-- grid:{k} -->\nold\n<!-- /grid:{k} -->\n\nprose\n\n"
+                                           for k in ("status", "table", "comparison")))
+    assert paper.main(["--grid", str(_grid(tmp_path, 300)), "--results", str(results), "--doc", str(doc)]) == 0
+    report = {p.name for p in (results / "report").iterdir()}
+    assert {"best-LocomotionFlat-sard.png", "best-LocomotionFlat-transform2act.png"} <= report
+    assert not any(name.endswith(".gif") for name in report)  # stills only, by default
+    assert ".gif" not in (results / "report" / "index.md").read_text()
+    page = doc.read_text()
+    assert "old" not in page and page.count("prose") == 3
+    for name in ("status.md", "report/table.md", "report/comparison.md"):
+        assert (results / name).read_text() in page
     copied = sorted(p.relative_to(results / "runs").as_posix() for p in (results / "runs").glob("*/*/*"))
     assert copied == ["LocomotionFlat/sard/seed0", "LocomotionFlat/sard/seed1", "LocomotionFlat/transform2act/seed0",
                       "LocomotionFlat/transform2act/seed1"]
@@ -53,6 +64,14 @@ def test_the_paper_run_collects_finished_runs_and_reports(tmp_path, capsys):
     assert status.count("| partial |") == 4 and "of 1,000,000 |" in status
     assert not (results / "runs").exists()
     assert "no run has reached the budget of 1,000,000 steps" in capsys.readouterr().err
+
+
+def test_update_doc_names_a_missing_marker():
+    paper = _load()
+    assert paper.update_doc("a\n<!-- grid:x -->\nold\n<!-- /grid:x -->\nb", {"x": "new"}) == \
+        "a\n<!-- grid:x -->\nnew\n<!-- /grid:x -->\nb"
+    with pytest.raises(ValueError, match="no section <!-- grid:table -->"):
+        paper.update_doc("no markers", {"table": "t"})
 
 
 def test_the_paper_run_names_a_bad_grid(tmp_path, capsys):
