@@ -289,6 +289,15 @@ class SardEnv(gymnasium.Env):
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         self.reset_task()
+        self.place_robot()
+        mujoco.mj_forward(m, d)
+        self._steps = 0
+        self._angmom_sum, self._angmom_count = 0.0, 0
+
+    def place_robot(self) -> None:
+        """Put the torso at :meth:`start_xy`, ``init_height`` above the ground, and add the reset noise (called by
+        :meth:`reset_state` after :meth:`reset_task`; ``mj_forward`` follows)."""
+        d = self.data
         x, y = self.start_xy()
         q, v = self._torso_qpos, self._torso_dof
         d.qpos[q : q + 3] = x, y, self.robot.init_height + self.ground_height(x, y)
@@ -301,9 +310,6 @@ class SardEnv(gymnasium.Env):
             d.qpos[qpos] += rng.uniform(-noise, noise, len(qpos))
             d.qvel[dofs] += rng.uniform(-noise, noise, len(dofs))
             d.qpos[q + 3 : q + 7] /= np.linalg.norm(d.qpos[q + 3 : q + 7])
-        mujoco.mj_forward(m, d)
-        self._steps = 0
-        self._angmom_sum, self._angmom_count = 0.0, 0
 
     def step(self, action: Any) -> tuple[dict, float, bool, bool, dict]:
         reward, terminated, truncated, info = self.advance(action)

@@ -49,6 +49,20 @@ RK4, joint range +-60 degrees, damping, armature and stiffness 1, ``solimplimit 
 **Contacts.** Limbs touch the terrain and objects but not each other (``contype=1, conaffinity=0`` as in the Ant);
 parent-child pairs are also excluded explicitly, so :attr:`BuildConfig.self_collision` can switch the rest on.
 
+**Planar mode.** A :class:`BuildConfig` with ``planar`` set (:class:`PlanarConfig`) builds Transform2Act's planar
+robots (``design_opt/envs/{swimmer,hopper,gap}.py``): the robot moves in the world's x-z plane. The group's plane
+``(a1, a2)`` is laid onto it with ``a1`` pointing *down* and ``a2`` along ``+x`` (:data:`PLANAR_FRAME`), so
+``Dih_1``'s mirror ``pi_0`` flips x only, the single root slot of ``n = 1`` hangs below the torso (Transform2Act's
+initial robot), and for ``n = 2`` (``"plus"`` layout) slot 1 sits above it: ``Dih_2``'s ``pi_0`` flips x,
+``pi_1`` flips z (and swaps the slots), ``rho`` is the half-turn. The design's third vector component is ignored.
+The torso is a capsule along slot 0's axis (``n = 1``: from ``torso_back`` behind the root hinge to the slot joint;
+``n = 2``: between the two slot joints; ``n >= 3``: a sphere with struts, as in 3-D) on three root joints at its
+body origin, slide x, slide z and hinge y (the published ``rootx``, ``rootz``, ``0_joint``: ``qpos[0:3]`` are x,
+height and pitch). Every hinge turns about ``-e_y`` (as published), so a symmetry's image of a motion has the
+controls multiplied by ``det M(g)``: equal controls under rotations, negated controls on mirrored joints. A limb
+shorter than ``min_limb_length`` becomes a stub of that length along its root slot's direction (equivariant; the
+published code adds ``1e-8`` to x).
+
 **Prebuilt robots.** A :class:`BuildConfig` with a ``source`` (:class:`MjcfSource`) simulates that MJCF file's
 mechanism as shipped (its own option, joints, ranges, gears, masses) in the task's arena; the design then only
 names the nodes (graph structure and observation rows); see :func:`sard.mjcf_import.import_ant`.
@@ -72,11 +86,14 @@ from .arenas import Arena, FlatArena
 
 __all__ = [
     "SCALAR_NAMES",
+    "PLANAR_FRAME",
     "AttributeBounds",
     "BuildConfig",
+    "GeomContact",
     "LimbGeometry",
     "MjcfSource",
     "ModelCache",
+    "PlanarConfig",
     "RobotModel",
     "add_robot",
     "add_torso_sensors",
@@ -87,6 +104,7 @@ __all__ = [
     "design_digest",
     "limb_geometry",
     "model_symmetric_elements",
+    "planar_torso",
     "sard_offsets",
     "source_spec",
     "to_mjcf",
@@ -177,6 +195,64 @@ class MjcfSource:
     torso: str = "torso"
 
 
+#: Planar mode's frame: ``PLANAR_FRAME @ (a1, a2, a3)`` is the world vector ``(x, y, z) = (a2, a3, -a1)`` of a
+#: vector in the group's coordinates (``a3``, the vertical of 3-D mode, becomes y; the builder drops it).
+PLANAR_FRAME = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]])
+
+
+@dataclass(frozen=True)
+class GeomContact:
+    """A geom's contact parameters (MuJoCo's ``condim``, ``solref``, ``solimp``, ``margin``); the defaults are
+    Transform2Act's ``<default><geom>`` of ``assets/mujoco_envs/hopper.xml`` and ``gap.xml``, whose floors set
+    ``condim = 3``.
+
+    Examples
+    --------
+    >>> s = mujoco.MjSpec(); g = s.worldbody.add_geom(); GeomContact(condim=3).apply(g); g.condim, g.margin
+    (3, 0.001)
+    """
+
+    condim: int = 1
+    solref: tuple[float, float] = (0.02, 1.0)
+    solimp: tuple[float, float, float] = (0.8, 0.8, 0.01)
+    margin: float = 0.001
+
+    def apply(self, geom: Any) -> None:
+        """Set these parameters on an ``MjsGeom``."""
+        geom.condim = self.condim
+        geom.solref = list(self.solref)
+        geom.solimp = [*self.solimp, 0.5, 2.0]
+        geom.margin = self.margin
+
+
+@dataclass(frozen=True)
+class PlanarConfig:
+    """The planar mode's settings (module docstring), defaults Transform2Act's ``hopper.xml``: the torso capsule
+    reaches ``torso_back`` behind the root hinge when ``n = 1`` (the root's published ``ext_start``: 0.2 m, the
+    swimmer's 0); the root hinge starts ``root_height`` m above ``z = 0`` (``None``: ``BuildConfig.clearance`` below
+    the lowest point); ``root_armature`` on the three root joints (0; the swimmer's default class gives 0.1);
+    ``torso_friction`` (the root geom's 0.9); ``contact`` for every robot geom (:class:`GeomContact`).
+
+    Examples
+    --------
+    >>> PlanarConfig().root_height, PlanarConfig().contact.solimp
+    (1.25, (0.8, 0.8, 0.01))
+    """
+
+    torso_back: float = 0.2
+    root_height: float | None = 1.25
+    root_armature: float = 0.0
+    torso_friction: tuple[float, float, float] = (0.9, 0.005, 0.0001)
+    contact: GeomContact = field(default_factory=GeomContact)
+
+    def __post_init__(self) -> None:
+        for name in ("torso_back", "root_armature"):
+            if not getattr(self, name) >= 0:
+                raise ValueError(f"PlanarConfig.{name} must be >= 0, got {getattr(self, name)!r}")
+        if self.root_height is not None and not self.root_height >= 0:
+            raise ValueError(f"PlanarConfig.root_height must be >= 0 or None, got {self.root_height!r}")
+
+
 @dataclass(frozen=True)
 class BuildConfig:
     """Everything of the built model that is not a design attribute.
@@ -193,6 +269,9 @@ class BuildConfig:
     ``FLOOR_OFFSET``, which the reset noise of +-0.1 m on the torso height cannot push into the floor).
     ``source``: a prebuilt MJCF robot (:class:`MjcfSource`), simulated with the file's own physics: the physics
     fields here are then ignored (``layout``, ``torso_radius`` and ``attach_radius`` still describe its design).
+    ``planar``: the planar mode (:class:`PlanarConfig`, module docstring); ``torso_radius`` is then the torso
+    capsule's radius, ``attach_radius`` the slot joints' distance from the root hinge, ``offset_z`` is unused and
+    ``joint_range_deg`` may reach 360 (the published hopper's).
 
     Examples
     --------
@@ -218,6 +297,7 @@ class BuildConfig:
     clearance: float = 0.2
     self_collision: bool = False
     source: MjcfSource | None = None
+    planar: PlanarConfig | None = None
 
     def __post_init__(self) -> None:
         if self.layout not in ("plus", "cross"):
@@ -236,10 +316,13 @@ class BuildConfig:
         for name in ("damping", "armature", "stiffness", "clearance"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"BuildConfig.{name} must be >= 0, got {getattr(self, name)!r}")
-        if not 0 < self.joint_range_deg <= 180:
-            raise ValueError(f"BuildConfig.joint_range_deg must be in (0, 180], got {self.joint_range_deg!r}")
+        top = 180 if self.planar is None else 360
+        if not 0 < self.joint_range_deg <= top:
+            raise ValueError(f"BuildConfig.joint_range_deg must be in (0, {top}], got {self.joint_range_deg!r}")
         if self.attach_radius is not None and not self.attach_radius >= 0:
             raise ValueError(f"BuildConfig.attach_radius must be >= 0 or None, got {self.attach_radius!r}")
+        if self.planar is not None and not self.attach > 0:
+            raise ValueError(f"BuildConfig.attach_radius must be > 0 in the planar mode, got {self.attach_radius!r}")
 
     @property
     def attach(self) -> float:
@@ -276,7 +359,9 @@ class LimbGeometry:
     """A design in physical units, torso frame, node order (``D.nodes``); see the module docstring.
 
     ``joint``: joint positions ``(N, 3)``; ``offset``: limb vectors ``(N, 3)``; ``axis``: hinge axes ``(N, 3)``;
-    ``gear``, ``radius``, ``ext_start``: ``(N,)``; ``parent``: parent node index or -1 (the torso); ``depth``.
+    ``gear``, ``radius``, ``ext_start``: ``(N,)``; ``parent``: parent node index or -1 (the torso); ``depth``;
+    ``torso``: the planar mode's torso capsule ends ``(2, 3)`` (:func:`planar_torso`), ``None`` for a sphere (3-D
+    mode, planar ``n >= 3``).
     """
 
     addresses: tuple[tuple[int, ...], ...]
@@ -288,6 +373,7 @@ class LimbGeometry:
     gear: np.ndarray
     radius: np.ndarray
     ext_start: np.ndarray
+    torso: np.ndarray | None = None
 
     @property
     def capsule_from(self) -> np.ndarray:
@@ -375,7 +461,41 @@ def limb_geometry(
     _check_normalised(s, SCALAR_NAMES, "scalar", nodes)
     _check_normalised(z, ("offset_x", "offset_y", "offset_z")[: z.shape[1]], "vector", nodes)
     phys = bounds.scalars_to_physical(s)
-    offset = bounds.vectors_to_physical(z)
+    limbs = _spatial_limbs if config.planar is None else _planar_limbs
+    joint, offset, axis = limbs(design, bounds.vectors_to_physical(z), config)
+    return LimbGeometry(
+        addresses=nodes,
+        parent=design.parent_indices(),
+        depth=design.depths(),
+        joint=joint,
+        offset=offset,
+        axis=axis,
+        gear=phys[:, 0],
+        radius=phys[:, 1],
+        ext_start=phys[:, 2],
+        torso=None if config.planar is None else planar_torso(design.n, config),
+    )
+
+
+def _slot_directions(design: sd.DesignGraph, layout: str) -> np.ndarray:
+    """Each node's root-slot unit vector ``(N, 3)`` in the group's coordinates (z = 0)."""
+    angles = sd.Dihedral(design.n, layout).slot_angles()[[a[0] for a in design.nodes]]
+    return np.column_stack([np.cos(angles), np.sin(angles), np.zeros(len(angles))])
+
+
+def _joints(design: sd.DesignGraph, slot: np.ndarray, offset: np.ndarray, attach: float) -> np.ndarray:
+    """Joint positions ``(N, 3)``: root-slot joints at ``attach * slot``, deeper ones at their parent's limb end."""
+    parent = design.parent_indices()
+    joint = np.zeros((len(parent), 3))
+    for i, p in enumerate(parent):  # BFS order: parents first
+        joint[i] = attach * slot[i] if p < 0 else joint[p] + offset[p]
+    return joint
+
+
+def _spatial_limbs(design: sd.DesignGraph, offset: np.ndarray, config: BuildConfig,
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(joint, offset, axis)`` of the 3-D builder (module docstring: vertical offset and hinge rules)."""
+    nodes = design.nodes
     if config.offset_z == "sard":
         offset = sard_offsets(offset, config.min_limb_length)
     length = np.linalg.norm(offset, axis=1)
@@ -386,14 +506,7 @@ def limb_geometry(
             f"design node {nodes[i]}: limb offset {offset[i]} m is shorter than BuildConfig.min_limb_length = "
             f"{config.min_limb_length} m"
         )
-    parent = design.parent_indices()
-    angles = sd.Dihedral(design.n, config.layout).slot_angles()
-    joint = np.zeros((len(nodes), 3))
-    for i, a in enumerate(nodes):  # BFS order: parents first
-        if parent[i] < 0:
-            joint[i] = config.attach * np.array([np.cos(angles[a[0]]), np.sin(angles[a[0]]), 0.0])
-        else:
-            joint[i] = joint[parent[i]] + offset[parent[i]]
+    joint = _joints(design, _slot_directions(design, config.layout), offset, config.attach)
     h = offset.copy()
     h[:, 2] = 0.0
     vertical = np.linalg.norm(h, axis=1) < _TINY
@@ -403,17 +516,35 @@ def limb_geometry(
     degenerate = norm < _TINY
     axis[degenerate] = (1.0, 0.0, 0.0)
     norm[degenerate] = 1.0
-    return LimbGeometry(
-        addresses=nodes,
-        parent=parent,
-        depth=design.depths(),
-        joint=joint,
-        offset=offset,
-        axis=axis / norm[:, None],
-        gear=phys[:, 0],
-        radius=phys[:, 1],
-        ext_start=phys[:, 2],
-    )
+    return joint, offset, axis / norm[:, None]
+
+
+def planar_torso(n: int, config: BuildConfig) -> np.ndarray | None:
+    """The planar mode's torso capsule ends ``(2, 3)`` (world axes, root hinge at the origin): ``n = 1`` from
+    ``torso_back`` behind the hinge to the slot joint, ``n = 2`` between the two slot joints; ``None`` for ``n >= 3``
+    (a sphere).
+
+    >>> planar_torso(1, BuildConfig(planar=PlanarConfig(), attach_radius=0.2)).round(3).tolist()
+    [[0.0, 0.0, 0.2], [0.0, 0.0, -0.2]]
+    """
+    if n > 2:
+        return None
+    slot = _slot_directions(sd.DesignGraph(n), config.layout) @ PLANAR_FRAME.T
+    if n == 1:
+        return np.stack([-config.planar.torso_back * slot[0], config.attach * slot[0]])
+    return config.attach * slot[[1, 0]]
+
+
+def _planar_limbs(design: sd.DesignGraph, offset: np.ndarray, config: BuildConfig,
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(joint, offset, axis)`` of the planar mode (module docstring), world axes, torso at the origin."""
+    slot = _slot_directions(design, config.layout) @ PLANAR_FRAME.T
+    offset = offset @ PLANAR_FRAME.T
+    offset[:, 1] = 0.0
+    short = np.linalg.norm(offset, axis=1) < config.min_limb_length
+    offset[short] = config.min_limb_length * slot[short]
+    joint = _joints(design, slot, offset, config.attach)
+    return joint, offset, np.tile([0.0, -1.0, 0.0], (len(offset), 1))
 
 
 _INTEGRATORS = {
@@ -464,18 +595,66 @@ def build_spec(
     return spec
 
 
-def add_robot(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig) -> None:
-    """Add the torso (free joint) and the limbs of ``geo`` to ``spec`` (see :func:`build_spec` for names)."""
-    start, end = geo.capsule_from, geo.capsule_to
-    lowest = min(-config.torso_radius, float(np.min(np.minimum(start[:, 2], end[:, 2]) - geo.radius)))
-    affinity = 1 if config.self_collision else 0
-    common = dict(density=config.density, friction=list(config.friction), contype=1, conaffinity=affinity)
+def _lowest_limb_point(geo: LimbGeometry) -> float:
+    """The lowest point of the limb capsules at ``qpos0`` (torso frame z)."""
+    return float(np.min(np.minimum(geo.capsule_from[:, 2], geo.capsule_to[:, 2]) - geo.radius))
+
+
+def _add_torso(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig, common: dict) -> Any:
+    """The 3-D torso: a sphere on a free joint ``root``, ``clearance`` above the ground at ``qpos0``."""
+    lowest = min(-config.torso_radius, _lowest_limb_point(geo))
     torso = spec.worldbody.add_body(name="torso", pos=[0.0, 0.0, config.clearance - lowest])
     torso.add_freejoint(name="root")
-    torso.add_geom(
+    _add_sphere(torso, config, common)
+    return torso
+
+
+def _add_sphere(torso: Any, config: BuildConfig, common: dict) -> Any:
+    """The torso sphere ``torso_geom``."""
+    return torso.add_geom(
         name="torso_geom", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[config.torso_radius, 0, 0],
         rgba=[0.8, 0.6, 0.4, 1], **common,
     )
+
+
+def _add_planar_torso(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig, common: dict) -> Any:
+    """The planar torso: a capsule on the root joints ``root_x`` (slide x), ``root_z`` (slide z, ``qpos`` = height)
+    and ``root_y`` (hinge y), all at its body origin (module docstring)."""
+    p = config.planar
+    height = p.root_height
+    if height is None:
+        top = 0.0 if geo.torso is None else float(np.min(geo.torso[:, 2]))
+        height = config.clearance - min(top - config.torso_radius, _lowest_limb_point(geo))
+    torso = spec.worldbody.add_body(name="torso", pos=[0.0, 0.0, height])
+    slide, hinge = mujoco.mjtJoint.mjJNT_SLIDE, mujoco.mjtJoint.mjJNT_HINGE
+    for name, kind, axis, ref in (("root_x", slide, [1, 0, 0], 0.0), ("root_z", slide, [0, 0, 1], height),
+                                  ("root_y", hinge, [0, 1, 0], 0.0)):
+        torso.add_joint(name=name, type=kind, axis=axis, ref=ref, armature=p.root_armature,
+                        limited=mujoco.mjtLimited.mjLIMITED_FALSE)
+    common = {**common, "friction": list(p.torso_friction)}
+    if geo.torso is None:
+        geom = _add_sphere(torso, config, common)
+    else:
+        geom = torso.add_geom(name="torso_geom", type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=geo.torso.ravel().tolist(),
+                              size=[config.torso_radius, 0, 0], rgba=[0.8, 0.6, 0.4, 1], **common)
+    p.contact.apply(geom)
+    return torso
+
+
+def _add_capsule(body: Any, config: BuildConfig, **kwargs: Any) -> None:
+    """A capsule geom on ``body`` (with the planar mode's contact parameters in that mode)."""
+    geom = body.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, **kwargs)
+    if config.planar is not None:
+        config.planar.contact.apply(geom)
+
+
+def add_robot(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig) -> None:
+    """Add the torso (free joint; planar mode: the root joints) and the limbs of ``geo`` to ``spec`` (see
+    :func:`build_spec` for names)."""
+    start, end = geo.capsule_from, geo.capsule_to
+    affinity = 1 if config.self_collision else 0
+    common = dict(density=config.density, friction=list(config.friction), contype=1, conaffinity=affinity)
+    torso = (_add_torso if config.planar is None else _add_planar_torso)(spec, geo, config, common)
     torso.add_site(name="imu", size=[0.01, 0, 0])
     bodies = []
     lo, hi = -np.deg2rad(config.joint_range_deg), np.deg2rad(config.joint_range_deg)
@@ -484,11 +663,9 @@ def add_robot(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig) -> No
         p = geo.parent[i]
         parent_body = torso if p < 0 else bodies[p]
         pos = geo.joint[i] if p < 0 else geo.joint[i] - geo.joint[p]
-        if p < 0 and config.attach > config.torso_radius:
-            torso.add_geom(
-                name=f"strut_{name}", type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, *geo.joint[i]],
-                size=[geo.radius[i], 0, 0], rgba=[0.8, 0.6, 0.4, 1], **common,
-            )
+        if p < 0 and geo.torso is None and config.attach > config.torso_radius:
+            _add_capsule(torso, config, name=f"strut_{name}", fromto=[0, 0, 0, *geo.joint[i]],
+                         size=[geo.radius[i], 0, 0], rgba=[0.8, 0.6, 0.4, 1], **common)
         body = parent_body.add_body(name=f"limb_{name}", pos=pos)
         bodies.append(body)
         body.add_joint(
@@ -497,10 +674,8 @@ def add_robot(spec: mujoco.MjSpec, geo: LimbGeometry, config: BuildConfig) -> No
             stiffness=config.stiffness, solimp_limit=[*config.solimplimit, 0.5, 2.0],
         )
         fromto = [*(start[i] - geo.joint[i]), *(end[i] - geo.joint[i])]
-        body.add_geom(
-            name=f"limb_geom_{name}", type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=fromto, size=[geo.radius[i], 0, 0],
-            rgba=[0.3, 0.55, 0.8, 1], **common,
-        )
+        _add_capsule(body, config, name=f"limb_geom_{name}", fromto=fromto, size=[geo.radius[i], 0, 0],
+                     rgba=[0.3, 0.55, 0.8, 1], **common)
         body.add_site(
             name=f"touch_site_{name}", type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=fromto,
             size=[geo.radius[i] * 1.1, 0, 0], rgba=[0, 0, 0, 0],
@@ -753,6 +928,8 @@ def model_symmetric_elements(robot: RobotModel, atol: float = 1e-9) -> tuple[sd.
     the limb ``w = alpha_g(v)`` exists and its body position is ``Q x_v`` (``Q = blockdiag(M(g), 1)``), its body
     frame ``Q R_v Q^T``, its capsule centre ``Q c_v`` and axis ``+-Q a_v``, its hinge anchor ``Q p_v`` and axis
     ``det(Q) Q axis_v`` (the hinge rule), and its geom size, mass, gear, joint range and damping equal ``v``'s.
+    In the planar mode ``Q = PLANAR_FRAME blockdiag(M(g), 1) PLANAR_FRAME^T`` and the hinge axis must be
+    ``Q axis_v`` (every hinge turns about ``-e_y``: the image motion has the controls times ``det(Q)``).
 
     Examples
     --------
@@ -786,13 +963,16 @@ def model_symmetric_elements(robot: RobotModel, atol: float = 1e-9) -> tuple[sd.
     group = sd.Dihedral(robot.n, robot.config.layout)
     index = {a: i for i, a in enumerate(robot.geometry.addresses)}
     out = []
+    planar = robot.config.planar is not None
     for g, Q in zip(group.elements, group.matrices(3)):
+        if planar:
+            Q = PLANAR_FRAME @ Q @ PLANAR_FRAME.T
         sigma = g.permutation
         try:
             img = np.array([index[(sigma[a[0]], *a[1:])] for a in robot.geometry.addresses])
         except KeyError:
             continue
-        det = np.linalg.det(Q)
+        det = 1.0 if planar else np.linalg.det(Q)
         ok = (
             np.allclose(xpos[img], xpos @ Q.T, atol=atol)
             and np.allclose(xmat[img], Q @ xmat @ Q.T, atol=atol)

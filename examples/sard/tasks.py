@@ -4,7 +4,8 @@ DERL's task files, vendored by SARD), as gymnasium 1.x environments.
 Registered ids (``gymnasium.make(id, design=D, ...)``): ``symdesign/LocomotionFlat-v0``,
 ``symdesign/LocomotionVariable-v0``, ``symdesign/EscapeBowl-v0``, ``symdesign/PointNav-v0``,
 ``symdesign/Patrol-v0``, ``symdesign/ManipulateBox-v0``; :func:`make_task` takes the short names of
-:data:`TASKS`.
+:data:`TASKS`. :data:`TASKS` also holds Transform2Act's three planar tasks of the paper's Table 7
+(:mod:`sard.planar`): ``Swimmer``, ``Locomotion2D`` and ``GapCrosser``, registered the same way.
 
 The episode rules (1,000 steps, alive bonus, control cost, the terminations and which task applies which), the
 observation and the actions are :mod:`sard.env`'s and :mod:`sard.observations`'; arenas and terrain
@@ -27,7 +28,8 @@ import numpy as np
 import symdesign as sd
 
 from .arenas import TaskArena, VariableTerrainParams, bowl_terrain, variable_terrain
-from .env import SardEnv
+from .env import SardEnv, TaskConfig
+from .planar import GapCrosserEnv, Locomotion2DEnv, PlanarEnv, SwimmerEnv
 
 __all__ = [
     "TASKS",
@@ -45,6 +47,7 @@ __all__ = [
     "PointNavParams",
     "make_task",
     "register",
+    "task_config",
 ]
 
 
@@ -445,6 +448,9 @@ TASKS: dict[str, type[SardEnv]] = {
     "PointNav": PointNavEnv,
     "Patrol": PatrolEnv,
     "ManipulateBox": ManipulateBoxEnv,
+    "Swimmer": SwimmerEnv,
+    "Locomotion2D": Locomotion2DEnv,
+    "GapCrosser": GapCrosserEnv,
 }
 
 
@@ -461,8 +467,21 @@ def make_task(name: str, design: sd.DesignGraph, **kwargs: Any) -> SardEnv:
     return TASKS[name](design, **kwargs)
 
 
+def task_config(name: str, n: int) -> TaskConfig:
+    """The :class:`~sard.env.TaskConfig` task ``name`` runs designs with ``n`` root slots with by default: the plain
+    ``TaskConfig()`` of the six 3-D tasks, the published values of a planar task (:meth:`PlanarEnv.default_config`).
+
+    >>> task_config("LocomotionFlat", 4) == TaskConfig(), task_config("Locomotion2D", 1).build.timestep
+    (True, 0.002)
+    """
+    if name not in TASKS:
+        raise ValueError(f"unknown task {name!r}; the tasks are {sorted(TASKS)}")
+    cls = TASKS[name]
+    return cls.default_config(n) if issubclass(cls, PlanarEnv) else TaskConfig()
+
+
 def register() -> None:
-    """Register the six tasks under ``symdesign/<Name>-v0`` (done on import; idempotent)."""
+    """Register the tasks of :data:`TASKS` under ``symdesign/<Name>-v0`` (done on import; idempotent)."""
     for name, cls in TASKS.items():
         env_id = f"symdesign/{name}-v0"
         if env_id not in gymnasium.registry:

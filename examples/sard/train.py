@@ -29,7 +29,8 @@ run's life (a second run on it fails at once, naming the holder). It holds ``con
 JSON object per iteration, appended and fsynced before the iteration's checkpoint; read tolerantly on resume),
 ``checkpoint.pt`` (checksummed, verified on every load, replaced atomically) and ``checkpoint.prev`` (the one
 before, which a resume falls back to if ``checkpoint.pt`` is corrupt), ``best_design.json`` and
-``best_design.xml`` (the best finished episode's design and its MJCF), and ``tensorboard/`` when TensorBoard is
+``best_design.xml`` (the best finished episode's design and its MJCF, built with the task's bounds and build
+config, :func:`sard.tasks.task_config`), and ``tensorboard/`` when TensorBoard is
 installed. A full disk ends the run with a clear error and leaves it resumable.
 
 **Control only** (``design = "ant"`` or a design JSON path, with ``symmetry = "none"``): every episode uses that
@@ -307,8 +308,9 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
             })
             if best is not None and best.iteration == iteration:
                 write_text_atomic(out / "best_design.json", json.dumps(best.to_dict(), indent=1))
-                write_text_atomic(out / "best_design.xml", robots.to_mjcf(best.design) if fixed is None else
-                            robots.to_mjcf(best.design, fixed.bounds, fixed.config))
+                c = tasks.task_config(cfg.task, cfg.n)
+                write_text_atomic(out / "best_design.xml", robots.to_mjcf(best.design, c.bounds, c.build)
+                                  if fixed is None else robots.to_mjcf(best.design, fixed.bounds, fixed.config))
             if writer is not None:
                 for key, value in record.items():
                     if isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value):
