@@ -14,6 +14,7 @@ nav:
   - The symmetry search and its value estimators: search.md
   - One search over several n: multi-n.md
   - MuJoCo pipeline: mujoco.md
+  - "Transform2Act's planar tasks": planar.md
   - Training and experiments: training.md
   - Scaling out: scaling.md
   - Architecture: architecture.md

@@ -65,6 +65,8 @@ class _PlanarWorld:
 class FlatFloor(_PlanarWorld):
     """The published hopper's floor (``hopper.xml``): a plane of ``size`` metres at ``z = 0``.
 
+    Examples
+    --------
     >>> s = mujoco.MjSpec(); FlatFloor().add_to(s); s.geom("floor").condim, float(s.geom("floor").size[0])
     (3, 200.0)
     """
@@ -84,6 +86,8 @@ class GapTerrain(_PlanarWorld):
     channel to [0, 1]: platforms 2.23 m long at ``z + size[2] = 0.5`` m, ramps of one sample (0.13 m), gaps 0.78 m
     at ``z = -1.5`` m, every 3.21 m; the robot starts on the platform over ``x in [-1.2, 0.8]``.
 
+    Examples
+    --------
     >>> s = mujoco.MjSpec(); GapTerrain().add_to(s); m = s.compile(); int(m.hfield_ncol[0]), m.ngeom
     (496, 2)
     """
@@ -108,6 +112,8 @@ class Fluid(_PlanarWorld):
     """The published swimmer's medium (``swimmer.xml``: ``density = 4000``, ``viscosity = 0.1``, MuJoCo's
     inertia-box drag); no floor (the published one collides with nothing) and no gravity (module docstring).
 
+    Examples
+    --------
     >>> s = mujoco.MjSpec(); Fluid().add_to(s); m = s.compile(); m.opt.viscosity, m.opt.gravity.tolist()
     (0.1, [0.0, 0.0, 0.0])
     """
@@ -142,6 +148,12 @@ class PlanarEnv(SardEnv):
 
     ``torso_position`` is ``(x, 0, z)`` of the root hinge, read from the root joints; ``qpos[0:3]`` are x, height
     and pitch (``root_x``, ``root_z``, ``root_y``).
+
+    Examples
+    --------
+    >>> D = sd.DesignGraph(1, 3, 3); D.set_node((0,), vectors=[0.9, 0.0, 0.0])
+    >>> env = Locomotion2DEnv(D); _ = env.reset(seed=0); env.torso_position().round(2).tolist()
+    [0.0, 0.0, 1.25]
     """
 
     terminations: ClassVar[frozenset[str]] = frozenset()
@@ -201,7 +213,13 @@ class PlanarEnv(SardEnv):
 
 @dataclass(frozen=True)
 class SwimmerParams:
-    """``forward_weight``: the weight of the forward velocity (published 1)."""
+    """``forward_weight``: the weight of the forward velocity (published 1).
+
+    Examples
+    --------
+    >>> SwimmerParams().forward_weight
+    1.0
+    """
 
     forward_weight: float = 1.0
 
@@ -219,6 +237,13 @@ class SwimmerEnv(PlanarEnv):
                         armature 0.1, no damping, density 1000, timestep 0.01 s (RK4); offsets +-1.5 m,
                         radius 0.06-0.20 m, ext_start 0-0.2 m, gear 20-300; no contacts
     ==================  ================================================================================
+
+    Examples
+    --------
+    >>> D = sd.DesignGraph(1, 3, 3); D.set_node((0,), vectors=[0.6, 0.0, 0.0])
+    >>> env = SwimmerEnv(D); _ = env.reset(seed=0); _, r, term, trunc, info = env.step(np.ones(1, np.float32))
+    >>> term, info["reward_alive"], env.dt
+    (False, 0.0, 0.04)
     """
 
     @classmethod
@@ -229,6 +254,8 @@ class SwimmerEnv(PlanarEnv):
     def default_config(cls, n: int) -> TaskConfig:
         """Published values; with ``n = 2`` the two slot joints end the same 1 m root capsule.
 
+        Examples
+        --------
         >>> c = SwimmerEnv.default_config(1); c.ctrl_cost, c.reset_noise, c.build.attach, c.build.timestep
         (0.0001, 0.1, 1.0, 0.01)
         """
@@ -253,7 +280,13 @@ class SwimmerEnv(PlanarEnv):
 @dataclass(frozen=True)
 class Locomotion2DParams:
     """The published ``done_condition`` (``hopper.py``: the root height must stay in ``(min_height, max_height)``,
-    ``hopper.yml``: ``|pitch| < max_angle_deg``) and the forward weight; ``floor``: the world."""
+    ``hopper.yml``: ``|pitch| < max_angle_deg``) and the forward weight; ``floor``: the world.
+
+    Examples
+    --------
+    >>> p = Locomotion2DParams(); p.min_height, p.max_height, p.max_angle_deg
+    (0.7, 2.0, 20.0)
+    """
 
     min_height: float = 0.7
     max_height: float = 2.0
@@ -278,6 +311,13 @@ class Locomotion2DEnv(PlanarEnv):
                         soft contacts (solref 0.02 1, solimp 0.8 0.8 0.01); offsets +-0.5 m, radius 0.03-0.08 m,
                         ext_start 0-0.5 m, gear 20-400; reset noise +-0.005
     ==================  ================================================================================
+
+    Examples
+    --------
+    >>> D = sd.DesignGraph(1, 3, 3); D.set_node((0,), vectors=[0.9, 0.0, 0.0])
+    >>> env = Locomotion2DEnv(D); _ = env.reset(seed=0); _, r, term, trunc, info = env.step(np.zeros(1, np.float32))
+    >>> term, info["healthy"], info["reward_alive"]
+    (False, True, 1.0)
     """
 
     @classmethod
@@ -288,6 +328,8 @@ class Locomotion2DEnv(PlanarEnv):
     def default_config(cls, n: int) -> TaskConfig:
         """Published values (``n`` does not change them).
 
+        Examples
+        --------
         >>> c = Locomotion2DEnv.default_config(1); c.alive_bonus, c.reset_noise, c.build.timestep
         (1.0, 0.005, 0.002)
         """
@@ -309,7 +351,13 @@ class Locomotion2DEnv(PlanarEnv):
 @dataclass(frozen=True)
 class GapCrosserParams(Locomotion2DParams):
     """``gap.yml``: ``min_height = 1.0`` (the platforms' top is at 0.5 m), the gap period of the phase observation
-    (3.2 m), the lift step of the published reset (0.05 m) and the world (:class:`GapTerrain`)."""
+    (3.2 m), the lift step of the published reset (0.05 m) and the world (:class:`GapTerrain`).
+
+    Examples
+    --------
+    >>> p = GapCrosserParams(); p.min_height, p.period, type(p.floor).__name__
+    (1.0, 3.2, 'GapTerrain')
+    """
 
     min_height: float = 1.0
     period: float = 3.2
@@ -330,6 +378,12 @@ class GapCrosserEnv(Locomotion2DEnv):
     arena               :class:`GapTerrain` (platforms at 0.5 m, 0.78 m gaps 2 m deep, period 3.21 m)
     robot               as Locomotion2D; at reset the robot is raised by 0.05 m until no geom touches the terrain
     ==================  ================================================================================
+
+    Examples
+    --------
+    >>> D = sd.DesignGraph(1, 3, 3); D.set_node((0,), vectors=[0.9, 0.0, 0.0])
+    >>> env = GapCrosserEnv(D); obs, _ = env.reset(seed=0); obs["global"].shape, round(float(obs["global"][0]), 2)
+    ((17,), 1.25)
     """
 
     task_dim = 1
@@ -342,6 +396,8 @@ class GapCrosserEnv(Locomotion2DEnv):
     def default_config(cls, n: int) -> TaskConfig:
         """Published values: Locomotion2D's but ``alive_bonus = 0.1``.
 
+        Examples
+        --------
         >>> GapCrosserEnv.default_config(1).alive_bonus
         0.1
         """

@@ -524,6 +524,8 @@ def planar_torso(n: int, config: BuildConfig) -> np.ndarray | None:
     ``torso_back`` behind the hinge to the slot joint, ``n = 2`` between the two slot joints; ``None`` for ``n >= 3``
     (a sphere).
 
+    Examples
+    --------
     >>> planar_torso(1, BuildConfig(planar=PlanarConfig(), attach_radius=0.2)).round(3).tolist()
     [[0.0, 0.0, 0.2], [0.0, 0.0, -0.2]]
     """

@@ -471,6 +471,8 @@ def task_config(name: str, n: int) -> TaskConfig:
     """The :class:`~sard.env.TaskConfig` task ``name`` runs designs with ``n`` root slots with by default: the plain
     ``TaskConfig()`` of the six 3-D tasks, the published values of a planar task (:meth:`PlanarEnv.default_config`).
 
+    Examples
+    --------
     >>> task_config("LocomotionFlat", 4) == TaskConfig(), task_config("Locomotion2D", 1).build.timestep
     (True, 0.002)
     """
