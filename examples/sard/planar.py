@@ -21,7 +21,7 @@ root joints included; the published terminations in :meth:`PlanarEnv.task_reward
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -157,19 +157,15 @@ class PlanarEnv(SardEnv):
     """
 
     terminations: ClassVar[frozenset[str]] = frozenset()
-    params: Any
+    #: The task's parameters dataclass (``params=None`` builds its defaults).
+    params_class: ClassVar[type]
 
     def __init__(self, design: sd.DesignGraph, params: Any = None, config: TaskConfig | None = None,
                  **kwargs: Any) -> None:
-        self.params = self.default_params() if params is None else params
+        self.params = self.params_class() if params is None else params
         if config is None:
             config = self.default_config(design.n if isinstance(design, sd.DesignGraph) else 1)
         super().__init__(design, config=config, **kwargs)
-
-    @classmethod
-    def default_params(cls) -> Any:
-        """The task's parameters (its ``*Params`` dataclass)."""
-        raise NotImplementedError
 
     @classmethod
     def default_config(cls, n: int) -> TaskConfig:
@@ -246,9 +242,7 @@ class SwimmerEnv(PlanarEnv):
     (False, 0.0, 0.04)
     """
 
-    @classmethod
-    def default_params(cls) -> SwimmerParams:
-        return SwimmerParams()
+    params_class = SwimmerParams
 
     @classmethod
     def default_config(cls, n: int) -> TaskConfig:
@@ -320,9 +314,7 @@ class Locomotion2DEnv(PlanarEnv):
     (False, True, 1.0)
     """
 
-    @classmethod
-    def default_params(cls) -> Locomotion2DParams:
-        return Locomotion2DParams()
+    params_class = Locomotion2DParams
 
     @classmethod
     def default_config(cls, n: int) -> TaskConfig:
@@ -387,10 +379,7 @@ class GapCrosserEnv(Locomotion2DEnv):
     """
 
     task_dim = 1
-
-    @classmethod
-    def default_params(cls) -> GapCrosserParams:
-        return GapCrosserParams()
+    params_class = GapCrosserParams
 
     @classmethod
     def default_config(cls, n: int) -> TaskConfig:
@@ -401,8 +390,7 @@ class GapCrosserEnv(Locomotion2DEnv):
         >>> GapCrosserEnv.default_config(1).alive_bonus
         0.1
         """
-        return TaskConfig(ctrl_cost=0.0, alive_bonus=0.1, fall_fraction=None, torso_contact=False, rotation_limit=None,
-                          edge_margin=None, reset_noise=0.005, bounds=_hopper_bounds(), build=_hopper_build())
+        return replace(Locomotion2DEnv.default_config(n), alive_bonus=0.1)
 
     def place_robot(self) -> None:
         """The published reset, then raise the root by ``lift`` until no contact touches a world geom."""

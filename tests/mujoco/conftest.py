@@ -48,3 +48,27 @@ def quad_design() -> sd.DesignGraph:
     vectors = np.array([M @ v for v in (hip, shin) for M in G.matrices(3)[:4]])
     D.set_attributes(scalars=np.tile([0.0, 0.0, -1.0], (8, 1)), vectors=vectors)
     return D
+
+
+def _symmetric_controls(D: sd.DesignGraph, H: sd.Subgroup, steps: int, mirror_sign: float, seed: int) -> np.ndarray:
+    """Controls ``(steps, N)`` with ``u[alpha_g(v)] = s(g) u[v]`` for every ``g`` in ``H``, ``s(g) = 1`` for a
+    rotation and ``mirror_sign`` for a mirror: ``u_v = mean_g s(g) f_{alpha_g^-1(v)}`` of random sinusoids ``f``."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(steps)[:, None] * 0.04
+    f = 0.8 * np.sin(2 * np.pi * rng.uniform(0.5, 2.0, len(D)) * t + rng.uniform(0, 2 * np.pi, len(D)))
+    index = {a: i for i, a in enumerate(D.nodes)}
+    u = np.zeros_like(f)
+    for g in H.elements:
+        s = mirror_sign if g.s else 1.0
+        inverse = np.argsort(g.permutation)
+        for i, a in enumerate(D.nodes):
+            u[:, i] += s * f[:, index[(int(inverse[a[0]]), *a[1:])]]
+    return u / len(H.elements)
+
+
+@pytest.fixture
+def symmetric_controls() -> Callable[..., np.ndarray]:
+    """A factory ``symmetric_controls(D, H, steps, mirror_sign, seed)`` of controls that a symmetry ``g`` of ``H``
+    maps onto themselves times ``mirror_sign`` for a mirror (1 for a rotation)."""
+    return _symmetric_controls
+

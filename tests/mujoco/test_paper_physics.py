@@ -23,22 +23,6 @@ def _image(address: tuple[int, ...], sigma: np.ndarray) -> tuple[int, ...]:
     return (int(sigma[address[0]]), *address[1:])
 
 
-def _symmetric_controls(D: sd.DesignGraph, H: sd.Subgroup, steps: int, mirror_sign: float, seed: int) -> np.ndarray:
-    """Controls ``(steps, N)`` with ``u[alpha_g(v)] = s(g) u[v]`` for every ``g`` in ``H``, ``s(g) = 1`` for a
-    rotation and ``mirror_sign`` for a mirror: ``u_v = mean_g s(g) f_{alpha_g^-1(v)}`` of random sinusoids ``f``."""
-    rng = np.random.default_rng(seed)
-    t = np.arange(steps)[:, None] * 0.04
-    f = 0.8 * np.sin(2 * np.pi * rng.uniform(0.5, 2.0, len(D)) * t + rng.uniform(0, 2 * np.pi, len(D)))
-    index = {a: i for i, a in enumerate(D.nodes)}
-    u = np.zeros_like(f)
-    for g in H.elements:
-        s = mirror_sign if g.s else 1.0
-        inverse = np.argsort(g.permutation)
-        for i, a in enumerate(D.nodes):
-            u[:, i] += s * f[:, index[_image(a, inverse)]]
-    return u / len(H.elements)
-
-
 def _deviation(D, H, layout, controls) -> float:
     """Max over steps, limbs and ``g`` in ``H`` of ``|x(alpha_g(v)) - Q(g) x(v)|`` (world, torso from the origin),
     simulated in the air (no gravity, no contacts) at the default physics."""
@@ -61,17 +45,17 @@ def _deviation(D, H, layout, controls) -> float:
 
 
 @pytest.mark.parametrize("n,layout", GROUPS)
-def test_mirrored_joints_take_equal_controls(n, layout, random_design):
+def test_mirrored_joints_take_equal_controls(n, layout, random_design, symmetric_controls):
     """The documented rule: a symmetric motion has equal controls on mirrored joints (the builder gives the mirrored
     hinge the axis ``-M a``, a pseudo-vector's image). Negated controls on mirrored joints break the symmetry."""
     G = sd.Dihedral(n, layout)
     broken = 0
     for k, H in enumerate(G.subgroups()):
         D = sd.symmetrize(random_design(n, seed=31 * n + k, max_nodes=2 * n), H)
-        same = _deviation(D, H, layout, _symmetric_controls(D, H, 100, +1.0, seed=k))
+        same = _deviation(D, H, layout, symmetric_controls(D, H, 100, +1.0, seed=k))
         assert same < 1e-9, (H.name, same)
         if any(g.s for g in H.elements):
-            negated = _symmetric_controls(D, H, 100, -1.0, seed=k)
+            negated = symmetric_controls(D, H, 100, -1.0, seed=k)
             if np.abs(negated).max() > 0.05:  # all-zero when every node lies on a mirror of H
                 dev = _deviation(D, H, layout, negated)
                 assert dev > 1e-3, (H.name, dev)

@@ -240,20 +240,6 @@ def test_symmetric_designs_build_symmetric_models(n, random_design):
         assert set(H.elements) <= set(robots.model_symmetric_elements(robot, atol=1e-8)), H.name
 
 
-def _symmetric_controls(D: sd.DesignGraph, H: sd.Subgroup, steps: int, mirror_sign: float, seed: int) -> np.ndarray:
-    """Controls with ``u[alpha_g(v)] = s(g) u[v]``, ``s = mirror_sign`` for a mirror, 1 for a rotation."""
-    rng = np.random.default_rng(seed)
-    t = np.arange(steps)[:, None] * 0.04
-    f = 0.8 * np.sin(2 * np.pi * rng.uniform(0.5, 2.0, len(D)) * t + rng.uniform(0, 2 * np.pi, len(D)))
-    index = {a: i for i, a in enumerate(D.nodes)}
-    u = np.zeros_like(f)
-    for g in H.elements:
-        inverse = np.argsort(g.permutation)
-        for i, a in enumerate(D.nodes):
-            u[:, i] += (mirror_sign if g.s else 1.0) * f[:, index[(int(inverse[a[0]]), *a[1:])]]
-    return u / len(H.elements)
-
-
 def _deviation(D: sd.DesignGraph, H: sd.Subgroup, controls: np.ndarray) -> float:
     """Max over steps, limbs and ``g`` in ``H`` of ``|x(alpha_g v) - Q(g) x(v)|`` (world, about the root's start),
     swimming in the Swimmer's fluid (drag, no gravity, no contacts)."""
@@ -275,16 +261,16 @@ def _deviation(D: sd.DesignGraph, H: sd.Subgroup, controls: np.ndarray) -> float
     return worst
 
 
-def test_symmetric_motions_take_negated_controls_on_mirrored_joints(random_design):
+def test_symmetric_motions_take_negated_controls_on_mirrored_joints(random_design, symmetric_controls):
     """Every hinge turns about -e_y, so a mirror's image of a motion has negated joint angles: under K_1 of Dih_2
     (the z mirror, swapping the slots) negated controls keep a symmetric design's motion symmetric to 1e-9 m and
     equal controls break it; under the half-turn H_1 equal controls keep it."""
     G = sd.Dihedral(2)
     D = sd.symmetrize(random_design(2, seed=5, max_nodes=6), G.subgroup("K_1"))
-    assert _deviation(D, G.subgroup("K_1"), _symmetric_controls(D, G.subgroup("K_1"), 100, -1.0, 0)) < 1e-9
-    assert _deviation(D, G.subgroup("K_1"), _symmetric_controls(D, G.subgroup("K_1"), 100, +1.0, 0)) > 1e-3
+    assert _deviation(D, G.subgroup("K_1"), symmetric_controls(D, G.subgroup("K_1"), 100, -1.0, 0)) < 1e-9
+    assert _deviation(D, G.subgroup("K_1"), symmetric_controls(D, G.subgroup("K_1"), 100, +1.0, 0)) > 1e-3
     R = sd.symmetrize(random_design(2, seed=6, max_nodes=6), G.subgroup("H_1"))
-    assert _deviation(R, G.subgroup("H_1"), _symmetric_controls(R, G.subgroup("H_1"), 100, +1.0, 1)) < 1e-9
+    assert _deviation(R, G.subgroup("H_1"), symmetric_controls(R, G.subgroup("H_1"), 100, +1.0, 1)) < 1e-9
 
 
 def test_both_methods_train_on_the_three_tasks(tmp_path: Path):
