@@ -477,10 +477,15 @@ def limb_geometry(
     )
 
 
+def _slot_units(n: int, layout: str) -> np.ndarray:
+    """The root slots' unit vectors ``(n, 3)`` in the group's coordinates (z = 0)."""
+    angles = sd.Dihedral(n, layout).slot_angles()
+    return np.column_stack([np.cos(angles), np.sin(angles), np.zeros(n)])
+
+
 def _slot_directions(design: sd.DesignGraph, layout: str) -> np.ndarray:
     """Each node's root-slot unit vector ``(N, 3)`` in the group's coordinates (z = 0)."""
-    angles = sd.Dihedral(design.n, layout).slot_angles()[[a[0] for a in design.nodes]]
-    return np.column_stack([np.cos(angles), np.sin(angles), np.zeros(len(angles))])
+    return _slot_units(design.n, layout)[[a[0] for a in design.nodes]]
 
 
 def _joints(design: sd.DesignGraph, slot: np.ndarray, offset: np.ndarray, attach: float) -> np.ndarray:
@@ -531,7 +536,7 @@ def planar_torso(n: int, config: BuildConfig) -> np.ndarray | None:
     """
     if n > 2:
         return None
-    slot = _slot_directions(sd.DesignGraph(n), config.layout) @ PLANAR_FRAME.T
+    slot = _slot_units(n, config.layout) @ PLANAR_FRAME.T
     if n == 1:
         return np.stack([-config.planar.torso_back * slot[0], config.attach * slot[0]])
     return config.attach * slot[[1, 0]]
