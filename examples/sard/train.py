@@ -308,7 +308,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
             })
             if best is not None and best.iteration == iteration:
                 write_text_atomic(out / "best_design.json", json.dumps(best.to_dict(), indent=1))
-                c = tasks.task_config(cfg.task, cfg.n)
+                c = tasks.task_config(cfg.task, best.design.n)
                 write_text_atomic(out / "best_design.xml", robots.to_mjcf(best.design, c.bounds, c.build)
                                   if fixed is None else robots.to_mjcf(best.design, fixed.bounds, fixed.config))
             if writer is not None:
