@@ -5,7 +5,8 @@ tasks x 3 seeds) with :func:`sard.experiments.run_grid`: finished runs are skipp
 running this again after raising ``timesteps`` extends every run. Then, over the runs that reached the grid's
 budget, it writes
 
-- ``<results>/report/``: the report (:func:`sard.report.write_report`: ``index.md``, the curves with 95% intervals,
+- ``<results>/report/`` (``<results>``: by default the grid file's folder and stem, ``comparison/`` for
+  ``comparison.toml``): the report (:func:`sard.report.write_report`: ``index.md``, the curves with 95% intervals,
   the symmetry trajectories, the final-return table, SARD against each baseline with Welch's t-test, the best
   robots), and
 - ``<results>/runs/<task>/<method>/seed<k>/``: every such run's small files (``metrics.jsonl``, ``config.toml``,
@@ -79,7 +80,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the grid, collect and report; returns the exit status (2 on bad input)."""
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--grid", type=Path, default=HERE / "comparison.toml", help="the grid file")
-    p.add_argument("--results", type=Path, default=HERE / "comparison", help="where the committed results go")
+    p.add_argument("--results", type=Path,
+                   help="where the committed results go (default: beside the grid file, named as it: comparison/)")
     p.add_argument("--workers", type=int, help="parallel processes (default: the grid file's)")
     p.add_argument("--no-train", action="store_true", help="only collect the finished runs and write the report")
     p.add_argument("--no-render", action="store_true", help="skip the robot renders in the report")
@@ -89,6 +91,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = p.parse_args(argv)
     try:
         grid = load_grid(args.grid)
+        args.results = args.grid.parent / args.grid.stem if args.results is None else args.results
         t0 = time.perf_counter()
         if not args.no_train:
             run_grid(grid, workers=args.workers)

@@ -31,11 +31,12 @@ def _grid(folder: Path, timesteps: int) -> Path:
 
 def test_the_paper_run_collects_finished_runs_and_reports(tmp_path, capsys):
     paper = _load()
-    results = tmp_path / "results"
+    results = tmp_path / "grid"
     doc = tmp_path / "results.md"
     doc.write_text("# Results\n\n" + "".join(f"<!-- grid:{k} -->\nold\n<!-- /grid:{k} -->\n\nprose\n\n"
                                            for k in ("status", "table", "comparison")))
-    assert paper.main(["--grid", str(_grid(tmp_path, 300)), "--results", str(results), "--doc", str(doc)]) == 0
+    assert paper.main(["--grid", str(_grid(tmp_path, 300)), "--doc", str(doc)]) == 0  # results: beside grid.toml
+    assert results == tmp_path / "grid" and results.is_dir()
     report = {p.name for p in (results / "report").iterdir()}
     assert {"best-LocomotionFlat-sard.png", "best-LocomotionFlat-transform2act.png"} <= report
     assert not any(name.endswith(".gif") for name in report)  # stills only, by default
@@ -81,9 +82,9 @@ def test_the_paper_run_names_a_bad_grid(tmp_path, capsys):
     assert "nope" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("name", ["comparison.toml"])
-def test_the_committed_grid_loads(name):
+@pytest.mark.parametrize(("name", "runs"), [("comparison.toml", 24), ("planar.toml", 18)])
+def test_the_committed_grids_load_with_one_budget(name, runs):
     from sard.experiments import load_grid
 
     grid = load_grid(RUN.parent / name)
-    assert {s.config.timesteps for s in grid.runs()} == {grid.runs()[0].config.timesteps} and len(grid.runs()) == 24
+    assert {s.config.timesteps for s in grid.runs()} == {grid.runs()[0].config.timesteps} and len(grid.runs()) == runs
