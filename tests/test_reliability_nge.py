@@ -139,7 +139,10 @@ if __name__ == "__main__":
     G = sd.Dihedral(2)
     pop = random_population(G, 6, seed=1)
     pool = WorkerPool(2)
-    evo = Evolution(evaluate, pop, EvolutionConfig(generations=3, timeout=1.5), executor=pool)
+    # "hang": a short timeout kills the hung evaluations; "die": a long one, so that on a loaded machine a healthy
+    # evaluation (or a replacement worker's start) never times out and every error is a death
+    timeout = 1.5 if MODE == "hang" else 30.0
+    evo = Evolution(evaluate, pop, EvolutionConfig(generations=3, timeout=timeout), executor=pool)
     records = evo.run()
     errors = [e["error"] for r in records for e in r["errors"]]
     failed = sum(len(r["errors"]) for r in records)
