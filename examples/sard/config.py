@@ -18,6 +18,11 @@ name (``"fixed: K_0"`` becomes ``"fixed:K_0"``). The design space is bounded bef
 64``, ``K <= 100``, ``max_depth`` and ``max_children <= 64``, and at most 1,024 nodes per design
 (:attr:`TrainConfig.max_nodes`; observations are padded to it).
 
+**Several n** (``docs/multi-n.md``): ``n = [3, 4, 5]`` (a tuple of distinct values; one value is stored as that
+int) makes one search over :class:`symdesign.MultiSymmetrySpace` (:meth:`TrainConfig.space`), each of whose points
+fixes its ``n``. ``symmetry = "fixed:<name>"`` then takes a point's full name (``"fixed:Dih_4:K_0"``: one point,
+the multi-n policy input); ``"none"`` and ``design`` need one ``n`` and are refused.
+
 Examples
 --------
 >>> cfg = TrainConfig(task="PointNav", seed=3)
@@ -49,7 +54,7 @@ from .mjcf_import import ImportedRobot, import_ant
 
 __all__ = ["RESUME_MAY_CHANGE", "TrainConfig", "config_differences", "load_toml", "save_toml"]
 
-_POSITIVE_INTS = ("n", "K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
+_POSITIVE_INTS = ("K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
                   "batch_size", "minibatch_size", "epochs", "workers", "timesteps", "evaluate_every",
                   "evaluation_episodes")
 #: Upper bounds of the design and symmetry spaces (checked before either is built).
@@ -95,8 +100,12 @@ class TrainConfig:
     evaluate_every, evaluation_episodes : int
         ``"neighbours"``: the candidates are evaluated every ``evaluate_every`` iterations, each with
         ``evaluation_episodes`` complete episodes of the current policy.
-    n, max_depth, max_children
-        The design space: ``Dih_n`` with ``n`` root slots, limb depth and children limits.
+    n : int or tuple of int
+        The design space's ``Dih_n`` (``n`` root slots). Several distinct values, e.g. ``(3, 4, 5)``: one search
+        over all of them (:meth:`space`, the module docstring), starting at ``Dih_{n[0]}``'s trivial group; one
+        policy is trained across them. :attr:`ns` is always the tuple.
+    max_depth, max_children
+        Limb depth and children limits.
     skeleton_steps : int
         Skeleton design steps per episode (the attribute stage is always one step).
     max_episode_steps : int
@@ -139,7 +148,7 @@ class TrainConfig:
     trend_window: int = 100
     evaluate_every: int = 1
     evaluation_episodes: int = 8
-    n: int = 4
+    n: int | tuple[int, ...] = 4
     max_depth: int = 3
     max_children: int = 1
     skeleton_steps: int = 5
@@ -219,13 +228,24 @@ class TrainConfig:
         robots.limb_geometry(design, bounds, build)  # bounds check with named errors
         return ImportedRobot(design=design, bounds=bounds, config=build)
 
-    def space(self) -> sd.SymmetrySpace:
-        """The symmetry space ``(Dih_n, K)``.
+    @property
+    def ns(self) -> tuple[int, ...]:
+        """Every ``n`` of the design space: ``(n,)`` for one.
 
-        >>> TrainConfig().space()
-        SymmetrySpace(Dihedral(4), K=3)
+        >>> TrainConfig().ns, TrainConfig(n=[3, 4, 5]).ns
+        ((4,), (3, 4, 5))
         """
-        return sd.SymmetrySpace(sd.Dihedral(self.n), K=self.K)
+        return (self.n,) if isinstance(self.n, int) else self.n
+
+    def space(self) -> sd.SymmetrySpace:
+        """The symmetry space ``(Dih_n, K)``; with several n, ``MultiSymmetrySpace(n, K)``.
+
+        >>> TrainConfig().space(), TrainConfig(n=(3, 4, 5)).space()
+        (SymmetrySpace(Dihedral(4), K=3), MultiSymmetrySpace(ns=(3, 4, 5), K=3))
+        """
+        if isinstance(self.n, int):
+            return sd.SymmetrySpace(sd.Dihedral(self.n), K=self.K)
+        return sd.MultiSymmetrySpace(self.n, K=self.K)
 
     def symmetry_point(self) -> sd.Point | None:
         """The fixed point of ``"fixed:<name>"`` / ``"none"`` (the trivial group), ``None`` for ``"search"``.
@@ -235,14 +255,18 @@ class TrainConfig:
         """
         if self.symmetry == "search":
             return None
+        space = self.space()
         if self.symmetry == "none":
-            return self.space().group.trivial
+            if not isinstance(self.n, int):
+                raise ValueError(f"TrainConfig.symmetry = 'none' is the trivial group of one n; with several n "
+                                 f"(n = {self.n}) use 'search' or 'fixed:Dih_<n>:H_<n>'")
+            return space.group.trivial
         if self.symmetry.startswith("fixed:"):
             name = self.symmetry[len("fixed:"):]
             try:
-                return self.space().point(name)
+                return space.point(name)
             except (KeyError, ValueError, ZeroDivisionError) as exc:
-                raise ValueError(f"TrainConfig.symmetry: unknown symmetry point {name!r} in Dih_{self.n} with "
+                raise ValueError(f"TrainConfig.symmetry: unknown symmetry point {name!r} in {space.group.name} with "
                                  f"K = {self.K} ({exc})") from None
         raise ValueError(f"TrainConfig.symmetry must be 'search', 'fixed:<point name>' or 'none', got "
                          f"{self.symmetry!r}")
@@ -251,11 +275,11 @@ class TrainConfig:
     def max_nodes(self) -> int:
         """The largest design the design space allows (the padding size of observations).
 
-        >>> TrainConfig(n=4, max_depth=3, max_children=1).max_nodes
-        12
+        >>> TrainConfig(n=4, max_depth=3, max_children=1).max_nodes, TrainConfig(n=(3, 5)).max_nodes
+        (12, 15)
         """
         per_slot = sum(self.max_children ** d for d in range(self.max_depth))
-        return self.n * per_slot
+        return max(self.ns) * per_slot
 
     @classmethod
     def paper(cls, **overrides: Any) -> TrainConfig:
@@ -361,6 +385,7 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
     for name in _POSITIVE_INTS:
         out[name] = check_int(getattr(cfg, name), f"TrainConfig.{name}", low=1, high=_INT_HIGH.get(name))
     out["seed"] = check_int(cfg.seed, "TrainConfig.seed", low=0)
+    out["n"] = _checked_n(cfg.n)
     for name in _POSITIVE_FLOATS:
         out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}", low=0.0, low_open=True)
     for name in _UNIT_FLOATS:
@@ -375,6 +400,19 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
         out[name] = tuple(check_int(w, f"TrainConfig.{name}[{k}]", low=1, high=_MAX_WIDTH)
                           for k, w in enumerate(widths))
     return out
+
+
+def _checked_n(n: object) -> int | tuple[int, ...]:
+    """``TrainConfig.n``: an int in ``[1, 64]``, or a non-empty tuple (or list) of distinct ones; one value as that
+    int."""
+    if isinstance(n, (tuple, list)):
+        if not n:
+            raise ValueError("TrainConfig.n must be an int or a non-empty tuple of distinct ints, got ()")
+        ns = tuple(check_int(v, f"TrainConfig.n[{k}]", low=1, high=_INT_HIGH["n"]) for k, v in enumerate(n))
+        if len(set(ns)) != len(ns):
+            raise ValueError(f"TrainConfig.n must hold distinct values, got {ns}")
+        return ns[0] if len(ns) == 1 else ns
+    return check_int(n, "TrainConfig.n", low=1, high=_INT_HIGH["n"])
 
 
 def _toml_value(value: Any) -> str:

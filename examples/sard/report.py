@@ -7,7 +7,8 @@ writes into one output folder:
   with a 95% interval (Student's t over the seeds; each seed's curve interpolated onto a common step grid that ends
   at the shortest run's last step);
 * ``lattice-<task>.png`` / ``.svg``: the symmetry points each run visited, drawn on the Hasse diagram of
-  ``Dih_n``'s subgroup lattice (a midpoint ``(G, G', t)`` at ``(1 - t) G + t G'``), one panel per method;
+  ``Dih_n``'s subgroup lattice (a midpoint ``(G, G', t)`` at ``(1 - t) G + t G'``), one panel per method; a run
+  over several n (``docs/multi-n.md``) gets one diagram per n side by side, the joins between them dashed;
 * ``symmetry-<task>.png`` / ``.svg``: the point over iterations as its effective order ``(1 - t)|G| + t|G'|``;
 * ``table.md``: mean +- std (sample std, ``ddof = 1``; 0 for one seed) of the *final return* per method and task,
   where a run's final return is the ``mean_return`` of its last iteration in ``metrics.jsonl`` (the mean return of
@@ -276,16 +277,28 @@ def plot_curves(runs: Sequence[Run], task: str, stem: str | os.PathLike, points:
     return _save(fig, Path(stem))
 
 
+def _groups(cfg: TrainConfig) -> list[Any]:
+    """The groups whose lattices the run's space joins: ``Dih_n`` for each of its n."""
+    space = cfg.space()
+    return [s.group for s in space.spaces.values()] if isinstance(space, sd.MultiSymmetrySpace) else [space.group]
+
+
 def _lattice_layout(cfg: TrainConfig) -> dict[Any, tuple[float, float]]:
-    """The Hasse diagram's node positions: height log2 |H|, subgroups of one order side by side."""
-    levels: dict[int, list[Any]] = {}
-    for H in cfg.space().group.lattice().graph.nodes:
-        levels.setdefault(H.order, []).append(H)
-    pos = {}
-    for order, hs in levels.items():
-        hs.sort(key=lambda H: H.name)
-        for i, H in enumerate(hs):
-            pos[H] = (i - (len(hs) - 1) / 2, math.log2(order))
+    """The Hasse diagrams' node positions: height log2 |H|, subgroups of one order side by side; with several n, one
+    diagram per n from left to right, one column apart."""
+    pos: dict[Any, tuple[float, float]] = {}
+    centre, width = 0.0, None
+    for G in _groups(cfg):
+        levels: dict[int, list[Any]] = {}
+        for H in G.lattice().graph.nodes:
+            levels.setdefault(H.order, []).append(H)
+        own = max(len(hs) for hs in levels.values())
+        centre += 0.0 if width is None else (width + own) / 2 + 1
+        width = own
+        for order, hs in levels.items():
+            hs.sort(key=lambda H: H.name)
+            for i, H in enumerate(hs):
+                pos[H] = (centre + i - (len(hs) - 1) / 2, math.log2(order))
     return pos
 
 
@@ -296,19 +309,36 @@ def _point_xy(point: Any, pos: dict[Any, tuple[float, float]]) -> tuple[float, f
 
 
 def _points(run: Run) -> list[Any]:
+    """The run's points per iteration, as its group's points (a multi-n point's ``local``)."""
     space = run.config.space()
-    return [space.point(m["point"]) for m in run.metrics]
+    points = [space.point(m["point"]) for m in run.metrics]
+    return [p.local for p in points] if isinstance(space, sd.MultiSymmetrySpace) else points
 
 
 def _draw_lattice(ax: Any, group: Sequence[Run]) -> None:
-    """The subgroup lattice and each run's visited points (coloured by iteration, a star at the last)."""
-    pos = _lattice_layout(group[0].config)
-    for lo, hi in group[0].config.space().group.lattice().edges:
+    """The subgroup lattice (with several n: the lattices, named, and their joins dashed) and each run's visited
+    points (coloured by iteration, a star at the last)."""
+    cfg = group[0].config
+    pos = _lattice_layout(cfg)
+    groups = _groups(cfg)
+    for lo, hi in (edge for G in groups for edge in G.lattice().edges):
         ax.plot([pos[lo][0], pos[hi][0]], [pos[lo][1], pos[hi][1]], color="0.8", zorder=0)
+    space = cfg.space()
+    pairs = [(a, b) for c in space.joins for a, b in zip(c, c[1:])] if isinstance(space, sd.MultiSymmetrySpace) else []
+    s = np.linspace(0.0, 1.0, 25)
+    for k, (a, b) in enumerate(pairs):  # an arc below the row, so that it does not run through the nodes between
+        (x0, y0), (x1, y1) = pos[a.local], pos[b.local]
+        ax.plot(x0 + s * (x1 - x0), y0 + s * (y1 - y0) - 1.2 * s * (1 - s), color="tab:red", linestyle="--",
+                linewidth=1, alpha=0.6, zorder=0, label="join (same matrices)" if k == 0 else None)
+    for G in groups if len(groups) > 1 else ():
+        xs = [x for H, (x, _) in pos.items() if H.group is G]
+        ax.annotate(G.name, (sum(xs) / len(xs), -0.3), xytext=(0, -4), textcoords="offset points", ha="center",
+                    va="top", fontsize=9, weight="bold")
     for H, (x, y) in pos.items():
         ax.scatter([x], [y], s=30, color="0.5", zorder=1)
         ax.annotate(H.name, (x, y), xytext=(0, 7), textcoords="offset points", ha="center", va="bottom",
-                    fontsize=8, bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.8), zorder=1)
+                    fontsize=8 if len(groups) == 1 else 6,
+                    bbox=dict(boxstyle="round", fc="white", ec="0.6", alpha=0.8), zorder=1)
     for k, r in enumerate(group):
         xy = np.array([_point_xy(p, pos) for p in _points(r)]) + 0.06 * (k - (len(group) - 1) / 2)
         (line,) = ax.plot(xy[:, 0], xy[:, 1], alpha=0.6, zorder=2, label=f"seed {r.seed}")
@@ -317,7 +347,7 @@ def _draw_lattice(ax: Any, group: Sequence[Run]) -> None:
     ax.set_ylabel("log2 |G|")
     ax.margins(y=0.12)
     ax.set_xticks([])
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="lower right" if len(groups) == 1 else "upper left")
 
 
 def _draw_orders(ax: Any, group: Sequence[Run]) -> None:
@@ -336,7 +366,7 @@ def plot_symmetry(runs: Sequence[Run], task: str, lattice_stem: str | os.PathLik
     """The symmetry trajectories of ``task``'s runs, on the lattice and over iterations (module docstring)."""
     runs = _task_runs(runs, task)
     methods = _methods_tasks(runs)[0]
-    figl, axl = _figure(ncols=len(methods), size=(4.5, 4.5))
+    figl, axl = _figure(ncols=len(methods), size=(4.5 * max(len(_groups(r.config)) for r in runs), 4.5))
     figt, axt = _figure(ncols=len(methods), size=(4.5, 3.5))
     for j, method in enumerate(methods):
         group = [r for r in runs if r.method == method]
@@ -384,7 +414,8 @@ def _controller(run: Run, design: Any, point_name: str) -> Callable[[dict[str, n
         return None
     import torch
 
-    from .policies import control_states, point_features, slot_directions
+    from .policies import control_states, slot_directions
+    from .sampler import point_input
     from .train import load_checkpoint, make_agent
 
     cfg = run.config
@@ -392,7 +423,7 @@ def _controller(run: Run, design: Any, point_name: str) -> Callable[[dict[str, n
     agent.load_state_dict(load_checkpoint(run.path / "checkpoint.pt")["agent"])
     agent.eval()
     space = cfg.space()
-    point_vec = point_features(space.point(point_name), space.group).unsqueeze(0)
+    point_vec = point_input(space.point(point_name), space)[1].unsqueeze(0)
     slots = np.zeros((1, cfg.max_nodes + 1, 2), dtype=np.float32)
     slots[0, :len(design) + 1] = slot_directions(design)
 

@@ -29,6 +29,11 @@ layout), only control transitions are stored, and the design heads are never use
 stay :func:`~sard.policies.slot_directions`' (slot ``j`` at ``2 pi j / n``, whatever the layout), as the report's
 controller computes them.
 
+**Several n** (``cfg.n = (3, 4, 5)``, ``docs/multi-n.md``): the batch's point fixes ``n``, so its designs start
+from ``n`` root slots and the maps take that ``Dih_n``'s point (:func:`local_point`); the policy sees
+:func:`symdesign.multi_point_features` (:func:`point_input`), of one width for every ``n``. The environments are
+made again when ``n`` changes between batches.
+
 Each transition records the index of the next transition of its episode (``next_index``, ``-1`` at the end) and how
 it ended: terminated (no bootstrap) or truncated / cut (bootstrapped from the value of the stored next state); see
 :func:`sard.ppo.gae`.
@@ -60,8 +65,8 @@ from .policies import (
 )
 from .vec_env import SardVectorEnv
 
-__all__ = ["Episode", "RolloutBatch", "RolloutWorker", "Sampler", "initial_design", "keeps_starting", "split",
-           "worker_seeds"]
+__all__ = ["Episode", "RolloutBatch", "RolloutWorker", "Sampler", "initial_design", "keeps_starting", "local_point",
+           "point_input", "split", "worker_seeds"]
 
 
 def initial_design(n: int) -> sd.DesignGraph:
@@ -71,6 +76,34 @@ def initial_design(n: int) -> sd.DesignGraph:
     ((0,), (1,), (2,), (3,))
     """
     return sd.DesignGraph(n, scalar_dim=3, vector_dim=3)
+
+
+def local_point(point: sd.Point | sd.MultiPoint) -> sd.Point:
+    """The point the maps take: a :class:`~symdesign.MultiPoint`'s :attr:`~symdesign.MultiPoint.local`, any other
+    point itself (what travels to rollout workers, through :func:`symdesign.point_to_dict`).
+
+    >>> local_point(sd.MultiSymmetrySpace((3, 4), K=1).point("Dih_4:K_0")), local_point(sd.Dihedral(4).trivial)
+    (K_0, H_4)
+    """
+    return point.local if isinstance(point, sd.MultiPoint) else point
+
+
+def point_input(point: sd.Point | sd.MultiPoint, space: sd.SymmetrySpace) -> tuple[sd.Point, torch.Tensor]:
+    """``(local point, point features)`` of a point of ``space``: the point the maps take (:func:`local_point`) and
+    the policy's point input, :func:`~sard.policies.point_features` over the group, or for a
+    :class:`~symdesign.MultiSymmetrySpace` :func:`symdesign.multi_point_features` (then ``point`` may also be given
+    as its local point, as rollout workers get it).
+
+    >>> S = sd.MultiSymmetrySpace((3, 4, 5), K=3)
+    >>> local, vec = point_input(S.spaces[4].point("K_0"), S); local, vec.shape
+    (K_0, torch.Size([44]))
+    >>> point_input(sd.Dihedral(4).trivial, sd.SymmetrySpace(sd.Dihedral(4), K=3))[1].shape
+    torch.Size([21])
+    """
+    local = local_point(point)
+    if isinstance(space, sd.MultiSymmetrySpace):
+        return local, torch.from_numpy(sd.multi_point_features(sd.MultiPoint(local), space))
+    return local, point_features(local, space.group)
 
 
 def keeps_starting(stored: int, batch_size: int) -> bool:
@@ -122,6 +155,7 @@ class RolloutBatch:
     built : list of DesignGraph
         Every design built in the batch (one per episode).
     point : Point
+        The batch's point, as the maps take it (:func:`local_point`).
     env_steps, design_steps : int
     """
 
@@ -253,7 +287,7 @@ class Sampler:
         self.batch_size = cfg.batch_size if batch_size is None else check_int(batch_size, "batch_size",
                                                                                             low=1)
         self.make_env = make_env
-        self.group = sd.Dihedral(cfg.n)
+        self.space = cfg.space()
         self.venv: SardVectorEnv | None = None
         self._slots = np.zeros((self.num_envs, cfg.max_nodes + 1, 2), dtype=np.float32)
         self._designs: list[sd.DesignGraph] = []
@@ -264,7 +298,7 @@ class Sampler:
         """Design ``num_envs`` robots at once (one batched forward per design step), to be handed out to episodes."""
         cfg, agent = self.cfg, self.agent
         k = self.num_envs
-        designs = [initial_design(cfg.n) for _ in range(k)]
+        designs = [initial_design(sd.point_endpoints(point)[0].group.n) for _ in range(k)]
         pool = _DesignPool(size=k)
         for t in range(cfg.skeleton_steps + 1):
             stage = Stage.SKELETON if t < cfg.skeleton_steps else Stage.ATTRIBUTE
@@ -339,8 +373,9 @@ class Sampler:
         return SardVectorEnv(cfg.task, self._designs, **kwargs)
 
     def collect(self, point: sd.Point, seed: int | Sequence[int]) -> RolloutBatch:
-        """Collect one batch under symmetry ``point``; ``seed`` seeds the environments' resets (with torch's global
-        generator, seeded by the caller, it makes the batch reproducible).
+        """Collect one batch under symmetry ``point`` (a point of ``cfg.space()``, :func:`point_input`); ``seed``
+        seeds the environments' resets (with torch's global generator, seeded by the caller, it makes the batch
+        reproducible). The batch's :attr:`RolloutBatch.point` is :func:`local_point` of it.
 
         Returns
         -------
@@ -348,7 +383,7 @@ class Sampler:
         """
         cfg = self.cfg
         B = self.num_envs
-        point_vec = point_features(point, self.group)
+        point, point_vec = point_input(point, self.space)
         seeds = [int(s) for s in np.random.SeedSequence(seed).generate_state(B)]
         buf = _TransitionBuffer()
         last = np.full(B, -1, dtype=np.int64)  # each env's latest transition, whose successor comes next
@@ -359,6 +394,8 @@ class Sampler:
         with torch.no_grad():
             self._pool = None  # designs come from the current policy and point only
             self._designs = self._assign(range(B), point, point_vec, buf, last)
+            if self.venv is not None and self.venv.envs[0].n != self._designs[0].n:
+                self.close()  # several n: this batch's designs have another n
             if self.venv is None:
                 self.venv = self._make_venv()
                 obs, _ = self.venv.reset(seed=seeds)

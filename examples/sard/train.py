@@ -43,6 +43,13 @@ Command line::
     python -m sard.train --task LocomotionFlat --estimator neighbours --candidates subgroups --out runs/ablation
     python -m sard.train --preset paper --task PointNav --symmetry fixed:H_{2,0} --out runs/paper
     python -m sard.train --design ant --symmetry none --out runs/ant
+    python -m sard.train --n 3,4,5 --symmetry search --out runs/multi-n
+
+**Several n** (``--n 3,4,5``, :attr:`TrainConfig.n <sard.config.TrainConfig>` a tuple; ``docs/multi-n.md``): the
+search walks :class:`symdesign.MultiSymmetrySpace`, each iteration's point fixes ``n`` (the batch's designs have
+``point.n`` root slots, the maps take ``point.local``), and one policy and value network, conditioned on
+:func:`symdesign.multi_point_features`, is trained across all of them. The metrics' points are named with their
+group, ``"Dih_4:K_0"``.
 """
 
 from __future__ import annotations
@@ -69,14 +76,15 @@ from symdesign.search import CANDIDATES, ESTIMATORS, SymmetrySearch
 from . import robots, rundir, tasks
 from .config import RESUME_MAY_CHANGE, TrainConfig, config_differences, load_toml, save_toml
 from .evaluation import Evaluator
-from .policies import NODE_INPUT_DIM, Agent, point_features
+from .policies import NODE_INPUT_DIM, Agent
 from .ppo import gae, make_optimiser, ppo_update, rollout_values
 from .progress import Progress
 from .rundir import CHECKPOINT_FORMAT, load_checkpoint, save_checkpoint
+from .sampler import local_point, point_input
 from .workers import learner_threads, make_sampler
 
 __all__ = ["CHECKPOINT_FORMAT", "Best", "config_differences", "load_checkpoint", "main", "make_agent", "make_search",
-           "resume_config", "save_checkpoint", "task_global_dim", "train"]
+           "parse_n", "resume_config", "save_checkpoint", "task_global_dim", "train"]
 
 _TIMING_KEYS = ("sample_seconds", "update_seconds", "evaluation_seconds", "steps_per_second", "wall_seconds")
 
@@ -117,11 +125,12 @@ def task_global_dim(task: str) -> int:
 
 
 def make_agent(cfg: TrainConfig) -> Agent:
-    """The networks of a run (seeded from ``cfg.seed``)."""
+    """The networks of a run (seeded from ``cfg.seed``); the point input is :func:`~sard.sampler.point_input`'s, of
+    one width for every point of ``cfg.space()``."""
     torch.manual_seed(cfg.seed)
-    G = sd.Dihedral(cfg.n)
-    return Agent(NODE_INPUT_DIM, task_global_dim(cfg.task), len(point_features(G.trivial, G)), cfg.max_nodes,
-                 cfg.gnn, cfg.jsmlp, cfg.control_log_std, cfg.attribute_log_std)
+    space = cfg.space()
+    return Agent(NODE_INPUT_DIM, task_global_dim(cfg.task), len(point_input(space.group.trivial, space)[1]),
+                 cfg.max_nodes, cfg.gnn, cfg.jsmlp, cfg.control_log_std, cfg.attribute_log_std)
 
 
 def make_search(cfg: TrainConfig) -> SymmetrySearch:
@@ -256,7 +265,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
             torch.manual_seed(_seed(cfg, iteration, 0))
             point = search.current
             t0 = time.perf_counter()
-            rollout = sampler.collect(point, seed=_seed(cfg, iteration, 1))
+            rollout = sampler.collect(local_point(point), seed=_seed(cfg, iteration, 1))
             t1 = time.perf_counter()
             values, boot = rollout_values(agent, rollout)
             adv, ret = gae(rollout.rewards, values, rollout.next_index, rollout.terminated, rollout.bootstrap_index,
@@ -275,7 +284,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
             for e in rollout.episodes:
                 if best is None or e.ret > best.ret:
                     best = Best(e.ret, e.design, point.name, iteration)
-            lower = sd.point_endpoints(point)[0]
+            lower = sd.point_endpoints(rollout.point)[0]
             record = {
                 "iteration": iteration, "point": point.name, "next_point": next_point.name,
                 "total_steps": env_steps + design_steps + evaluation_steps, "env_steps": env_steps,
@@ -326,12 +335,33 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
     return records
 
 
+def parse_n(text: str) -> int | tuple[int, ...]:
+    """The ``--n`` flag: one int, or several separated by commas (:attr:`TrainConfig.n <sard.config.TrainConfig>`
+    checks the values).
+
+    >>> parse_n("4"), parse_n("3, 4,5")
+    (4, (3, 4, 5))
+    >>> parse_n("3,four")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: --n must be an int or ints separated by commas such as 3,4,5, got '3,four'
+    """
+    try:
+        ns = tuple(int(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--n must be an int or ints separated by commas such as 3,4,5, got "
+                                         f"{text!r}") from None
+    return ns[0] if len(ns) == 1 else ns
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m sard.train", description=__doc__.split("\n")[0])
     p.add_argument("--task", choices=sorted(tasks.TASKS), help="the task (default: the config's)")
     p.add_argument("--timesteps", type=int, help="step budget, design steps included")
     p.add_argument("--seed", type=int)
     p.add_argument("--symmetry", help="search | fixed:<point name> | none")
+    p.add_argument("--n", type=parse_n, help="the design space's n (root slots), or several: 3,4,5 (one search "
+                                          "and one policy across them)")
     p.add_argument("--K", type=int, help="midpoints per lattice edge (1, 3, 5)")
     p.add_argument("--estimator", choices=ESTIMATORS, help="how the search values a point (default trend)")
     p.add_argument("--candidates", choices=CANDIDATES, help="what the search chooses from: neighbours (SARD), "
@@ -350,7 +380,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 #: The TrainConfig fields the command line sets with a flag of the same name.
-_FLAG_FIELDS = ("task", "timesteps", "seed", "symmetry", "K", "estimator", "candidates", "design", "backend",
+_FLAG_FIELDS = ("task", "timesteps", "seed", "symmetry", "n", "K", "estimator", "candidates", "design", "backend",
                 "workers", "ray_address")
 
 
@@ -405,7 +435,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         cfg = _config_from_args(args)
-        out = args.out or Path("runs") / f"{cfg.task}-{cfg.symmetry.replace(':', '_')}-s{cfg.seed}"
+        several = "" if isinstance(cfg.n, int) else "-n" + "-".join(map(str, cfg.ns))
+        out = args.out or Path("runs") / f"{cfg.task}-{cfg.symmetry.replace(':', '_')}{several}-s{cfg.seed}"
         records = train(cfg, out, resume=args.resume, progress=not args.no_progress)
     except (ValueError, FileNotFoundError, FileExistsError, rundir.DiskFullError) as exc:
         print(f"error: {exc}", file=sys.stderr)
