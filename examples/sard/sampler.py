@@ -393,9 +393,9 @@ class Sampler:
         env_steps = 0
         with torch.no_grad():
             self._pool = None  # designs come from the current policy and point only
-            self._designs = self._assign(range(B), point, point_vec, buf, last)
-            if self.venv is not None and self.venv.envs[0].n != self._designs[0].n:
-                self.close()  # several n: this batch's designs have another n
+            previous, self._designs = self._designs, self._assign(range(B), point, point_vec, buf, last)
+            if self.venv is not None and previous[0].n != self._designs[0].n:
+                self.close()  # several n: this batch's designs have another n than the environments'
             if self.venv is None:
                 self.venv = self._make_venv()
                 obs, _ = self.venv.reset(seed=seeds)
