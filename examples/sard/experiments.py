@@ -277,6 +277,9 @@ def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
     from .train import make_search
 
     cfg, s, out = spec.config, spec.nge, spec.out
+    if len(cfg.ns) > 1:
+        raise ValueError(f"{spec.method} evolves designs of one n; got n = {cfg.n} (TrainConfig.n): the population "
+                         f"shares one Dih_n")
     state = run_state(out, cfg.timesteps, spec.method)
     experiment = {"method": spec.method, "task": spec.task, "seed": spec.seed, "nge": asdict(s)}
     if state != "new":

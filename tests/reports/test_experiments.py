@@ -205,3 +205,13 @@ def test_sard_nge_runs_in_a_grid_reports_and_is_skipped_then_resumed(tmp_path):
         run_grid(other, progress=False)
     with pytest.raises(ValueError, match="NGESettings.population must be an int >= 2"):
         Grid(("sard-nge",), ("LocomotionFlat",), (0,), Path("x"), nge={"population": 1})
+
+
+def test_sard_nge_with_several_n_is_refused_naming_n(tmp_path):
+    config = "\n".join(f"{k} = {json.dumps(v)}" for k, v in {**TINY, "n": [3, 4]}.items())
+    path = tmp_path / "grid.toml"
+    path.write_text(f'out = "runs"\nmethods = ["sard-nge"]\ntasks = ["LocomotionFlat"]\nseeds = [0]\n\n'
+                    f"[config]\n{config}\n\n[nge]\npopulation = 4\niterations = 1\n")
+    with pytest.raises(ValueError, match=r"sard-nge evolves designs of one n; got n = \(3, 4\)"):
+        run_grid(load_grid(path), progress=False)
+    assert not (tmp_path / "runs").exists()
