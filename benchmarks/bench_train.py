@@ -105,7 +105,10 @@ def scaling(base: TrainConfig, repeat: int, ray_too: bool) -> None:
     rows = [("local", 1), ("local", 2)] + ([("ray", 1), ("ray", 2)] if ray_too else [])
     configs = [TrainConfig(**{**base.to_dict(), "backend": backend, "workers": workers, "gnn": base.gnn,
                               "jsmlp": base.jsmlp}) for backend, workers in rows]
-    rates, batch = sampling(configs, repeat)
+    rates, batch = sampling(configs[:2], repeat)
+    # each Ray configuration on its own: an actor asks for one CPU, so 1 + 2 actors at once would wait forever for
+    # a third CPU on a 2-core machine
+    rates += [sampling([cfg], repeat)[0][0] for cfg in configs[2:]]
     for (backend, workers), rate in zip(rows, rates):
         print(f"[scaling] {backend:5s} {workers} worker(s): {rate:7,.0f} env steps/s, efficiency "
               f"{rate / (workers * rates[0]):.2f} (against one local worker)  ({load()})", flush=True)
