@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import pytest
+from grid_files import TINY, write_grid
 
 from sard.config import TrainConfig
 from sard.experiments import Grid, load_grid, run_grid, run_state
@@ -13,16 +14,9 @@ from sard.methods import METHODS, UNAVAILABLE, method_of, method_overrides, slug
 from sard.report import write_report
 from sard.rundir import RunDirWarning
 
-TINY = {"timesteps": 600, "batch_size": 300, "minibatch_size": 100, "num_envs": 4, "max_episode_steps": 50,
-        "gnn": [16], "jsmlp": [16]}
-
 
 def _grid_file(folder: Path, timesteps: int = 600, workers: int = 1) -> Path:
-    config = "\n".join(f"{k} = {json.dumps(v)}" for k, v in {**TINY, "timesteps": timesteps}.items())
-    path = folder / "grid.toml"
-    path.write_text(f'out = "runs"\nmethods = ["sard", "transform2act"]\ntasks = ["LocomotionFlat"]\n'
-                    f"seeds = [0]\nworkers = {workers}\n\n[config]\n{config}\n")
-    return path
+    return write_grid(folder, ["sard", "transform2act"], {"timesteps": timesteps}, workers=workers)
 
 
 @pytest.fixture(scope="module")
@@ -144,11 +138,7 @@ def test_the_handcrafted_ant_runs_in_a_grid_and_reports(tmp_path):
 
 
 def _nge_grid(folder: Path, timesteps: int) -> Path:
-    config = "\n".join(f"{k} = {json.dumps(v)}" for k, v in {**TINY, "timesteps": timesteps}.items())
-    path = folder / "grid.toml"
-    path.write_text(f'out = "runs"\nmethods = ["sard", "sard-nge"]\ntasks = ["LocomotionFlat"]\nseeds = [0]\n\n'
-                    f"[config]\n{config}\n\n[nge]\npopulation = 4\niterations = 1\n")
-    return path
+    return write_grid(folder, ["sard", "sard-nge"], {"timesteps": timesteps}, nge={"population": 4, "iterations": 1})
 
 
 def test_sard_nge_runs_in_a_grid_reports_and_is_skipped_then_resumed(tmp_path):
@@ -208,10 +198,7 @@ def test_sard_nge_runs_in_a_grid_reports_and_is_skipped_then_resumed(tmp_path):
 
 
 def test_sard_nge_with_several_n_is_refused_naming_n(tmp_path):
-    config = "\n".join(f"{k} = {json.dumps(v)}" for k, v in {**TINY, "n": [3, 4]}.items())
-    path = tmp_path / "grid.toml"
-    path.write_text(f'out = "runs"\nmethods = ["sard-nge"]\ntasks = ["LocomotionFlat"]\nseeds = [0]\n\n'
-                    f"[config]\n{config}\n\n[nge]\npopulation = 4\niterations = 1\n")
+    path = write_grid(tmp_path, ["sard-nge"], {"n": [3, 4]}, nge={"population": 4, "iterations": 1})
     with pytest.raises(ValueError, match=r"sard-nge evolves designs of one n; got n = \(3, 4\)"):
         run_grid(load_grid(path), progress=False)
     assert not (tmp_path / "runs").exists()

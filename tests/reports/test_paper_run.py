@@ -4,14 +4,12 @@ ones are listed with how far they got."""
 from __future__ import annotations
 
 import importlib.util
-import json
 from pathlib import Path
 
 import pytest
+from grid_files import write_grid
 
 RUN = Path(__file__).resolve().parents[2] / "benchmarks" / "paper" / "run.py"
-TINY = {"batch_size": 300, "minibatch_size": 100, "num_envs": 4, "max_episode_steps": 50, "gnn": [16], "jsmlp": [16],
-        "workers": 1}
 
 
 def _load():
@@ -22,11 +20,7 @@ def _load():
 
 
 def _grid(folder: Path, timesteps: int) -> Path:
-    config = "\n".join(f"{k} = {json.dumps(v)}" for k, v in {**TINY, "timesteps": timesteps}.items())
-    path = folder / "grid.toml"
-    path.write_text(f'out = "runs"\nmethods = ["sard", "transform2act"]\ntasks = ["LocomotionFlat"]\n'
-                    f"seeds = [0, 1]\n\n[config]\n{config}\n")
-    return path
+    return write_grid(folder, ["sard", "transform2act"], {"timesteps": timesteps, "workers": 1}, seeds=(0, 1))
 
 
 def test_the_paper_run_collects_finished_runs_and_reports(tmp_path, capsys):
