@@ -73,6 +73,32 @@ def test_round_trips(D):
     assert g.number_of_nodes() == len(D) + 1 and g.number_of_edges() == len(D)
 
 
+@given(sst.designs(n=st.integers(1, 5)), st.lists(st.tuples(st.sampled_from(["add", "remove", "slot"]),
+                                                           st.integers(0, 30)), max_size=12))
+def test_structure_caches_follow_edits(D, edits):
+    """``nodes``, ``index`` and ``parent_indices`` are cached; every edit of ``D`` or of its copy renews them and
+    leaves the other's alone."""
+    def fresh(G):  # the structure recomputed from scratch
+        return sd.DesignGraph.from_dict(G.to_dict())
+
+    E = D.copy()
+    before = D.nodes
+    for kind, k in edits:
+        _ = E.nodes, E.parent_indices()  # fill the caches before each edit
+        if kind == "slot":
+            missing = [j for j in range(E.n) if (j,) not in E]
+            if missing:
+                E.add_slot(missing[k % len(missing)])
+        elif len(E):
+            a = E.nodes[k % len(E)]
+            E.add_child(a) if kind == "add" else E.remove(a)
+        F = fresh(E)
+        assert E.nodes == F.nodes and len(E) == len(F)
+        assert E.parent_indices().tolist() == F.parent_indices().tolist()
+        assert [E.index(a) for a in E.nodes] == list(range(len(E)))
+    assert D.nodes == before == fresh(D).nodes
+
+
 def test_from_dict_errors():
     with pytest.raises(ValueError, match="parent \\(0,\\) is not"):
         sd.DesignGraph.from_dict({"n": 2, "nodes": [{"address": [0, 0]}]})

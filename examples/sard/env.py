@@ -226,7 +226,8 @@ class SardEnv(gymnasium.Env):
         self._box_qpos = int(self.model.jnt_qposadr[self.model.joint("box_root").id]) if self.arena.box_size else -1
         self._goal_mocap = int(self.model.body_mocapid[self.model.body("goal").id]) if self.arena.goal else -1
         m = self.model
-        self._ground = np.array([g for g in range(m.ngeom) if m.geom(g).name == "floor"], dtype=np.intp)
+        floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")  # names are unique: one geom or none
+        self._ground = np.array([floor] if floor >= 0 else [], dtype=np.intp)
         free = int(m.body_jntadr[robot.torso_body])
         self._torso_qpos, self._torso_dof = int(m.jnt_qposadr[free]), int(m.jnt_dofadr[free])
         if self._renderer is not None:
@@ -387,7 +388,8 @@ class SardEnv(gymnasium.Env):
             return False
         pairs = self.data.contact.geom[:n]
         torso = (pairs == self.robot.torso_geom).any(axis=1)
-        return bool((torso & np.isin(pairs, self._ground).any(axis=1)).any())
+        ground = (pairs[:, :, None] == self._ground).any(axis=(1, 2))
+        return bool((torso & ground).any())
 
     def global_features(self, torso: np.ndarray) -> np.ndarray:
         """``"global"`` from the batched torso part (orientation and velocities)."""

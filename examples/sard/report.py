@@ -46,7 +46,7 @@ import os
 import shutil
 import sys
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -132,8 +132,19 @@ def load_runs(paths: Iterable[str | os.PathLike]) -> list[Run]:
         for c in candidates:
             if (c / "config.toml").exists():
                 found[c.resolve()] = None
-    runs = [r for r in (_read_run(c) for c in found) if r is not None]
+    runs = _name_spaces([r for r in (_read_run(c) for c in found) if r is not None])
     return sorted(runs, key=lambda r: (r.task, r.method, r.seed, os.fspath(r.path)))
+
+
+def _name_spaces(runs: list[Run]) -> list[Run]:
+    """Where one method's runs search different spaces (different n), each run's method gains its groups, e.g.
+    ``"sard (Dih_3, Dih_4, Dih_5)"`` beside ``"sard (Dih_4)"``: their seeds are two experiments, never one table
+    cell (whose ``(n = k)`` counts seeds)."""
+    spaces: dict[str, set[tuple[int, ...]]] = {}
+    for r in runs:
+        spaces.setdefault(r.method, set()).add(r.config.ns)
+    return [replace(r, method=f"{r.method} ({', '.join(f'Dih_{n}' for n in r.config.ns)})")
+            if len(spaces[r.method]) > 1 else r for r in runs]
 
 
 def final_return(run: Run) -> float:

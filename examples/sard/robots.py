@@ -588,7 +588,11 @@ def build_spec(
     """
     bounds = AttributeBounds() if bounds is None else bounds
     config = BuildConfig() if config is None else config
-    geo = limb_geometry(design, bounds, config)
+    return _spec_of(limb_geometry(design, bounds, config), config, arena)
+
+
+def _spec_of(geo: LimbGeometry, config: BuildConfig, arena: Arena | None) -> mujoco.MjSpec:
+    """:func:`build_spec` from the design's limb geometry."""
     if config.source is not None:
         return source_spec(config.source, len(geo.addresses), arena)
     spec = mujoco.MjSpec()
@@ -759,7 +763,7 @@ def _sensor_adr(model: mujoco.MjModel, name: str) -> int:
 
 def _compile(design: sd.DesignGraph, bounds: AttributeBounds, config: BuildConfig, arena: Arena | None, key: tuple):
     geo = limb_geometry(design, bounds, config)
-    model = build_spec(design, bounds, config, arena).compile()
+    model = _spec_of(geo, config, arena).compile()
     if config.source is None:
         torso = "torso"
         bodies = [model.body(f"limb_{address_name(a)}").id for a in geo.addresses]

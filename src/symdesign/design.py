@@ -210,13 +210,15 @@ class DesignGraph:
         self.vector_dim = _check_vector_dim(vector_dim, "vector_dim")
         self._slots: list[_Node | None] = [self._new_node() for _ in range(self.n)]
         self._order: tuple[tuple[Address, _Node], ...] | None = None
+        self._nodes: tuple[Address, ...] | None = None
+        self._indices: dict[Address, int] | None = None
 
     # ----------------------------------------------------------------- structure
     def _new_node(self) -> _Node:
         return _Node(np.zeros(self.scalar_dim), np.zeros(self.vector_dim))
 
     def _touch(self) -> None:
-        self._order = None
+        self._order = self._nodes = self._indices = None
 
     def _walk(self) -> tuple[tuple[Address, _Node], ...]:
         if self._order is None:
@@ -237,7 +239,9 @@ class DesignGraph:
         >>> DesignGraph(3).nodes
         ((0,), (1,), (2,))
         """
-        return tuple(a for a, _ in self._walk())
+        if self._nodes is None:
+            self._nodes = tuple(a for a, _ in self._walk())
+        return self._nodes
 
     def __len__(self) -> int:
         return len(self._walk())
@@ -284,7 +288,9 @@ class DesignGraph:
             raise ValueError(f"address {addr} is not a node of this design") from err
 
     def _index_map(self) -> dict[Address, int]:
-        return {a: i for i, a in enumerate(self.nodes)}
+        if self._indices is None:
+            self._indices = {a: i for i, a in enumerate(self.nodes)}
+        return self._indices
 
     def children(self, address: Address) -> tuple[Address, ...]:
         """The child addresses of a node (``()`` is the torso, whose children are the present root slots).
@@ -544,6 +550,7 @@ class DesignGraph:
         """
         out = DesignGraph(self.n, self.scalar_dim, self.vector_dim)
         out._slots = [None if s is None else s.copy() for s in self._slots]
+        out._nodes, out._indices = self._nodes, self._indices  # the same structure; both are never mutated
         return out
 
     def __eq__(self, other: object) -> bool:

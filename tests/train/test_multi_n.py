@@ -18,7 +18,8 @@ from sard import render
 from sard import train as train_module
 from sard.config import TrainConfig, config_differences, load_toml, save_toml
 from sard.evaluation import Evaluator
-from sard.report import write_report
+from sard.methods import method_of
+from sard.report import load_runs, write_report
 from sard.sampler import point_input
 from sard.train import _TIMING_KEYS, load_checkpoint, main, make_agent, make_search, train
 
@@ -197,3 +198,17 @@ def test_the_report_draws_the_joined_lattices(multi_run, tmp_path: Path) -> None
         assert list((tmp_path / "report").glob("best-LocomotionFlat-*.gif"))
     else:
         assert "Rendering unavailable" in page
+
+
+def test_a_report_over_single_and_multi_n_runs_keeps_them_apart(multi_run, tmp_path: Path) -> None:
+    """Both runs have one method name by their configs; a report over both names each by its groups, so that
+    the tables never pool two spaces' seeds and each lattice panel holds only its own space's points."""
+    out, _, _ = multi_run
+    single = tmp_path / "single"
+    train(multi(n=4, timesteps=1), single, progress=False)
+    name = method_of(multi())
+    runs = load_runs([out, single])
+    assert sorted(r.method for r in runs) == [f"{name} (Dih_3, Dih_4, Dih_5)", f"{name} (Dih_4)"]
+    page = write_report([out, single], tmp_path / "report", render=False).read_text()
+    assert f"{name} (Dih_3, Dih_4, Dih_5)" in page and f"{name} (Dih_4)" in page
+    assert load_runs([out])[0].method == name  # alone, a run keeps its plain name
