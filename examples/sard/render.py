@@ -10,6 +10,7 @@ reason and the fix, and :func:`gl_status` returns it without raising.
 from __future__ import annotations
 
 import functools
+import math
 import os
 import subprocess
 import sys
@@ -19,7 +20,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-__all__ = ["RenderUnavailable", "Renderer", "gl_status", "save_png", "save_rollout"]
+__all__ = ["NEAR", "RenderUnavailable", "Renderer", "clip_planes", "gl_status", "save_png", "save_rollout"]
 
 _PROBE = """
 import mujoco
@@ -68,6 +69,24 @@ def gl_status() -> tuple[bool, str]:
     return True, f"off-screen rendering works (MUJOCO_GL={backend!r})"
 
 
+#: The near clipping plane's distance from the camera, in metres.
+NEAR = 0.05
+
+
+def clip_planes(model: mujoco.MjModel, near: float = NEAR) -> None:
+    """Set the model's clipping planes to ``near`` metres and twice the model's extent. MuJoCo's default near plane
+    is 1% of the extent, 3 m in a 150 m arena: a camera 3 m from the robot would clip the robot away.
+
+    >>> m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><geom size="1" pos="50 0 0"/></worldbody></mujoco>')
+    >>> clip_planes(m); round(float(m.vis.map.znear * m.stat.extent), 3)
+    0.05
+    """
+    if isinstance(near, bool) or not isinstance(near, (int, float)) or not math.isfinite(near) or near <= 0:
+        raise ValueError(f"near must be a finite float > 0 (metres), got {near!r}")
+    model.vis.map.znear = near / model.stat.extent
+    model.vis.map.zfar = 2.0
+
+
 class Renderer:
     """An off-screen renderer with a camera tracking one body.
 
@@ -83,6 +102,7 @@ class Renderer:
             raise RenderUnavailable(message)
         model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
         model.vis.global_.offheight = max(model.vis.global_.offheight, height)
+        clip_planes(model)
         try:
             self._renderer = mujoco.Renderer(model, height, width)
         except Exception as err:  # any GL failure becomes one clear error

@@ -53,3 +53,39 @@ def test_without_gl_render_raises_a_clear_error():
     assert lines[0] == "False"
     assert lines[1].startswith("RenderUnavailable:") and "MUJOCO_GL" in lines[1] and "egl" in lines[1]
     assert lines[2] == "still running"
+
+
+def test_clip_planes(quad_design):
+    env = tasks.make_task("LocomotionFlat", quad_design)  # a 150 m corridor: MuJoCo's default near plane is 3 m away
+    m = env.model
+    render.clip_planes(m)
+    assert m.vis.map.znear * m.stat.extent == pytest.approx(render.NEAR)
+    assert m.vis.map.zfar * m.stat.extent == pytest.approx(2 * m.stat.extent)
+    env.close()
+
+
+def test_clip_planes_errors(quad_design):
+    m = tasks.make_task("PointNav", quad_design).model
+    with pytest.raises(ValueError, match="near must be a finite float > 0"):
+        render.clip_planes(m, near=0.0)
+
+
+@pytest.mark.parametrize("task", ["LocomotionFlat", "PointNav", "EscapeBowl"])
+def test_the_camera_sees_the_tracked_torso(task, quad_design):
+    """The frame's centre, where the tracking camera looks, shows a geom of the robot (not the floor behind a near
+    plane that clipped the robot away)."""
+    ok, message = render.gl_status()
+    if not ok:
+        pytest.skip(message)
+    import mujoco
+
+    env = tasks.make_task(task, quad_design, render_mode="rgb_array", max_episode_steps=1)
+    env.reset(seed=0)
+    env.render()
+    r = env._renderer._renderer
+    r.enable_segmentation_rendering()
+    r.update_scene(env.data, env._renderer.camera)
+    seg = r.render()
+    obj, kind = seg[seg.shape[0] // 2, seg.shape[1] // 2]
+    assert kind == mujoco.mjtObj.mjOBJ_GEOM and env.model.geom_bodyid[obj] != 0
+    env.close()
