@@ -65,7 +65,7 @@ from .methods import METHODS, NGE_METHODS, method_of, slug
 from .observations import pad_observation
 from .page import Block, Bold, Code, Heading, Image, Link, Paragraph, Table, to_html, to_markdown
 from .rundir import read_metrics
-from .stats import Comparison, curve_area, welch
+from .stats import Comparison, curve_area, format_p, welch
 from .tasks import make_task
 
 __all__ = ["Run", "TableCell", "comparison_blocks", "comparisons", "curve_areas", "final_return", "load_runs",
@@ -265,9 +265,8 @@ def comparison_blocks(runs: Sequence[Run], reference: str = "sard") -> list[Bloc
     """The table of :func:`comparisons`: per task and baseline, ``reference`` minus the baseline on the final return
     and on the area under the curve, each with its 95% interval and Welch's two-sided p, and the verdict of each
     (``higher``, ``lower`` or ``cannot tell`` at p < 0.05). Empty where ``reference`` has no runs."""
-    rows = tuple((task, method, _difference(final), "–" if math.isnan(final.p) else f"{final.p:.3f}",
-                  final.verdict(), _difference(area), "–" if math.isnan(area.p) else f"{area.p:.3f}",
-                  area.verdict())
+    rows = tuple((task, method, _difference(final), format_p(final.p), final.verdict(), _difference(area),
+                  format_p(area.p), area.verdict())
                  for task, method, final, area in comparisons(runs, reference))
     if not rows:
         return []

@@ -28,7 +28,7 @@ from scipy import stats as _scipy_stats
 
 from symdesign.validation import check_real
 
-__all__ = ["Comparison", "curve_area", "welch"]
+__all__ = ["Comparison", "curve_area", "format_p", "welch"]
 
 
 @dataclass(frozen=True)
@@ -71,6 +71,20 @@ class Comparison:
         if self.p >= alpha:
             return "cannot tell"
         return "higher" if self.diff > 0 else "lower"
+
+
+def format_p(p: float) -> str:
+    """A p-value for a table: three decimals, ``"< 0.001"`` where those would read 0.000, ``"–"`` for NaN (no
+    test: fewer than two seeds a side, or no variance).
+
+    >>> format_p(0.01234), format_p(0.0002), format_p(float("nan"))
+    ('0.012', '< 0.001', '–')
+    """
+    if math.isnan(p):
+        return "–"
+    if not 0.0 <= p <= 1.0:
+        raise ValueError(f"p must be a probability in [0, 1] or NaN, got {p}")
+    return "< 0.001" if p < 0.0005 else f"{p:.3f}"
 
 
 def welch(a: Sequence[float], b: Sequence[float], confidence: float = 0.95) -> Comparison:

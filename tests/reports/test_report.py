@@ -148,6 +148,6 @@ def test_the_comparison_table_is_welch_on_the_run_files(runs_dir, report):
                                      (areas, area_diff, area_p, area_verdict)):
         ref = scipy_stats.ttest_ind(values["sard"], values["fixed:H_{2,0}"], equal_var=False)
         assert diff.startswith(f"{np.mean(values['sard']) - np.mean(values['fixed:H_{2,0}']):+.2f} (")
-        assert p == f"{ref.pvalue:.3f}"
+        assert p == (f"{ref.pvalue:.3f}" if ref.pvalue >= 0.0005 else "< 0.001")
         assert verdict == ("cannot tell" if ref.pvalue >= 0.05 else "higher" if ref.statistic > 0 else "lower")
     assert "Welch" in report.read_text() and (report.parent / "comparison.md").read_text() in report.read_text()

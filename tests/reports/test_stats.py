@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy import stats as scipy_stats
 
-from sard.stats import curve_area, welch
+from sard.stats import curve_area, format_p, welch
 
 samples = st.lists(st.floats(-1e3, 1e3, allow_nan=False), min_size=2, max_size=8)
 
@@ -85,3 +85,14 @@ def test_curve_area_errors():
         curve_area([0, 10], [0.0, 1.0], start=11)
     with pytest.raises(ValueError, match=r"start \(6.0\) must not exceed end \(5.0\)"):
         curve_area([0, 10], [0.0, 1.0], start=6, end=5)
+
+
+def test_format_p():
+    assert [format_p(p) for p in (0.0123, 0.05, 0.0005, 0.00049, 0.0, 1.0)] == \
+        ["0.012", "0.050", "0.001", "< 0.001", "< 0.001", "1.000"]
+    assert format_p(math.nan) == "–"
+
+
+def test_format_p_errors():
+    with pytest.raises(ValueError, match="p must be a probability in \\[0, 1\\] or NaN, got 1.5"):
+        format_p(1.5)
