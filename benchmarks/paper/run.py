@@ -8,9 +8,11 @@ budget, it writes
 - ``<results>/report/`` (``<results>``: by default the grid file's folder and stem, ``comparison/`` for
   ``comparison.toml``): the report (:func:`sard.report.write_report`: ``index.md``, the curves with 95% intervals,
   the symmetry trajectories, the final-return table, SARD against each baseline with Welch's t-test, the best
-  robots), and
+  robots; written from the copies below, so that its links resolve in the repository, except with
+  ``--gif-steps``, whose rollouts need the runs' checkpoints), and
 - ``<results>/runs/<task>/<method>/seed<k>/``: every such run's small files (``metrics.jsonl``, ``config.toml``,
-  ``experiment.json``, ``best_design.json``), without checkpoints, so that the numbers can be committed and checked;
+  ``experiment.json``, ``best_design.json``, ``best_design.xml``), without checkpoints, so that the numbers can be
+  committed and checked;
 - ``<results>/status.md``: each run of the grid, and how far the unfinished ones got.
 
 ``--no-train`` skips the grid and only collects and reports (what a session does before it stops with runs still
@@ -30,6 +32,7 @@ import shutil
 import sys
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 from sard.experiments import Grid, load_grid, run_grid, run_state
@@ -39,14 +42,14 @@ from sard.rundir import read_metrics
 from symdesign.io import write_text_atomic
 
 HERE = Path(__file__).resolve().parent
-SMALL_FILES = ("metrics.jsonl", "config.toml", "experiment.json", "best_design.json")
+SMALL_FILES = ("metrics.jsonl", "config.toml", "experiment.json", "best_design.json", "best_design.xml")
 STATUS_HEADER = "| Task | Method | Seed | State | Steps |\n| --- | --- | --- | --- | --- |\n"
 
 
-def collect(grid: Grid, results: Path) -> tuple[list[Path], list[str]]:
+def collect(grid: Grid, results: Path) -> tuple[list[Path], list[Path], list[str]]:
     """Copy the small files of every run of ``grid`` that reached its budget into ``results/runs``; returns the
-    copied run folders and one status line per run of the grid."""
-    copied, status = [], []
+    copied run folders, their copies and one status line per run of the grid."""
+    copied, copies, status = [], [], []
     for spec in grid.runs():
         state = run_state(spec.out, spec.config.timesteps, spec.method)
         records = read_metrics(spec.out / "metrics.jsonl")
@@ -61,7 +64,8 @@ def collect(grid: Grid, results: Path) -> tuple[list[Path], list[str]]:
             if (spec.out / name).exists():
                 shutil.copyfile(spec.out / name, dest / name)
         copied.append(spec.out)
-    return copied, status
+        copies.append(dest)
+    return copied, copies, status
 
 
 def update_doc(text: str, sections: dict[str, str]) -> str:
@@ -83,6 +87,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--results", type=Path,
                    help="where the committed results go (default: beside the grid file, named as it: comparison/)")
     p.add_argument("--workers", type=int, help="parallel processes (default: the grid file's)")
+    p.add_argument("--timesteps", type=int,
+                   help="every run's budget in this call (default: the grid file's); a larger one extends every run")
     p.add_argument("--no-train", action="store_true", help="only collect the finished runs and write the report")
     p.add_argument("--no-render", action="store_true", help="skip the robot renders in the report")
     p.add_argument("--gif-steps", type=int, default=0,
@@ -91,6 +97,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = p.parse_args(argv)
     try:
         grid = load_grid(args.grid)
+        if args.timesteps is not None:
+            if args.timesteps < 1:
+                raise ValueError(f"--timesteps must be an int >= 1, got {args.timesteps}")
+            grid = replace(grid, config={**grid.config, "timesteps": args.timesteps})
         args.results = args.grid.parent / args.grid.stem if args.results is None else args.results
         t0 = time.perf_counter()
         if not args.no_train:
@@ -98,12 +108,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         seconds = time.perf_counter() - t0
         if (args.results / "runs").exists():
             shutil.rmtree(args.results / "runs")  # the copies are rebuilt from the grid's own folders
-        copied, status = collect(grid, args.results)
+        copied, copies, status = collect(grid, args.results)
         write_text_atomic(args.results / "status.md", STATUS_HEADER + "\n".join(status) + "\n")
         if not copied:
             print(f"no run has reached the budget of {grid.runs()[0].config.timesteps:,} steps yet", file=sys.stderr)
             return 1
-        index = write_report(copied, args.results / "report", render=not args.no_render, gif_steps=args.gif_steps)
+        # from the committed copies, so that the report's run links resolve in the repository; a GIF rolls the
+        # trained policy out, which needs the run's own folder (its checkpoint)
+        sources = copied if args.gif_steps else copies
+        index = write_report(sources, args.results / "report", render=not args.no_render, gif_steps=args.gif_steps)
         if args.doc is not None:
             report = index.parent
             comparison = report / "comparison.md"

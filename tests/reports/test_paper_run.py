@@ -4,6 +4,7 @@ ones are listed with how far they got."""
 from __future__ import annotations
 
 import importlib.util
+import re
 from pathlib import Path
 
 import pytest
@@ -49,12 +50,15 @@ def test_the_paper_run_collects_finished_runs_and_reports(tmp_path, capsys):
             (tmp_path / "runs" / run / "metrics.jsonl").read_text()
     for name in ("index.md", "table.md", "comparison.md"):
         assert (results / "report" / name).is_file()
+    links = set(re.findall(r"`(\.\./runs/[^`]+)`", (results / "report" / "index.md").read_text()))
+    assert links == {f"../runs/{run}" for run in copied}  # the report reads the copies: its links resolve in git
     assert (results / "status.md").read_text().count("| done |") == 4
     assert "Welch" in (results / "report" / "index.md").read_text()
     assert "4 of 4 runs at the budget" in capsys.readouterr().out
 
-    # a larger budget, not trained: nothing is at it, every run is listed as partial and the copies are gone
-    assert paper.main(["--grid", str(_grid(tmp_path, 10**6)), "--results", str(results), "--no-train"]) == 1
+    # a larger budget (the next stage's), not trained: nothing is at it, every run is partial and the copies are gone
+    assert paper.main(["--grid", str(tmp_path / "grid.toml"), "--timesteps", str(10**6), "--results", str(results),
+                       "--no-train"]) == 1
     status = (results / "status.md").read_text()
     assert status.count("| partial |") == 4 and "of 1,000,000 |" in status
     assert not (results / "runs").exists()
@@ -74,6 +78,8 @@ def test_the_paper_run_names_a_bad_grid(tmp_path, capsys):
     bad.write_text('out = "runs"\nmethods = ["nope"]\ntasks = ["LocomotionFlat"]\nseeds = [0]\n')
     assert _load().main(["--grid", str(bad), "--results", str(tmp_path / "r"), "--no-train"]) == 2
     assert "nope" in capsys.readouterr().err
+    assert _load().main(["--grid", str(RUN.parent / "comparison.toml"), "--timesteps", "0", "--no-train"]) == 2
+    assert "--timesteps must be an int >= 1, got 0" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(("name", "runs"), [("comparison.toml", 24), ("planar.toml", 18)])
