@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from sard.page import to_markdown
-from sard.report import comparison_blocks, load_runs, table_markdown
+from sard.report import comparison_blocks, comparisons, load_runs, search_summary, table_markdown
 
 ROOT = Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "benchmarks" / "paper" / "comparison"
@@ -25,3 +25,29 @@ def test_the_results_page_tables_are_the_committed_grid():
     for run in runs:  # every committed run is at the grid's budget, with no checkpoint beside it
         assert run.metrics[-1]["total_steps"] >= run.config.timesteps
         assert not any(run.path.glob("checkpoint*"))
+
+
+def test_the_written_conclusions_are_those_of_the_committed_runs():
+    """The hand-written part of docs/results.md (and the README's sentence) states verdicts, p bounds and the search's
+    behaviour at a stage; this pins them to the committed runs, so that a new collection fails here until the prose
+    is rewritten for it."""
+    runs = load_runs([RESULTS / "runs"])
+    doc, readme = (ROOT / "docs" / "results.md").read_text(), (ROOT / "README.md").read_text()
+    assert {r.config.timesteps for r in runs} == {262_144} and len(runs) == 24
+    assert "stage 1 (262,144 steps per run) is complete, three seeds of every cell" in doc
+    assert "262,144 steps per run and three seeds, SARD beats none of them" in readme
+    tests = {(task, baseline): (final, area) for task, baseline, final, area in comparisons(runs)}
+    for baseline in ("transform2act", "handcrafted-ant", "fixed:H_{2,0}"):  # LocomotionFlat: below all three
+        final, area = tests["LocomotionFlat", baseline]
+        assert final.verdict() == area.verdict() == "lower" and max(final.p, area.p) < 0.01
+    for baseline in ("transform2act", "fixed:H_{2,0}"):  # PointNav: cannot tell
+        final, area = tests["PointNav", baseline]
+        assert final.verdict() == area.verdict() == "cannot tell" and min(final.p, area.p) >= 0.42
+    final, area = tests["PointNav", "handcrafted-ant"]
+    assert final.verdict() == area.verdict() == "lower" and max(final.p, area.p) < 0.025
+    assert "p < 0.01" in doc and "p ≥ 0.42" in doc and "p < 0.025" in doc
+    searches = [search_summary(r) for r in runs if r.method == "sard"]
+    assert min(s.points for s in searches) == 20 and max(s.points for s in searches) == 25
+    assert min(s.switches for s in searches) == 22 and max(s.switches for s in searches) == 26
+    assert len(list(runs[0].config.space().points)) == 40
+    assert "tried 20 to 25 of the 40 points of the K = 3 space and switched 22 to 26 times" in doc
