@@ -370,3 +370,14 @@ def test_json_floats_that_overflow_are_refused():
     with pytest.raises(ValueError, match="vectors"):
         sd.DesignGraph.from_json(text)
     assert math.isfinite(sd.DesignGraph.from_json(sd.DesignGraph(1).to_json()).vectors.sum())
+
+
+def test_rng_from_state_errors():
+    """A state whose numbers do not fit the bit generator's C integers is named, not an OverflowError (found by the
+    fuzz test above: ``inc`` = 3.4e38)."""
+    from symdesign.validation import rng_from_state, rng_state
+
+    state = rng_state(np.random.default_rng(0))
+    state["state"]["inc"] = 3.402823669209385e38
+    with pytest.raises(ValueError, match=r"rng is not a valid PCG64 state \(OverflowError"):
+        rng_from_state(state)

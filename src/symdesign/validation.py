@@ -205,6 +205,6 @@ def rng_from_state(state: object, name: str = "rng") -> np.random.Generator:
     bit_generator = getattr(np.random, kind)()
     try:
         bit_generator.state = state
-    except (TypeError, ValueError, KeyError) as exc:
+    except (TypeError, ValueError, KeyError, OverflowError) as exc:
         raise ValueError(f"{name} is not a valid {kind} state ({type(exc).__name__}: {exc})") from None
     return np.random.Generator(bit_generator)
