@@ -226,8 +226,7 @@ class SardEnv(gymnasium.Env):
         self._box_qpos = int(self.model.jnt_qposadr[self.model.joint("box_root").id]) if self.arena.box_size else -1
         self._goal_mocap = int(self.model.body_mocapid[self.model.body("goal").id]) if self.arena.goal else -1
         m = self.model
-        floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")  # names are unique: one geom or none
-        self._ground = np.array([floor] if floor >= 0 else [], dtype=np.intp)
+        self._floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")  # names are unique; -1 if none
         free = int(m.body_jntadr[robot.torso_body])
         self._torso_qpos, self._torso_dof = int(m.jnt_qposadr[free]), int(m.jnt_dofadr[free])
         if self._renderer is not None:
@@ -381,15 +380,12 @@ class SardEnv(gymnasium.Env):
         return {k: bool(v) for k, v in out.items()}
 
     def torso_touches_ground(self) -> bool:
-        """Whether a contact of the last step joins the torso geom and a ground geom (every geom named
-        ``"floor"``)."""
+        """Whether a contact of the last step joins the torso geom and the ground (the geom named ``"floor"``)."""
         n = self.data.ncon
-        if not n:
+        if not n or self._floor < 0:
             return False
         pairs = self.data.contact.geom[:n]
-        torso = (pairs == self.robot.torso_geom).any(axis=1)
-        ground = (pairs[:, :, None] == self._ground).any(axis=(1, 2))
-        return bool((torso & ground).any())
+        return bool(((pairs == self.robot.torso_geom).any(axis=1) & (pairs == self._floor).any(axis=1)).any())
 
     def global_features(self, torso: np.ndarray) -> np.ndarray:
         """``"global"`` from the batched torso part (orientation and velocities)."""
