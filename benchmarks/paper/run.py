@@ -13,12 +13,15 @@ budget, it writes
 - ``<results>/runs/<task>/<method>/seed<k>/``: every such run's small files (``metrics.jsonl``, ``config.toml``,
   ``experiment.json``, ``best_design.json``, ``best_design.xml``), without checkpoints, so that the numbers can be
   committed and checked;
-- ``<results>/status.md``: each run of the grid, and how far the unfinished ones got.
+- ``<results>/status.md``: each run of the grid, and how far the unfinished ones got;
+- with ``--budgets B1,B2,...`` (earlier stages' budgets), ``<results>/report/budgets.md``: the final-return table
+  and the comparison with every collected run read as it stood at each of them (:func:`sard.report.budget_blocks`),
+  so that the earlier stages come from the same run files as the last.
 
 ``--no-train`` skips the grid and only collects and reports (what a session does before it stops with runs still
 going in the background). ``--doc docs/results.md`` then writes the tables into that page, between its markers
-``<!-- grid:NAME -->`` and ``<!-- /grid:NAME -->`` (NAME: ``status``, ``table``, ``comparison``), so every number
-on the page comes from this command.
+``<!-- grid:NAME -->`` and ``<!-- /grid:NAME -->`` (NAME: ``status``, ``table``, ``comparison``, and ``budgets``
+with ``--budgets``), so every number on the page comes from this command.
 
 Run from the repository root::
 
@@ -37,7 +40,8 @@ from pathlib import Path
 
 from sard.experiments import Grid, load_grid, run_grid, run_state
 from sard.methods import slug
-from sard.report import write_report
+from sard.page import to_markdown
+from sard.report import budget_blocks, load_runs, write_report
 from sard.rundir import read_metrics
 from symdesign.io import write_text_atomic
 
@@ -80,6 +84,21 @@ def update_doc(text: str, sections: dict[str, str]) -> str:
     return text
 
 
+def budgets(text: str) -> tuple[int, ...]:
+    """``--budgets``: comma-separated step counts, each an int >= 1.
+
+    >>> budgets("262144,524288")
+    (262144, 524288)
+    """
+    try:
+        values = tuple(int(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated step counts, got {text!r}") from None
+    if any(v < 1 for v in values):
+        raise argparse.ArgumentTypeError(f"every budget must be >= 1, got {text!r}")
+    return values
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the grid, collect and report; returns the exit status (2 on bad input)."""
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -93,6 +112,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--no-render", action="store_true", help="skip the robot renders in the report")
     p.add_argument("--gif-steps", type=int, default=0,
                    help="control steps in each best robot's GIF (default 0: stills only, small enough for git)")
+    p.add_argument("--budgets", type=budgets, default=(),
+                   help="earlier budgets to read the collected runs at, comma-separated (e.g. 262144,524288)")
     p.add_argument("--doc", type=Path, help="a page to write the tables into (between its grid: markers)")
     args = p.parse_args(argv)
     try:
@@ -117,12 +138,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         # trained policy out, which needs the run's own folder (its checkpoint)
         sources = copied if args.gif_steps else copies
         index = write_report(sources, args.results / "report", render=not args.no_render, gif_steps=args.gif_steps)
+        report = index.parent
+        if args.budgets:
+            write_text_atomic(report / "budgets.md", to_markdown(budget_blocks(load_runs(copies), args.budgets)))
+        else:
+            (report / "budgets.md").unlink(missing_ok=True)  # never an earlier call's tables beside this one's
         if args.doc is not None:
-            report = index.parent
             comparison = report / "comparison.md"
-            write_text_atomic(args.doc, update_doc(args.doc.read_text(), {
-                "status": (args.results / "status.md").read_text(), "table": (report / "table.md").read_text(),
-                "comparison": comparison.read_text() if comparison.exists() else "(no comparison yet)\n"}))
+            sections = {"status": (args.results / "status.md").read_text(), "table": (report / "table.md").read_text(),
+                        "comparison": comparison.read_text() if comparison.exists() else "(no comparison yet)\n"}
+            if args.budgets:
+                sections["budgets"] = (report / "budgets.md").read_text()
+            write_text_atomic(args.doc, update_doc(args.doc.read_text(), sections))
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

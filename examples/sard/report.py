@@ -34,7 +34,10 @@ writes into one output folder:
 
 Command line::
 
-    python -m sard.report runs/grid [more run dirs...] --out runs/grid/report
+    python -m sard.report runs/grid [more run dirs...] --out runs/grid/report [--until STEPS]
+
+``--until STEPS`` reads every run as it stood when it first reached ``STEPS`` steps (:func:`at_budget`), so a grid
+extended in stages reports any earlier stage from its latest run files.
 """
 
 from __future__ import annotations
@@ -68,9 +71,9 @@ from .rundir import read_metrics
 from .stats import Comparison, curve_area, format_p, welch
 from .tasks import make_task
 
-__all__ = ["Run", "TableCell", "comparison_blocks", "comparisons", "curve_areas", "final_return", "load_runs",
-           "plot_curves", "plot_overview", "plot_symmetry", "render_best", "search_summary", "search_table",
-           "summary_table", "table_blocks", "table_markdown", "write_report"]
+__all__ = ["Run", "TableCell", "at_budget", "budget_blocks", "comparison_blocks", "comparisons", "curve_areas",
+           "final_return", "load_runs", "plot_curves", "plot_overview", "plot_symmetry", "render_best",
+           "search_summary", "search_table", "summary_table", "table_blocks", "table_markdown", "write_report"]
 
 
 
@@ -114,14 +117,50 @@ def _read_run(path: Path) -> Run | None:
     return Run(path, method, cfg.task, cfg.seed, cfg, tuple(metrics), best)
 
 
-def load_runs(paths: Iterable[str | os.PathLike]) -> list[Run]:
+def at_budget(run: Run, steps: int) -> Run:
+    """``run`` as it stood when it first reached ``steps`` total steps: its iterations up to and including the first
+    whose ``total_steps`` reaches ``steps``, which is where a run trained with ``timesteps = steps`` stops. So a run
+    extended in stages, read at an earlier stage's budget, gives that stage's numbers. Its best design is kept only
+    if it was found by then (``None`` otherwise: the run files do not say which design was best at that point).
+
+    Examples
+    --------
+    >>> metrics = tuple({"iteration": i, "total_steps": 100 * i, "mean_return": float(i)} for i in (1, 2, 3))
+    >>> run = Run(Path("."), "sard", "LocomotionFlat", 0, TrainConfig(), metrics, {"iteration": 3, "return": 9.0})
+    >>> early = at_budget(run, 150)
+    >>> [m["iteration"] for m in early.metrics], final_return(early), early.best
+    ([1, 2], 2.0, None)
+    >>> at_budget(run, 300).best
+    {'iteration': 3, 'return': 9.0}
+
+    Raises
+    ------
+    TypeError
+        If ``steps`` is not an int.
+    ValueError
+        If ``steps`` is below 1, or the run has not reached it (naming the run and how far it got).
+    """
+    check_int(steps, "steps", low=1)
+    for k, record in enumerate(run.metrics):
+        if record["total_steps"] >= steps:
+            metrics = run.metrics[: k + 1]
+            best = run.best if run.best is None or run.best["iteration"] <= record["iteration"] else None
+            return replace(run, metrics=metrics, best=best)
+    raise ValueError(f"run {os.fspath(run.path)!r} has not reached steps = {steps:,}: it stops at "
+                     f"{run.metrics[-1]['total_steps']:,}")
+
+
+def load_runs(paths: Iterable[str | os.PathLike], until: int | None = None) -> list[Run]:
     """Every run (a folder holding ``metrics.jsonl`` and ``config.toml``) at or under ``paths``, sorted by task,
-    method and seed; runs with no finished iteration yet are left out.
+    method and seed; runs with no finished iteration yet are left out. With ``until``, each run is read as it stood
+    at that many steps (:func:`at_budget`).
 
     Raises
     ------
     FileNotFoundError
         If a path does not exist.
+    ValueError
+        If a run has not reached ``until`` steps.
     """
     found: dict[Path, None] = {}
     for p in paths:
@@ -133,6 +172,8 @@ def load_runs(paths: Iterable[str | os.PathLike]) -> list[Run]:
             if (c / "config.toml").exists():
                 found[c.resolve()] = None
     runs = _name_spaces([r for r in (_read_run(c) for c in found) if r is not None])
+    if until is not None:
+        runs = [at_budget(r, until) for r in runs]
     return sorted(runs, key=lambda r: (r.task, r.method, r.seed, os.fspath(r.path)))
 
 
@@ -272,6 +313,39 @@ def comparison_blocks(runs: Sequence[Run], reference: str = "sard") -> list[Bloc
         return []
     return [Table(("Task", f"{reference} against", "Final return: difference (95% CI)", "p", "Final return",
                    "Curve area: difference (95% CI)", "p", "Curve area"), rows)]
+
+
+def budget_blocks(runs: Sequence[Run], budgets: Sequence[int], reference: str = "sard") -> list[Block]:
+    """The runs read at each of ``budgets`` (:func:`at_budget`; e.g. the earlier stages of a grid extended in
+    stages), as two tables with a ``Steps`` column after the task: the final return per method (as
+    :func:`table_blocks`) and ``reference`` against each baseline (as :func:`comparison_blocks`), each task's rows
+    in the order of ``budgets``.
+
+    >>> budget_blocks([], [100])
+    []
+
+    Raises
+    ------
+    ValueError
+        If a budget is not an int >= 1, or a run has not reached it.
+    """
+    if not runs:
+        return []
+    finals: list[Table] = []
+    tests: list[Table] = []
+    for steps in budgets:
+        read = [at_budget(r, steps) for r in runs]
+        finals.append(next(b for b in table_blocks(read) if isinstance(b, Table)))
+        tests += [b for b in comparison_blocks(read, reference) if isinstance(b, Table)]
+    _, tasks = _methods_tasks(runs)
+    blocks: list[Block] = []
+    for tables in (finals, tests):
+        if not tables:
+            continue
+        rows = tuple((row[0], f"{steps:,}", *row[1:]) for task in tasks for steps, table in zip(budgets, tables)
+                     for row in table.rows if row[0] == task)
+        blocks.append(Table((tables[0].header[0], "Steps", *tables[0].header[1:]), rows))
+    return blocks
 
 
 def search_summary(run: Run) -> SearchSummary:
@@ -556,7 +630,7 @@ def _rel(path: Path, root: Path) -> str:
 
 
 def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, render: bool = True,
-                 gif_steps: int = 80) -> Path:
+                 gif_steps: int = 80, until: int | None = None) -> Path:
     """Write the report of every run under ``paths`` into ``out`` (module docstring); returns ``out/index.md``
     (``out/index.html`` lies beside it).
 
@@ -570,15 +644,19 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
         Render the best robots (a PNG and a GIF each); without GL the page says why instead.
     gif_steps : int
         Control steps in each GIF; 0 renders the stills only (no GIF, e.g. for results kept in git).
+    until : int, optional
+        Read every run as it stood at this many steps (:func:`at_budget`): an earlier stage of runs that went on.
+        A best robot found later is left out (the run files do not say which was best then), and a rollout plays
+        the run's latest checkpoint, not the policy of that stage.
 
     Raises
     ------
     ValueError
-        If no run with at least one finished iteration is found.
+        If no run with at least one finished iteration is found, or a run has not reached ``until``.
     """
     check_int(gif_steps, "gif_steps", low=0)
     paths = [Path(p) for p in paths]
-    runs = load_runs(paths)
+    runs = load_runs(paths, until)
     if not runs:
         raise ValueError(f"no runs (folders with metrics.jsonl, config.toml and at least one iteration) under "
                          f"{[os.fspath(p) for p in paths]}")
@@ -587,7 +665,8 @@ def write_report(paths: Iterable[str | os.PathLike], out: str | os.PathLike, ren
     methods, tasks = _methods_tasks(runs)
     page: list[Block] = [Heading(1, "SARD report"), Paragraph((
         f"{len(runs)} run{'s' * (len(runs) != 1)}: methods {', '.join(methods)}; tasks {', '.join(tasks)}; seeds "
-        f"{', '.join(str(s) for s in sorted({r.seed for r in runs}))}.",)),
+        f"{', '.join(str(s) for s in sorted({r.seed for r in runs}))}"
+        f"{'' if until is None else f'; every run read as it stood at {until:,} steps'}.",)),
         Heading(2, "Final return (mean ± std across seeds)"),
         Paragraph(("A run's final return is the mean return of the episodes finished in its last iteration (",
                    Code("mean_return"), " of the last line of ", Code("metrics.jsonl"),
@@ -693,9 +772,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("runs", nargs="+", type=Path, help="run directories or folders holding them")
     p.add_argument("--out", type=Path, required=True, help="the report folder")
     p.add_argument("--no-render", action="store_true", help="skip the robot renders")
+    p.add_argument("--until", type=int, help="read every run as it stood at this many steps (an earlier stage)")
     args = p.parse_args(argv)
     try:
-        index = write_report(args.runs, args.out, render=not args.no_render)
+        index = write_report(args.runs, args.out, render=not args.no_render, until=args.until)
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

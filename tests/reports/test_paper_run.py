@@ -10,6 +10,9 @@ from pathlib import Path
 import pytest
 from grid_files import write_grid
 
+from sard.page import to_markdown
+from sard.report import budget_blocks, load_runs
+
 RUN = Path(__file__).resolve().parents[2] / "benchmarks" / "paper" / "run.py"
 
 
@@ -56,6 +59,17 @@ def test_the_paper_run_collects_finished_runs_and_reports(tmp_path, capsys):
     assert "Welch" in (results / "report" / "index.md").read_text()
     assert "4 of 4 runs at the budget" in capsys.readouterr().out
 
+    # the runs read at an earlier budget, from the same copies: report/budgets.md and the page's budgets section
+    doc.write_text(page + "<!-- grid:budgets -->\nold\n<!-- /grid:budgets -->\n")
+    assert paper.main(["--grid", str(tmp_path / "grid.toml"), "--no-train", "--no-render", "--budgets", "1,300",
+                       "--doc", str(doc)]) == 0
+    budgets = (results / "report" / "budgets.md").read_text()
+    assert budgets == to_markdown(budget_blocks(load_runs([results / "runs"]), [1, 300])) and budgets in doc.read_text()
+    assert "| LocomotionFlat | 1 |" in budgets and "| LocomotionFlat | 300 |" in budgets
+    assert paper.main(["--grid", str(tmp_path / "grid.toml"), "--no-train", "--no-render"]) == 0
+    assert not (results / "report" / "budgets.md").exists()  # a call without --budgets leaves no stale tables
+    capsys.readouterr()
+
     # a larger budget (the next stage's), not trained: nothing is at it, every run is partial and the copies are gone
     assert paper.main(["--grid", str(tmp_path / "grid.toml"), "--timesteps", str(10**6), "--results", str(results),
                        "--no-train"]) == 1
@@ -80,6 +94,10 @@ def test_the_paper_run_names_a_bad_grid(tmp_path, capsys):
     assert "nope" in capsys.readouterr().err
     assert _load().main(["--grid", str(RUN.parent / "comparison.toml"), "--timesteps", "0", "--no-train"]) == 2
     assert "--timesteps must be an int >= 1, got 0" in capsys.readouterr().err
+    for bad in ("1,x", "0"):
+        with pytest.raises(SystemExit):
+            _load().main(["--grid", str(RUN.parent / "comparison.toml"), "--no-train", "--budgets", bad])
+        assert "--budgets" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(("name", "runs"), [("comparison.toml", 24), ("planar.toml", 18)])

@@ -6,6 +6,7 @@ import json
 import os
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import matplotlib.image
@@ -15,8 +16,19 @@ from PIL import Image
 
 from sard import render
 from sard.config import TrainConfig
-from sard.report import final_return, load_runs, summary_table, write_report
-from sard.train import train
+from sard.page import Table
+from sard.report import (
+    at_budget,
+    budget_blocks,
+    comparison_blocks,
+    final_return,
+    load_runs,
+    summary_table,
+    table_blocks,
+    table_markdown,
+    write_report,
+)
+from sard.train import _TIMING_KEYS, train
 
 EXAMPLES = str(Path(__file__).resolve().parents[2] / "examples")
 TINY = dict(timesteps=600, batch_size=300, minibatch_size=100, num_envs=4, max_episode_steps=50, gnn=(16,),
@@ -151,3 +163,75 @@ def test_the_comparison_table_is_welch_on_the_run_files(runs_dir, report):
         assert p == (f"{ref.pvalue:.3f}" if ref.pvalue >= 0.0005 else "< 0.001")
         assert verdict == ("cannot tell" if ref.pvalue >= 0.05 else "higher" if ref.statistic > 0 else "lower")
     assert "Welch" in report.read_text() and (report.parent / "comparison.md").read_text() in report.read_text()
+
+
+# ------------------------------------------------------------------------------------------------ earlier budgets
+
+
+def _strip(records):
+    return [{k: v for k, v in r.items() if k not in _TIMING_KEYS} for r in records]
+
+
+@pytest.fixture(scope="module")
+def staged(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    """A run trained to 300 steps, and the same run trained to 300 and then extended to 900 (as a grid's stages)."""
+    root = tmp_path_factory.mktemp("staged")
+    train(TrainConfig(**{**TINY, "timesteps": 300}), root / "short", progress=False)
+    train(TrainConfig(**{**TINY, "timesteps": 300}), root / "long", progress=False)
+    train(TrainConfig(**{**TINY, "timesteps": 900}), root / "long", resume=True, progress=False)
+    return {"short": root / "short", "long": root / "long"}
+
+
+def test_at_budget(staged):
+    (short,), (long,) = load_runs([staged["short"]]), load_runs([staged["long"]])
+    assert len(long.metrics) > len(short.metrics)
+    early = at_budget(long, 300)
+    assert _strip(early.metrics) == _strip(short.metrics)  # where the shorter budget stopped, record for record
+    assert final_return(early) == final_return(short)
+    assert load_runs([staged["long"]], until=300) == [early]
+    assert at_budget(long, long.metrics[-1]["total_steps"]) == long  # its whole budget: the run itself
+    found = long.best["iteration"]  # the best design travels only if it was found by the budget's last iteration
+    for steps in {300, long.metrics[found - 1]["total_steps"], long.metrics[-1]["total_steps"]}:
+        kept = at_budget(long, steps)
+        assert kept.best == (long.best if found <= kept.metrics[-1]["iteration"] else None)
+    later = replace(long, best={**long.best, "iteration": len(long.metrics)})
+    assert at_budget(later, 300).best is None
+
+
+def test_at_budget_errors(staged):
+    (long,) = load_runs([staged["long"]])
+    with pytest.raises(ValueError, match="steps"):
+        at_budget(long, 0)
+    with pytest.raises(TypeError, match="steps must be an int"):
+        at_budget(long, 300.0)
+    end = long.metrics[-1]["total_steps"]
+    with pytest.raises(ValueError, match=rf"has not reached steps = 10,000: it stops at {end:,}"):
+        at_budget(long, 10_000)
+    with pytest.raises(ValueError, match="long"):  # load_runs names the run that falls short
+        load_runs([staged["long"]], until=10_000)
+
+
+def test_budget_blocks(runs_dir):
+    runs = load_runs([runs_dir])
+    finals, tests = budget_blocks(runs, [300, 600])
+    assert finals.header[:2] == ("Task", "Steps") and tests.header[:2] == ("Task", "Steps")
+    for steps, final_row, test_row in zip((300, 600), finals.rows, tests.rows):
+        read = load_runs([runs_dir], until=steps)
+        (alone,) = [b for b in table_blocks(read) if isinstance(b, Table)]
+        (compared,) = comparison_blocks(read)
+        assert final_row == (alone.rows[0][0], f"{steps:,}", *alone.rows[0][1:])
+        assert test_row == (compared.rows[0][0], f"{steps:,}", *compared.rows[0][1:])
+    assert len(finals.rows) == len(tests.rows) == 2
+    assert budget_blocks([], [300]) == []
+    with pytest.raises(ValueError, match="has not reached steps = 100,000"):
+        budget_blocks(runs, [100_000])
+
+
+def test_the_command_line_reads_an_earlier_budget(staged, tmp_path, capsys):
+    from sard.report import main
+
+    assert main([str(staged["long"]), "--out", str(tmp_path / "r"), "--no-render", "--until", "300"]) == 0
+    assert (tmp_path / "r" / "table.md").read_text() == table_markdown(load_runs([staged["short"]]))
+    assert "every run read as it stood at 300 steps" in (tmp_path / "r" / "index.md").read_text()
+    assert main([str(staged["long"]), "--out", str(tmp_path / "r2"), "--no-render", "--until", "10000"]) == 2
+    assert "has not reached steps = 10,000" in capsys.readouterr().err
