@@ -79,6 +79,16 @@ def metrics(out: Path) -> list[dict]:
     return strip([json.loads(line) for line in (out / "metrics.jsonl").read_text().splitlines()])
 
 
+def same_run(got: list[dict], want: list[dict]) -> None:
+    """Assert that two runs' records are equal; on failure, name each differing iteration and key with both values
+    (pytest's truncated diff of two lists of dicts hides them)."""
+    diffs = [f"iteration {w.get('iteration')}: " + ", ".join(f"{k}: {g.get(k)!r} != {w.get(k)!r}"
+                                                              for k in sorted(set(g) | set(w)) if g.get(k) != w.get(k))
+             for g, w in zip(got, want) if g != w]
+    assert len(got) == len(want) and not diffs, (f"{len(got)} records against {len(want)}; "
+                                                   + "; ".join(diffs))
+
+
 @pytest.fixture(scope="module")
 def base(tmp_path_factory: pytest.TempPathFactory) -> dict[str, object]:
     """A finished two-iteration run, a three-iteration run to compare resumes with, and the config file."""
@@ -198,7 +208,7 @@ def test_a_flipped_bit_resumes_from_the_previous_checkpoint_for_real(base: dict[
     done = run(cli("--out", str(out), "--resume", "--timesteps", "360"), tmp_path)
     assert done.returncode == 0, done.stderr
     assert "checkpoint.pt' is corrupt" in done.stderr and "resuming from the previous checkpoint" in done.stderr
-    assert metrics(out) == base["three"]  # iteration 2 retrained from iteration 1's checkpoint: the same run
+    same_run(metrics(out), base["three"])  # iteration 2 retrained from iteration 1's checkpoint: the same run
     a, b = load_checkpoint(out / "checkpoint.pt"), load_checkpoint(base["root"] / "three" / "checkpoint.pt")
     for k in a["agent"]:
         torch.testing.assert_close(a["agent"][k], b["agent"][k], rtol=0, atol=0)
@@ -223,7 +233,7 @@ def test_a_torn_last_line_is_dropped_for_real(base: dict[str, object], tmp_path:
     done = run(cli("--out", str(out), "--resume", "--timesteps", "360"), tmp_path)
     assert done.returncode == 0, done.stderr
     assert "metrics.jsonl' line 3 is torn" in done.stderr
-    assert metrics(out) == base["three"]
+    same_run(metrics(out), base["three"])
 
 
 def test_a_torn_inner_line_or_a_gap_is_an_error_naming_file_and_line(base: dict[str, object], tmp_path: Path) -> None:
@@ -307,7 +317,7 @@ def test_a_full_disk_injected_ends_the_run_resumably(name: str, fail_at: int, ba
     assert not list(out.glob(".*.tmp"))
     assert all(line.endswith("}") for line in (out / "metrics.jsonl").read_text().split("\n")[:-1])
     train(small(timesteps=360), out, resume=True, progress=False)
-    assert metrics(out) == base["three"]
+    same_run(metrics(out), base["three"])
 
 
 MOUNT = 'mount -t tmpfs -o size="$1" tmpfs "$2" && "$3" -m sard.train --config "$4" --out "$2/run" --timesteps 1200 ' \
@@ -330,4 +340,4 @@ def test_a_really_full_disk_ends_the_run_resumably(base: dict[str, object], tmp_
     assert ".tmp" not in done.stdout  # the listing of the full directory
     out = tmp_path / "copy"
     train(small(timesteps=360), out, resume=True, progress=False)
-    assert metrics(out) == base["three"]
+    same_run(metrics(out), base["three"])
