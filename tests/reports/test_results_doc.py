@@ -8,10 +8,21 @@ from pathlib import Path
 import pytest
 
 from sard.page import to_markdown
-from sard.report import comparison_blocks, comparisons, load_runs, search_summary, table_markdown
+from sard.report import (
+    at_budget,
+    budget_blocks,
+    comparison_blocks,
+    comparisons,
+    load_runs,
+    search_summary,
+    summary_table,
+    table_markdown,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "benchmarks" / "paper" / "comparison"
+#: The comparison's stages so far (docs/results.md, "By budget"): the last is the committed runs' own budget.
+STAGES = (262_144, 524_288)
 
 
 @pytest.mark.parametrize(("page", "results"), [("results.md", RESULTS), ("planar.md", RESULTS.parent / "planar")])
@@ -31,30 +42,70 @@ def test_the_results_page_tables_are_the_committed_grid(page, results):
         assert not any(run.path.glob("checkpoint*"))
 
 
+def test_every_stage_is_read_from_the_same_runs():
+    """docs/results.md's "By budget" tables are the committed runs read at each stage's budget; read at stage 1's,
+    they give the tables stage 1 committed (kept in stage1/), and at the last stage's they are the runs themselves."""
+    runs = load_runs([RESULTS / "runs"])
+    assert {r.config.timesteps for r in runs} == {STAGES[-1]}
+    budgets = to_markdown(budget_blocks(runs, STAGES))
+    assert (RESULTS / "report" / "budgets.md").read_text() == budgets
+    assert budgets in (ROOT / "docs" / "results.md").read_text()
+    assert all(at_budget(r, STAGES[-1]) == r for r in runs)
+    stage1 = load_runs([RESULTS / "runs"], until=STAGES[0])
+    assert table_markdown(stage1) == (RESULTS / "stage1" / "table.md").read_text()
+    assert to_markdown(comparison_blocks(stage1)) == (RESULTS / "stage1" / "comparison.md").read_text()
+
+
 def test_the_written_conclusions_are_those_of_the_committed_runs():
-    """The hand-written part of docs/results.md (and the README's sentence) states verdicts, p bounds and the search's
+    """The hand-written part of docs/results.md (and the README's sentence) states verdicts, p values and the search's
     behaviour at a stage; this pins them to the committed runs, so that a new collection fails here until the prose
     is rewritten for it."""
     runs = load_runs([RESULTS / "runs"])
     doc, readme = (ROOT / "docs" / "results.md").read_text(), (ROOT / "README.md").read_text()
-    assert {r.config.timesteps for r in runs} == {262_144} and len(runs) == 24
-    assert "stage 1 (262,144 steps per run) is complete, three seeds of every cell" in doc
-    assert "262,144 steps per run and three seeds, SARD beats none of them" in readme
+    assert {r.config.timesteps for r in runs} == {524_288} and len(runs) == 24
+    assert "stage 2a (524,288 steps per run) is complete, three seeds of every cell" in doc
+    assert "at 524,288\nsteps per run and three seeds, SARD beats none of them" in readme
     tests = {(task, baseline): (final, area) for task, baseline, final, area in comparisons(runs)}
-    for baseline in ("transform2act", "handcrafted-ant", "fixed:H_{2,0}"):  # LocomotionFlat: below all three
-        final, area = tests["LocomotionFlat", baseline]
-        assert final.verdict() == area.verdict() == "lower" and max(final.p, area.p) < 0.01
-    for baseline in ("transform2act", "fixed:H_{2,0}"):  # PointNav: cannot tell
-        final, area = tests["PointNav", baseline]
-        assert final.verdict() == area.verdict() == "cannot tell" and min(final.p, area.p) >= 0.42
-    final, area = tests["PointNav", "handcrafted-ant"]
-    assert final.verdict() == area.verdict() == "lower" and max(final.p, area.p) < 0.025
-    assert "p < 0.01" in doc and "p ≥ 0.42" in doc and "p < 0.025" in doc
+    verdicts = {key: (final.verdict(), area.verdict()) for key, (final, area) in tests.items()}
+    assert verdicts == {
+        ("LocomotionFlat", "transform2act"): ("cannot tell", "lower"),
+        ("LocomotionFlat", "handcrafted-ant"): ("lower", "lower"),
+        ("LocomotionFlat", "fixed:H_{2,0}"): ("cannot tell", "cannot tell"),
+        ("PointNav", "transform2act"): ("cannot tell", "cannot tell"),
+        ("PointNav", "handcrafted-ant"): ("lower", "lower"),
+        ("PointNav", "fixed:H_{2,0}"): ("cannot tell", "cannot tell")}
+    p = {key: (round(final.p, 3), round(area.p, 3)) for key, (final, area) in tests.items()}
+    assert p["LocomotionFlat", "transform2act"] == (0.616, 0.003) and "p = 0.62" in doc and "(p = 0.003)" in doc
+    assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.070, 0.065) and "(p = 0.070 and 0.065)" in doc
+    assert p["PointNav", "transform2act"] == (0.135, 0.079) and "p = 0.135 on the final return, 0.079" in doc
+    assert min(p["PointNav", "fixed:H_{2,0}"]) >= 0.16 and "p ≥ 0.16 on both measures" in doc
+    assert max(p["LocomotionFlat", "handcrafted-ant"] + p["PointNav", "handcrafted-ant"]) < 0.02
+    stage1 = {(t, b): f for t, b, f, _ in comparisons(load_runs([RESULTS / "runs"], until=STAGES[0]))}
+    assert round(stage1["LocomotionFlat", "transform2act"].p, 3) == 0.007 and "it was below it at p = 0.007" in doc
     searches = [search_summary(r) for r in runs if r.method == "sard"]
-    assert min(s.points for s in searches) == 20 and max(s.points for s in searches) == 25
-    assert min(s.switches for s in searches) == 22 and max(s.switches for s in searches) == 26
+    assert {min(len(r.metrics) for r in runs if r.method == "sard"), max(len(r.metrics) for r in runs
+                                                                          if r.method == "sard")} == {53, 55}
+    assert (min(s.points for s in searches), max(s.points for s in searches)) == (25, 31)
+    assert (min(s.switches for s in searches), max(s.switches for s in searches)) == (26, 32)
+    held = [max(count for _, count in s.held) for s in searches]
+    assert (min(held), max(held)) == (12, 26)
     assert len(list(runs[0].config.space().points)) == 40
-    assert "tried 20 to 25 of the 40 points of the K = 3 space and switched 22 to 26 times" in doc
+    assert "In 53 to 55 iterations each SARD run tried 25 to 31 of the 40 points" in doc
+    assert "switched 26 to 32 times, but each held one point for 12 to 26 iterations" in doc
+    finals = [s.final.name for s in searches]
+    assert len(set(finals)) == 6 and "H_4" not in finals and "H_{2,0}" not in finals
+    cells = {(m, t, steps): c for steps in STAGES
+             for (m, t), c in summary_table(load_runs([RESULTS / "runs"], until=steps)).items()}
+    for method in ("sard", "transform2act", "fixed:H_{2,0}"):  # the means the prose cites
+        assert f"({cells[method, 'LocomotionFlat', STAGES[-1]].mean:.1f} ± " in doc
+        assert f"({cells[method, 'PointNav', STAGES[-1]].mean:.1f} ± " in doc
+        assert f"{cells[method, 'LocomotionFlat', STAGES[0]].mean:.1f} to " in doc
+        assert f"{cells[method, 'PointNav', STAGES[0]].mean:.1f} to " in doc
+    for task in ("PointNav", "LocomotionFlat"):  # beside the paper: SARD's mean over Transform2Act's
+        ratio = cells["sard", task, STAGES[-1]].mean / cells["transform2act", task, STAGES[-1]].mean
+        assert f"| {ratio:.2f} (p = " in doc
+    early = [search_summary(r) for r in load_runs([RESULTS / "runs"], until=STAGES[0]) if r.method == "sard"]
+    assert max(count for s in early for _, count in s.held) == 5 and "more than 5 iterations" in doc
 
 
 def test_the_planar_conclusions_are_those_of_the_committed_runs():

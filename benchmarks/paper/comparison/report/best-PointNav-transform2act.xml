@@ -12,44 +12,54 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.838058">
+    <body name="torso" pos="0 0 0.694289">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.252759 0.967529 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0759385 0.199751" pos="0.0990271 -0.02587 -0.0511753" quat="0.850651 -0.132883 -0.50866 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0835323 0.199751" pos="0.0990271 -0.02587 -0.0511753" quat="0.850651 -0.132883 -0.50866 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999792 0.0204149 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.0835501 0.0978622" pos="-0.000632783 0.0309897 0.0154981" quat="0.850651 -0.525622 -0.0107327 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0919051 0.0978622" pos="-0.000632783 0.0309897 0.0154981" quat="0.850651 -0.525622 -0.0107327 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="0.00115415 -0.0565227 -0.0282672">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.778717 -0.627375 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0462319 0.240489" pos="-0.0361658 -0.0448901 -0.0288231" quat="0.850651 -0.409396 0.32983 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.050855 0.240489" pos="-0.0361658 -0.0448901 -0.0288231" quat="0.850651 -0.409396 0.32983 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="-0.171114 -0.212392 -0.136373">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.562419 -0.826852 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0450143 0.104151" pos="-0.0563722 0.038344 -0.0340884" quat="0.850651 0.295681 0.434702 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0495157 0.104151" pos="-0.0563722 0.038344 -0.0340884" quat="0.850651 0.295681 0.434702 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
+        </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.96943 -0.245366 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0812505 0.112576" pos="-0.00665073 -0.0262767 -0.0135527" quat="0.850651 -0.50966 0.128997 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0893756 0.112576" pos="-0.00665073 -0.0262767 -0.0135527" quat="0.850651 -0.50966 0.128997 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.577615 0.816309 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0396814 0.317293" pos="0.144658 -0.102359 -0.088605" quat="0.850651 -0.30367 -0.429159 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0436496 0.317293" pos="0.144658 -0.102359 -0.088605" quat="0.850651 -0.30367 -0.429159 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.376323 -0.266284 -0.230503">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.783134 0.621853 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0834617 0.14428" pos="0.0331576 0.0417573 -0.0266604" quat="0.850651 0.411718 -0.326927 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0918079 0.14428" pos="0.0331576 0.0417573 -0.0266604" quat="0.850651 0.411718 -0.326927 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="0.113407 0.142819 -0.0911845">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.589544 0.807736 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.0612085 0.17471" pos="0.0537307 0.0392166 -0.0332601" quat="0.850651 0.309942 -0.424652 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.0673293 0.17471" pos="0.0537307 0.0392166 -0.0332601" quat="0.850651 0.309942 -0.424652 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
+        </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.623181 -0.782078 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0961068 0.323465" pos="-0.118425 0.094364 -0.0757116" quat="0.850651 0.327625 0.411163 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.105718 0.323465" pos="-0.118425 0.094364 -0.0757116" quat="0.850651 0.327625 0.411163 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="-0.344692 0.27466 -0.220369">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.729186 0.684316 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0773008 0.297071" pos="0.0993204 0.105833 -0.0725692" quat="0.850651 0.383356 -0.359766 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0850309 0.297071" pos="0.0993204 0.105833 -0.0725692" quat="0.850651 0.383356 -0.359766 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.687042 -0.726618 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.0798651 0.12513" pos="-0.0661314 -0.0625294 -0.0455063" quat="0.850651 -0.361199 0.382006 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0878516 0.12513" pos="-0.0661314 -0.0625294 -0.0455063" quat="0.850651 -0.361199 0.382006 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="-0.147454 -0.139423 -0.101466">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.950744 -0.309979 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0828523 0.274779" pos="-0.0402515 -0.123456 -0.0649262" quat="0.850651 -0.499835 0.162965 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0911375 0.274779" pos="-0.0402515 -0.123456 -0.0649262" quat="0.850651 -0.499835 0.162965 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.790946 0.611886 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0549298 0.218463" pos="0.108985 0.140878 -0.0890565" quat="0.850651 0.415825 -0.321688 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0604227 0.218463" pos="0.108985 0.140878 -0.0890565" quat="0.850651 0.415825 -0.321688 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0.228547 0.295428 -0.186756">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0240272 -0.999711 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.057081 0.284531" pos="-0.154215 0.00370642 -0.0771298" quat="0.850651 0.0126318 0.525579 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0627891 0.284531" pos="-0.154215 0.00370642 -0.0771298" quat="0.850651 0.0126318 0.525579 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="-0.408634 0.00982114 -0.204376">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.734502 0.678607 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0646226 0.294276" pos="0.0688096 -0.0744773 -0.0506992" quat="0.850651 -0.38615 -0.356765 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0710849 0.294276" pos="0.0688096 -0.0744773 -0.0506992" quat="0.850651 -0.38615 -0.356765 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
-        </body>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.840929 0.541145 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0375841 0.14938" pos="0.00567546 -0.00881957 -0.00524394" quat="0.850651 -0.442103 -0.284497 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0413425 0.14938" pos="0.00567546 -0.00881957 -0.00524394" quat="0.850651 -0.442103 -0.284497 0" type="capsule" rgba="0 0 0 0"/>
       </body>
     </body>
   </worldbody>
@@ -59,19 +69,23 @@
     <exclude body1="torso" body2="limb_1"/>
     <exclude body1="torso" body2="limb_2"/>
     <exclude body1="torso" body2="limb_3"/>
+    <exclude body1="limb_0" body2="limb_0_0"/>
+    <exclude body1="limb_1" body2="limb_1_0"/>
     <exclude body1="limb_2" body2="limb_2_0"/>
-    <exclude body1="limb_3" body2="limb_3_0"/>
-    <exclude body1="limb_3_0" body2="limb_3_0_0"/>
+    <exclude body1="limb_0_0" body2="limb_0_0_0"/>
+    <exclude body1="limb_1_0" body2="limb_1_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="233.094"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="275.036"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="187.008"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="193.99"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="151.094"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="227.801"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="374.887"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="309.471"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="387.713"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="78.5464"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="334.921"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="119.206"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="255.346"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="348.711"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="194.979"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="33.0427"/>
   </actuator>
 
   <sensor>
@@ -79,9 +93,11 @@
     <touch site="touch_site_1" name="touch_1"/>
     <touch site="touch_site_2" name="touch_2"/>
     <touch site="touch_site_3" name="touch_3"/>
+    <touch site="touch_site_0_0" name="touch_0_0"/>
+    <touch site="touch_site_1_0" name="touch_1_0"/>
     <touch site="touch_site_2_0" name="touch_2_0"/>
-    <touch site="touch_site_3_0" name="touch_3_0"/>
-    <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
+    <touch site="touch_site_0_0_0" name="touch_0_0_0"/>
+    <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>
     <velocimeter site="imu" name="torso_vel"/>

@@ -12,67 +12,67 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.538428">
+    <body name="torso" pos="0 0 0.782064">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.846201 -0.532864 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0886518 0.240054" pos="-0.035358 0.0561493 -0.0331773" quat="0.850651 0.444874 0.280143 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.097517 0.240054" pos="-0.035358 0.0561493 -0.0331773" quat="0.850651 0.444874 0.280143 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.14977 0.237838 -0.140533">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.675245 0.737593 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0396762 0.128115" pos="-0.0136364 0.0124837 0.00924382" quat="0.850651 -0.354998 -0.387776 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0436438 0.128115" pos="-0.0136364 0.0124837 0.00924382" quat="0.850651 -0.354998 -0.387776 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.070884 -0.0648923 -0.0480509">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.70116 0.713003 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0624915 0.184262" pos="0.00705591 0.00693871 -0.00494802" quat="0.850651 0.368622 -0.374848 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0687407 0.184262" pos="0.00705591 0.00693871 -0.00494802" quat="0.850651 0.368622 -0.374848 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0531923 -0.998584 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.032925 0.178634" pos="-0.12448 0.00663078 -0.0623284" quat="0.850651 0.0279649 0.524987 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0362176 0.178634" pos="-0.12448 0.00663078 -0.0623284" quat="0.850651 0.0279649 0.524987 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.284029 0.0151296 -0.142216">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.166197 0.986093 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0669722 0.348268" pos="0.166482 -0.0280591 -0.0844152" quat="0.850651 -0.0873749 -0.51842 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0736694 0.348268" pos="0.166482 -0.0280591 -0.0844152" quat="0.850651 -0.0873749 -0.51842 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.473651 -0.0798295 -0.240166">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.00471256 0.999989 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.093229 0.167593" pos="0.063007 -0.000296927 -0.0315038" quat="0.850651 -0.00247754 -0.525725 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.102552 0.167593" pos="0.063007 -0.000296927 -0.0315038" quat="0.850651 -0.00247754 -0.525725 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.532864 0.846201 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0886518 0.240054" pos="0.0561493 -0.035358 -0.0331773" quat="0.850651 -0.280143 -0.444874 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.097517 0.240054" pos="0.0561493 -0.035358 -0.0331773" quat="0.850651 -0.280143 -0.444874 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0.237838 -0.14977 -0.140533">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.737593 -0.675245 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0396762 0.128115" pos="0.0124837 -0.0136364 0.00924382" quat="0.850651 0.387776 0.354998 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0436438 0.128115" pos="0.0124837 -0.0136364 0.00924382" quat="0.850651 0.387776 0.354998 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="-0.0648923 0.070884 -0.0480509">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.713003 0.70116 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0624915 0.184262" pos="0.00693871 0.00705591 -0.00494802" quat="0.850651 0.374848 -0.368622 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0687407 0.184262" pos="0.00693871 0.00705591 -0.00494802" quat="0.850651 0.374848 -0.368622 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.998584 -0.0531923 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.032925 0.178634" pos="-0.00663078 -0.12448 -0.0623284" quat="0.850651 -0.524987 0.0279649 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0362176 0.178634" pos="-0.00663078 -0.12448 -0.0623284" quat="0.850651 -0.524987 0.0279649 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="-0.0151296 -0.284029 -0.142216">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.986093 0.166197 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0669722 0.348268" pos="0.0280591 0.166482 -0.0844152" quat="0.850651 0.51842 -0.0873749 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0736694 0.348268" pos="0.0280591 0.166482 -0.0844152" quat="0.850651 0.51842 -0.0873749 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="0.0798295 0.473651 -0.240166">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999989 0.00471256 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.093229 0.167593" pos="0.000296927 0.063007 -0.0315038" quat="0.850651 0.525725 -0.00247754 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.102552 0.167593" pos="0.000296927 0.063007 -0.0315038" quat="0.850651 0.525725 -0.00247754 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.987517 0.157513 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0886518 0.241693" pos="0.0106826 -0.0669739 -0.0339103" quat="0.850651 -0.519168 -0.0828097 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.097517 0.241693" pos="0.0106826 -0.0669739 -0.0339103" quat="0.850651 -0.519168 -0.0828097 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.0447334 -0.280452 -0.141999">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.730131 -0.683307 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0396762 0.14545" pos="0.00203811 -0.00217778 0.00149136" quat="0.850651 0.383853 0.359236 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0436438 0.14545" pos="0.00203811 -0.00217778 0.00149136" quat="0.850651 0.383853 0.359236 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.0868563 0.0928081 -0.0635558">
-            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.24684 -0.969056 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0624915 0.163852" pos="0.00810067 -0.00206342 0.00417967" quat="0.850651 0.129772 0.509463 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.0687407 0.163852" pos="0.00810067 -0.00206342 0.00417967" quat="0.850651 0.129772 0.509463 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0531923 0.998584 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.032925 0.178634" pos="0.12448 -0.00663078 -0.0623284" quat="0.850651 -0.0279649 -0.524987 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0362176 0.178634" pos="0.12448 -0.00663078 -0.0623284" quat="0.850651 -0.0279649 -0.524987 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.284029 -0.0151296 -0.142216">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.166197 -0.986093 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0669722 0.348268" pos="-0.166482 0.0280591 -0.0844152" quat="0.850651 0.0873749 0.51842 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0736694 0.348268" pos="-0.166482 0.0280591 -0.0844152" quat="0.850651 0.0873749 0.51842 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.473651 0.0798295 -0.240166">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.00471256 -0.999989 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.093229 0.167593" pos="-0.063007 0.000296927 -0.0315038" quat="0.850651 0.00247754 0.525725 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.102552 0.167593" pos="-0.063007 0.000296927 -0.0315038" quat="0.850651 0.00247754 0.525725 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.157513 -0.987517 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0886518 0.241693" pos="-0.0669739 0.0106826 -0.0339103" quat="0.850651 0.0828097 0.519168 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.097517 0.241693" pos="-0.0669739 0.0106826 -0.0339103" quat="0.850651 0.0828097 0.519168 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="-0.280452 0.0447334 -0.141999">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.683307 0.730131 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0396762 0.14545" pos="-0.00217778 0.00203811 0.00149136" quat="0.850651 -0.359236 -0.383853 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0436438 0.14545" pos="-0.00217778 0.00203811 0.00149136" quat="0.850651 -0.359236 -0.383853 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0.0928081 -0.0868563 -0.0635558">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.969056 0.24684 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0624915 0.163852" pos="-0.00206342 0.00810067 0.00417967" quat="0.850651 -0.509463 -0.129772 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0687407 0.163852" pos="-0.00206342 0.00810067 0.00417967" quat="0.850651 -0.509463 -0.129772 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.998584 0.0531923 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.032925 0.178634" pos="0.00663078 0.12448 -0.0623284" quat="0.850651 0.524987 -0.0279649 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0362176 0.178634" pos="0.00663078 0.12448 -0.0623284" quat="0.850651 0.524987 -0.0279649 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0.0151296 0.284029 -0.142216">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.986093 -0.166197 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0669722 0.348268" pos="-0.0280591 -0.166482 -0.0844152" quat="0.850651 -0.51842 0.0873749 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0736694 0.348268" pos="-0.0280591 -0.166482 -0.0844152" quat="0.850651 -0.51842 0.0873749 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="-0.0798295 -0.473651 -0.240166">
+            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999989 -0.00471256 0" limited="true"/>
+            <geom name="limb_geom_3_0_0" size="0.093229 0.167593" pos="-0.000296927 -0.063007 -0.0315038" quat="0.850651 -0.525725 0.00247754 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.102552 0.167593" pos="-0.000296927 -0.063007 -0.0315038" quat="0.850651 -0.525725 0.00247754 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
@@ -95,18 +95,18 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="323.05"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="323.05"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="323.05"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="323.05"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="270.609"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="270.609"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="270.609"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="270.609"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="280.066"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="280.066"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="280.066"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="280.066"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="393.196"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="393.196"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="393.196"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="393.196"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="382.581"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="382.581"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="382.581"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="382.581"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="229.605"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="229.605"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="229.605"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="229.605"/>
   </actuator>
 
   <sensor>

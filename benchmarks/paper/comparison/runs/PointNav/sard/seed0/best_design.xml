@@ -12,67 +12,67 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.527882">
+    <body name="torso" pos="0 0 0.788246">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.932438 0.36133 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0361286 0.0551145" pos="-0.0132711 0.034247 0.0183642" quat="0.850651 -0.490212 -0.189963 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0397414 0.0551145" pos="-0.0132711 0.034247 0.0183642" quat="0.850651 -0.490212 -0.189963 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="0.00454099 -0.0117183 -0.00628371">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.932392 -0.36145 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0671582 0.238461" pos="-0.0157629 0.0406617 -0.021805" quat="0.850651 0.490187 0.190025 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.073874 0.238461" pos="-0.0157629 0.0406617 -0.021805" quat="0.850651 0.490187 0.190025 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="-0.092855 0.239528 -0.128448">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.542181 0.840262 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0343291 0.215628" pos="0.104846 -0.0676522 -0.062389" quat="0.850651 -0.285041 -0.441752 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.037762 0.215628" pos="0.104846 -0.0676522 -0.062389" quat="0.850651 -0.285041 -0.441752 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0407704 -0.999169 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.0907993 0.232908" pos="-0.15398 -0.00628305 -0.0770541" quat="0.850651 -0.0214343 0.525294 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0998792 0.232908" pos="-0.15398 -0.00628305 -0.0770541" quat="0.850651 -0.0214343 0.525294 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.362126 -0.0147763 -0.181214">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0678219 0.997697 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0904077 0.250422" pos="0.121492 -0.00825882 -0.060886" quat="0.850651 -0.0356561 -0.524521 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0994485 0.250422" pos="0.121492 -0.00825882 -0.060886" quat="0.850651 -0.0356561 -0.524521 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.34496 -0.0234499 -0.172878">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.11882 0.992916 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0919352 0.21343" pos="0.0928781 0.0111145 -0.0467704" quat="0.850651 0.0624675 -0.522007 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.101129 0.21343" pos="0.0928781 0.0111145 -0.0467704" quat="0.850651 0.0624675 -0.522007 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.36133 -0.932438 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0361286 0.0551145" pos="0.034247 -0.0132711 0.0183642" quat="0.850651 0.189963 0.490212 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0397414 0.0551145" pos="0.034247 -0.0132711 0.0183642" quat="0.850651 0.189963 0.490212 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="-0.0117183 0.00454099 -0.00628371">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.36145 0.932392 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0671582 0.238461" pos="0.0406617 -0.0157629 -0.021805" quat="0.850651 -0.190025 -0.490187 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.073874 0.238461" pos="0.0406617 -0.0157629 -0.021805" quat="0.850651 -0.190025 -0.490187 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0.239528 -0.092855 -0.128448">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.840262 -0.542181 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0343291 0.215628" pos="-0.0676522 0.104846 -0.062389" quat="0.850651 0.441752 0.285041 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.037762 0.215628" pos="-0.0676522 0.104846 -0.062389" quat="0.850651 0.441752 0.285041 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999169 -0.0407704 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0907993 0.232908" pos="-0.00628305 -0.15398 -0.0770541" quat="0.850651 -0.525294 0.0214343 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0998792 0.232908" pos="-0.00628305 -0.15398 -0.0770541" quat="0.850651 -0.525294 0.0214343 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="-0.0147763 -0.362126 -0.181214">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.997697 -0.0678219 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0904077 0.250422" pos="-0.00825882 0.121492 -0.060886" quat="0.850651 0.524521 0.0356561 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0994485 0.250422" pos="-0.00825882 0.121492 -0.060886" quat="0.850651 0.524521 0.0356561 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="-0.0234499 0.34496 -0.172878">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.992916 0.11882 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.0919352 0.21343" pos="0.0111145 0.0928781 -0.0467704" quat="0.850651 0.522007 -0.0624675 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.101129 0.21343" pos="0.0111145 0.0928781 -0.0467704" quat="0.850651 0.522007 -0.0624675 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.932438 -0.36133 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0361286 0.0551145" pos="0.0132711 -0.034247 0.0183642" quat="0.850651 0.490212 0.189963 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0397414 0.0551145" pos="0.0132711 -0.034247 0.0183642" quat="0.850651 0.490212 0.189963 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="-0.00454099 0.0117183 -0.00628371">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.932392 0.36145 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0671582 0.238461" pos="0.0157629 -0.0406617 -0.021805" quat="0.850651 -0.490187 -0.190025 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.073874 0.238461" pos="0.0157629 -0.0406617 -0.021805" quat="0.850651 -0.490187 -0.190025 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="0.092855 -0.239528 -0.128448">
-            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.542181 -0.840262 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0343291 0.215628" pos="-0.104846 0.0676522 -0.062389" quat="0.850651 0.285041 0.441752 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.037762 0.215628" pos="-0.104846 0.0676522 -0.062389" quat="0.850651 0.285041 0.441752 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0407704 0.999169 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.0907993 0.232908" pos="0.15398 0.00628305 -0.0770541" quat="0.850651 0.0214343 -0.525294 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0998792 0.232908" pos="0.15398 0.00628305 -0.0770541" quat="0.850651 0.0214343 -0.525294 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.362126 0.0147763 -0.181214">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0678219 -0.997697 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0904077 0.250422" pos="-0.121492 0.00825882 -0.060886" quat="0.850651 0.0356561 0.524521 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0994485 0.250422" pos="-0.121492 0.00825882 -0.060886" quat="0.850651 0.0356561 0.524521 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.34496 0.0234499 -0.172878">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.11882 -0.992916 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0919352 0.21343" pos="-0.0928781 -0.0111145 -0.0467704" quat="0.850651 -0.0624675 0.522007 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.101129 0.21343" pos="-0.0928781 -0.0111145 -0.0467704" quat="0.850651 -0.0624675 0.522007 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.36133 0.932438 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0361286 0.0551145" pos="-0.034247 0.0132711 0.0183642" quat="0.850651 -0.189963 -0.490212 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0397414 0.0551145" pos="-0.034247 0.0132711 0.0183642" quat="0.850651 -0.189963 -0.490212 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0.0117183 -0.00454099 -0.00628371">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.36145 -0.932392 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0671582 0.238461" pos="-0.0406617 0.0157629 -0.021805" quat="0.850651 0.190025 0.490187 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.073874 0.238461" pos="-0.0406617 0.0157629 -0.021805" quat="0.850651 0.190025 0.490187 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="-0.239528 0.092855 -0.128448">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.840262 0.542181 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0343291 0.215628" pos="0.0676522 -0.104846 -0.062389" quat="0.850651 -0.441752 -0.285041 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.037762 0.215628" pos="0.0676522 -0.104846 -0.062389" quat="0.850651 -0.441752 -0.285041 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999169 0.0407704 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0907993 0.232908" pos="0.00628305 0.15398 -0.0770541" quat="0.850651 0.525294 -0.0214343 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0998792 0.232908" pos="0.00628305 0.15398 -0.0770541" quat="0.850651 0.525294 -0.0214343 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0.0147763 0.362126 -0.181214">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.997697 0.0678219 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0904077 0.250422" pos="0.00825882 -0.121492 -0.060886" quat="0.850651 -0.524521 -0.0356561 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0994485 0.250422" pos="0.00825882 -0.121492 -0.060886" quat="0.850651 -0.524521 -0.0356561 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="0.0234499 -0.34496 -0.172878">
+            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.992916 -0.11882 0" limited="true"/>
+            <geom name="limb_geom_3_0_0" size="0.0919352 0.21343" pos="-0.0111145 -0.0928781 -0.0467704" quat="0.850651 -0.522007 0.0624675 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.101129 0.21343" pos="-0.0111145 -0.0928781 -0.0467704" quat="0.850651 -0.522007 0.0624675 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
@@ -95,18 +95,18 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="280.493"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="280.493"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="280.493"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="280.493"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="201.079"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="201.079"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="201.079"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="201.079"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="335.991"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="335.991"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="335.991"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="335.991"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="262.794"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="262.794"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="262.794"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="262.794"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="230.79"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="230.79"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="230.79"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="230.79"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="328.331"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="328.331"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="328.331"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="328.331"/>
   </actuator>
 
   <sensor>
