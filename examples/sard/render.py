@@ -20,7 +20,8 @@ from typing import Any
 import mujoco
 import numpy as np
 
-__all__ = ["NEAR", "RenderUnavailable", "Renderer", "clip_planes", "gl_status", "save_png", "save_rollout"]
+__all__ = ["NEAR", "SHADOW_HALF_WIDTH", "RenderUnavailable", "Renderer", "clip_planes", "gl_status", "save_png",
+           "save_rollout", "shadow_box"]
 
 _PROBE = """
 import mujoco
@@ -87,6 +88,26 @@ def clip_planes(model: mujoco.MjModel, near: float = NEAR) -> None:
     model.vis.map.zfar = 2.0
 
 
+#: Half the width, in metres, of the box in which a directional light casts shadows (:func:`shadow_box`).
+SHADOW_HALF_WIDTH = 4.0
+
+
+def shadow_box(model: mujoco.MjModel, half_width: float = SHADOW_HALF_WIDTH) -> None:
+    """Make the box in which a directional light casts shadows ``half_width`` metres wide on each side of the
+    light. MuJoCo sizes it by the model's extent, 150 m in the 150 m arena, so a 4,096-texel shadow map has 7 cm
+    per texel, a limb's width, and the shadows come out jagged. :class:`Renderer` centres the light over the body
+    it tracks, so the small box holds the robot's shadow.
+
+    >>> m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><geom size="1" pos="50 0 0"/></worldbody></mujoco>')
+    >>> shadow_box(m); round(float(m.vis.map.shadowclip * m.stat.extent), 3)
+    4.0
+    """
+    if isinstance(half_width, bool) or not isinstance(half_width, (int, float)) or not math.isfinite(half_width) \
+            or half_width <= 0:
+        raise ValueError(f"half_width must be a finite float > 0 (metres), got {half_width!r}")
+    model.vis.map.shadowclip = half_width / model.stat.extent
+
+
 class Renderer:
     """An off-screen renderer with a camera tracking one body.
 
@@ -103,6 +124,7 @@ class Renderer:
         model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
         model.vis.global_.offheight = max(model.vis.global_.offheight, height)
         clip_planes(model)
+        shadow_box(model)  # read when the GL context is made
         try:
             self._renderer = mujoco.Renderer(model, height, width)
         except Exception as err:  # any GL failure becomes one clear error
@@ -122,9 +144,15 @@ class Renderer:
         mujoco.mjr_uploadHField(self.model, self._renderer._mjr_context, hfield_id)
 
     def render(self, data: mujoco.MjData, track_body: int = 1) -> np.ndarray:
-        """An ``(height, width, 3)`` uint8 frame of ``data``."""
+        """An ``(height, width, 3)`` uint8 frame of ``data``: the camera tracks ``track_body``, and every
+        directional light is moved over it in the scene (not in ``data``), so that its shadow box
+        (:func:`shadow_box`) holds the body's shadow."""
         self.camera.trackbodyid = track_body
         self._renderer.update_scene(data, self.camera)
+        scene = self._renderer.scene
+        for light in scene.lights[: scene.nlight]:
+            if light.type == mujoco.mjtLightType.mjLIGHT_DIRECTIONAL:
+                light.pos[:2] = data.xpos[track_body, :2]
         return self._renderer.render()
 
     def close(self) -> None:

@@ -89,3 +89,46 @@ def test_the_camera_sees_the_tracked_torso(task, quad_design):
     obj, kind = seg[seg.shape[0] // 2, seg.shape[1] // 2]
     assert kind == mujoco.mjtObj.mjOBJ_GEOM and env.model.geom_bodyid[obj] != 0
     env.close()
+
+
+def test_shadow_box(quad_design):
+    m = tasks.make_task("LocomotionFlat", quad_design).model  # a 150 m extent: MuJoCo's box would be 150 m wide
+    render.shadow_box(m)
+    assert m.vis.map.shadowclip * m.stat.extent == pytest.approx(render.SHADOW_HALF_WIDTH)
+    render.shadow_box(m, half_width=2.5)
+    assert m.vis.map.shadowclip * m.stat.extent == pytest.approx(2.5)
+
+
+def test_shadow_box_errors(quad_design):
+    m = tasks.make_task("PointNav", quad_design).model
+    for bad in (0.0, -1.0, float("nan"), True, "4"):
+        with pytest.raises(ValueError, match="half_width must be a finite float > 0"):
+            render.shadow_box(m, half_width=bad)
+
+
+def test_the_light_follows_the_tracked_torso(quad_design):
+    """Wherever the robot has gone, the directional light is centred over its torso in the drawn scene (so the small
+    shadow box holds its shadow), and the env's own data keep the light where the model puts it."""
+    ok, message = render.gl_status()
+    if not ok:
+        pytest.skip(message)
+    import mujoco
+    import numpy as np
+
+    env = tasks.make_task("LocomotionFlat", quad_design, render_mode="rgb_array", max_episode_steps=1)
+    env.reset(seed=0)
+    env.data.qpos[:2] += (20.0, -3.0)
+    mujoco.mj_forward(env.model, env.data)
+    lights = env.data.light_xpos.copy()
+    env.render()
+    scene = env._renderer._renderer.scene
+    directional = [light for light in scene.lights[: scene.nlight]
+                   if light.type == mujoco.mjtLightType.mjLIGHT_DIRECTIONAL]
+    assert directional
+    torso = env.data.xpos[env.robot.torso_body]
+    assert torso[0] > 15.0
+    for light in directional:
+        np.testing.assert_allclose(light.pos[:2], torso[:2])
+    np.testing.assert_array_equal(env.data.light_xpos, lights)
+    assert env.model.vis.map.shadowclip * env.model.stat.extent == pytest.approx(render.SHADOW_HALF_WIDTH)
+    env.close()
