@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy import stats as scipy_stats
 
@@ -17,10 +17,13 @@ samples = st.lists(st.floats(-1e3, 1e3, allow_nan=False), min_size=2, max_size=8
 
 @settings(max_examples=100, deadline=None)
 @given(samples, samples)
+@example([0.0, 115.0], [115.0, 1.9403818446157198e-07])  # equal spreads: df is n_a + n_b - 2 up to one rounding
 def test_welch(a, b):
     c = welch(a, b)
     assert c.diff == pytest.approx(np.mean(a) - np.mean(b), abs=1e-9)
-    assert (c.n_a, c.n_b) == (len(a), len(b)) and 1.0 <= c.df <= len(a) + len(b) - 2 and 0.0 <= c.p <= 1.0
+    # Welch-Satterthwaite's df lies in [min(n) - 1, n_a + n_b - 2]; at the top the float sum may round one ulp over
+    assert (c.n_a, c.n_b) == (len(a), len(b)) and 0.0 <= c.p <= 1.0
+    assert 1.0 <= c.df <= (len(a) + len(b) - 2) * (1 + 1e-12)
     if min(np.std(a), np.std(b)) > 1e-3:  # scipy itself loses precision on nearly constant samples
         ref = scipy_stats.ttest_ind(a, b, equal_var=False)
         assert c.t == pytest.approx(ref.statistic, rel=1e-6, abs=1e-9)
