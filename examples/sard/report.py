@@ -326,8 +326,10 @@ def budget_blocks(runs: Sequence[Run], budgets: Sequence[int], reference: str = 
 
     Raises
     ------
+    TypeError
+        If a budget is not an int.
     ValueError
-        If a budget is not an int >= 1, or a run has not reached it.
+        If a budget is below 1, or a run has not reached it.
     """
     if not runs:
         return []
