@@ -101,6 +101,13 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
         assert f"({cells[method, 'PointNav', STAGES[-1]].mean:.1f} ± " in doc
         assert f"{cells[method, 'LocomotionFlat', STAGES[0]].mean:.1f} to " in doc
         assert f"{cells[method, 'PointNav', STAGES[0]].mean:.1f} to " in doc
+    for task in ("PointNav", "LocomotionFlat"):  # SARD's relative gain is the largest, its absolute one is not
+        gain = {m: (cells[m, task, STAGES[-1]].mean, cells[m, task, STAGES[0]].mean) for m in
+                ("sard", "transform2act", "fixed:H_{2,0}", "handcrafted-ant")}
+        assert max(gain, key=lambda m: gain[m][0] / gain[m][1]) == "sard"
+        assert all(gain[m][0] - gain[m][1] >= gain["sard"][0] - gain["sard"][1] for m in ("fixed:H_{2,0}",
+                                                                                          "handcrafted-ant"))
+    assert "SARD gained the most relative to where it started" in doc and "did not shrink" in doc
     for task in ("PointNav", "LocomotionFlat"):  # beside the paper: SARD's mean over Transform2Act's
         ratio = cells["sard", task, STAGES[-1]].mean / cells["transform2act", task, STAGES[-1]].mean
         assert f"| {ratio:.2f} (p = " in doc
