@@ -17,10 +17,15 @@ from sard import render, tasks  # noqa: E402
 EXAMPLES = str(Path(__file__).resolve().parents[2] / "examples")
 
 
-def test_png_and_gif(tmp_path, quad_design):
+@pytest.fixture
+def gl():
+    """Skip a test that draws where no GL backend starts; the error path without one is tested below."""
     ok, message = render.gl_status()
     if not ok:
         pytest.skip(message)
+
+
+def test_png_and_gif(gl, tmp_path, quad_design):
     iio = pytest.importorskip("imageio.v3")
     env = tasks.LocomotionVariableEnv(quad_design, render_mode="rgb_array", max_episode_steps=5)
     frame = render.save_png(env, tmp_path / "robot.png")
@@ -71,12 +76,9 @@ def test_clip_planes_errors(quad_design):
 
 
 @pytest.mark.parametrize("task", ["LocomotionFlat", "PointNav", "EscapeBowl"])
-def test_the_camera_sees_the_tracked_torso(task, quad_design):
+def test_the_camera_sees_the_tracked_torso(gl, task, quad_design):
     """The frame's centre, where the tracking camera looks, shows a geom of the robot (not the floor behind a near
     plane that clipped the robot away)."""
-    ok, message = render.gl_status()
-    if not ok:
-        pytest.skip(message)
     import mujoco
 
     env = tasks.make_task(task, quad_design, render_mode="rgb_array", max_episode_steps=1)
@@ -106,12 +108,9 @@ def test_shadow_box_errors(quad_design):
             render.shadow_box(m, half_width=bad)
 
 
-def test_the_light_follows_the_tracked_torso(quad_design):
+def test_the_light_follows_the_tracked_torso(gl, quad_design):
     """Wherever the robot has gone, the directional light is centred over its torso in the drawn scene (so the small
     shadow box holds its shadow), and the env's own data keep the light where the model puts it."""
-    ok, message = render.gl_status()
-    if not ok:
-        pytest.skip(message)
     import mujoco
     import numpy as np
 
