@@ -29,7 +29,15 @@ frequency, which :mod:`sard.report` rolls out), ``best_design.xml`` and ``experi
     [nge]                           # optional: NGESettings fields of sard-nge runs
     population = 8
 
-A relative ``out`` is taken relative to the grid file. A run whose ``metrics.jsonl`` already reaches its budget is
+    [[more_seeds]]                  # optional, repeatable: more seeds for some cells (five where a test is close)
+    tasks = ["PointNav"]
+    methods = ["sard", "transform2act"]
+    seeds = [3, 4]
+
+A relative ``out`` is taken relative to the grid file. A ``[[more_seeds]]`` table (:class:`MoreSeeds`) adds its
+seeds to the cells of its tasks x methods only, which must be the grid's; its runs come after the grid's own, and
+the report counts each cell's seeds (``n = 3/5``), so a close comparison gets five seeds on both sides without
+training every cell again. A run whose ``metrics.jsonl`` already reaches its budget is
 skipped (a ``sard-nge`` run: whose NGE checkpoint does); one with a checkpoint short of it resumes
 (``resume=True``); the rest start fresh. Each run directory also
 holds ``experiment.json`` (method, task, seed), which :mod:`sard.report` reads to group runs.
@@ -75,7 +83,48 @@ from .report import write_report
 from .rundir import read_metrics
 from .tasks import TASKS
 
-__all__ = ["Grid", "load_grid", "main", "run_grid", "run_one", "run_state"]
+__all__ = ["Grid", "MoreSeeds", "load_grid", "main", "run_grid", "run_one", "run_state"]
+
+def _seeds(value: Any, where: str) -> None:
+    for s in value:
+        if isinstance(s, bool) or not isinstance(s, int) or s < 0:
+            raise ValueError(f"{where} must hold ints >= 0, got {s!r}")
+
+
+@dataclass(frozen=True)
+class MoreSeeds:
+    """Seeds beyond the grid's own for the cells of ``tasks`` x ``methods`` (a grid file's ``[[more_seeds]]``).
+
+    Attributes
+    ----------
+    tasks, methods : tuple of str
+        Tasks and methods of the grid.
+    seeds : tuple of int
+        Seeds the grid does not already run.
+
+    Examples
+    --------
+    >>> grid = Grid(("sard", "transform2act"), ("PointNav",), (0, 1), Path("runs"),
+    ...             more_seeds=[{"tasks": ["PointNav"], "methods": ["transform2act"], "seeds": [2]}])
+    >>> [(s.method, s.seed) for s in grid.runs()]
+    [('sard', 0), ('transform2act', 0), ('sard', 1), ('transform2act', 1), ('transform2act', 2)]
+    """
+
+    tasks: tuple[str, ...]
+    methods: tuple[str, ...]
+    seeds: tuple[int, ...]
+
+    def __post_init__(self) -> None:
+        for name in ("tasks", "methods", "seeds"):
+            value = getattr(self, name)
+            if isinstance(value, list):
+                object.__setattr__(self, name, value := tuple(value))
+            if not isinstance(value, tuple) or not value:
+                raise ValueError(f"MoreSeeds.{name} must be a non-empty list, got {value!r}")
+            if len(set(value)) != len(value):
+                raise ValueError(f"MoreSeeds.{name} has duplicates: {value!r}")
+        _seeds(self.seeds, "MoreSeeds.seeds")
+
 
 @dataclass(frozen=True)
 class Grid:
@@ -95,6 +144,8 @@ class Grid:
         Parallel processes (1 runs in sequence in this process).
     nge : NGESettings
         The settings of the ``sard-nge`` runs (a dict of its fields is accepted).
+    more_seeds : tuple of MoreSeeds
+        Seeds beyond ``seeds`` for some cells (dicts of its fields are accepted); their runs come last.
     """
 
     methods: tuple[str, ...]
@@ -105,6 +156,7 @@ class Grid:
     preset: str = "cpu"
     workers: int = 1
     nge: NGESettings = field(default_factory=NGESettings)
+    more_seeds: tuple[MoreSeeds, ...] = ()
 
     def __post_init__(self) -> None:
         if isinstance(self.nge, dict):
@@ -124,9 +176,8 @@ class Grid:
         for t in self.tasks:
             if t not in TASKS:
                 raise ValueError(f"Grid.tasks: unknown task {t!r}; the tasks are {sorted(TASKS)}")
-        for s in self.seeds:
-            if isinstance(s, bool) or not isinstance(s, int) or s < 0:
-                raise ValueError(f"Grid.seeds must hold ints >= 0, got {s!r}")
+        _seeds(self.seeds, "Grid.seeds")
+        self._check_more_seeds()
         bad = sorted(set(self.config) & {"task", "seed", "symmetry", "K", "candidates", "design"})
         if bad:
             raise ValueError(f"Grid.config must not set {bad}: the grid's methods, tasks and seeds set them")
@@ -134,24 +185,52 @@ class Grid:
             raise ValueError(f"Grid.workers must be an int >= 1, got {self.workers!r}")
         self.runs()  # validates every configuration up front
 
+    def _check_more_seeds(self) -> None:
+        more = []
+        for entry in self.more_seeds:
+            if isinstance(entry, dict):
+                try:
+                    entry = MoreSeeds(**entry)
+                except TypeError as exc:
+                    raise ValueError(f"Grid.more_seeds: {exc}; the fields are ['methods', 'seeds', 'tasks']") from None
+            if not isinstance(entry, MoreSeeds):
+                raise ValueError(f"Grid.more_seeds must hold MoreSeeds or dicts, got {entry!r}")
+            methods = canonical_methods(entry.methods, self.config.get("n", 4))
+            for name, value, known in (("tasks", entry.tasks, self.tasks), ("methods", methods, self.methods)):
+                unknown = [v for v in value if v not in known]
+                if unknown:
+                    raise ValueError(f"Grid.more_seeds: {name} {unknown} are not the grid's; its {name} are "
+                                     f"{list(known)}")
+            more.append(MoreSeeds(entry.tasks, methods, entry.seeds))
+        cells = {(t, m, s) for t in self.tasks for m in self.methods for s in self.seeds}
+        for entry in more:
+            again = sorted({(t, m, s) for t in entry.tasks for m in entry.methods for s in entry.seeds} & cells)
+            if again:
+                task, method, seed = again[0]
+                raise ValueError(f"Grid.more_seeds: seed {seed} of ({task!r}, {method!r}) is already run; give "
+                                 f"each run once")
+            cells |= {(t, m, s) for t in entry.tasks for m in entry.methods for s in entry.seeds}
+        object.__setattr__(self, "more_seeds", tuple(more))
+
     def runs(self) -> list[RunSpec]:
         """Every run, seed-major (then task, then method): each seed of every cell comes before the next seed, so a
-        grid stopped part-way has compared every method on every task with as many seeds as it finished.
+        grid stopped part-way has compared every method on every task with as many seeds as it finished; then the
+        runs of ``more_seeds``, in the same order.
 
         >>> [(s.seed, s.task) for s in Grid(("sard",), ("PointNav", "Patrol"), (0, 1), Path("runs")).runs()]
         [(0, 'PointNav'), (0, 'Patrol'), (1, 'PointNav'), (1, 'Patrol')]
         """
+        cells = [(seed, task, method) for seed in self.seeds for task in self.tasks for method in self.methods]
+        cells += [(seed, task, method) for more in self.more_seeds for seed in more.seeds
+                  for task in self.tasks if task in more.tasks for method in self.methods if method in more.methods]
         specs = []
-        for seed in self.seeds:
-            for task in self.tasks:
-                for method in self.methods:
-                    fields = {**self.config, **method_overrides(method), "task": task, "seed": seed}
-                    try:
-                        cfg = TrainConfig.from_dict(fields, preset=self.preset)
-                    except ValueError as exc:
-                        raise ValueError(f"grid run (method {method!r}, task {task!r}, seed {seed}): {exc}") from None
-                    specs.append(RunSpec(method, task, seed, cfg, self.out / task / slug(method) / f"seed{seed}",
-                                         self.nge))
+        for seed, task, method in cells:
+            fields = {**self.config, **method_overrides(method), "task": task, "seed": seed}
+            try:
+                cfg = TrainConfig.from_dict(fields, preset=self.preset)
+            except ValueError as exc:
+                raise ValueError(f"grid run (method {method!r}, task {task!r}, seed {seed}): {exc}") from None
+            specs.append(RunSpec(method, task, seed, cfg, self.out / task / slug(method) / f"seed{seed}", self.nge))
         return specs
 
 
@@ -164,7 +243,7 @@ def load_grid(path: str | os.PathLike) -> Grid:
         raise FileNotFoundError(f"grid file {os.fspath(path)!r} does not exist") from None
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"grid file {os.fspath(path)!r} is not valid TOML: {exc}") from None
-    known = {"out", "methods", "tasks", "seeds", "workers", "preset", "config", "nge"}
+    known = {"out", "methods", "tasks", "seeds", "workers", "preset", "config", "nge", "more_seeds"}
     unknown = sorted(set(data) - known)
     if unknown:
         raise ValueError(f"grid file {os.fspath(path)!r}: unknown keys {unknown}; the keys are {sorted(known)}")
@@ -176,7 +255,8 @@ def load_grid(path: str | os.PathLike) -> Grid:
         out = (path.parent / out).resolve()
     return Grid(tuple(data["methods"]), tuple(data["tasks"]), tuple(data["seeds"]), out,
                 config=dict(data.get("config", {})), preset=data.get("preset", "cpu"),
-                workers=data.get("workers", 1), nge=dict(data.get("nge", {})))
+                workers=data.get("workers", 1), nge=dict(data.get("nge", {})),
+                more_seeds=tuple(data.get("more_seeds", ())))
 
 
 def run_state(out: str | os.PathLike, timesteps: int, method: str = "") -> str:

@@ -215,7 +215,8 @@ def _methods_tasks(runs: Sequence[Run]) -> tuple[list[str], list[str]]:
 
 def table_blocks(runs: Sequence[Run]) -> list[Block]:
     """The table laid out like the paper's tables: one row per task, one column per method, ``mean ± std`` over the
-    seeds (their number in the header); the best mean of each row in bold. A sard-nge column is marked ``†`` and a
+    seeds (their number in the header; where a method has more seeds on some tasks, ``n = 3/5`` there and each cell's
+    own ``(n = k)``); the best mean of each row in bold. A sard-nge column is marked ``†`` and a
     footnote says that its number is the best evolved open-loop gait return."""
     table = summary_table(runs)
     methods, tasks = _methods_tasks(runs)
@@ -234,7 +235,7 @@ def table_blocks(runs: Sequence[Run]) -> list[Block]:
                 cells.append("–")
                 continue
             c = table[m, t]
-            text = f"{c.mean:.2f} ± {c.std:.2f}"
+            text = f"{c.mean:.2f} ± {c.std:.2f}" + (f" (n = {len(c.returns)})" if len(seeds[m]) > 1 else "")
             cells.append(Bold(text) if c.mean == best and m in alike else text)
         rows.append(tuple(cells))
     blocks: list[Block] = [Table(header, tuple(rows))]

@@ -9,7 +9,7 @@ import pytest
 from grid_files import TINY, write_grid
 
 from sard.config import TrainConfig
-from sard.experiments import Grid, load_grid, run_grid, run_state
+from sard.experiments import Grid, MoreSeeds, load_grid, run_grid, run_state
 from sard.methods import METHODS, UNAVAILABLE, method_of, method_overrides, slug
 from sard.report import write_report
 from sard.rundir import RunDirWarning
@@ -116,6 +116,60 @@ def test_load_grid_names_bad_keys(tmp_path):
     path.write_text('methods = ["sard"]\n')
     with pytest.raises(ValueError, match=r"missing keys \['out', 'seeds', 'tasks'\]"):
         load_grid(path)
+
+
+def test_more_seeds(tmp_path):
+    path = tmp_path / "g.toml"
+    path.write_text('out = "r"\nmethods = ["sard", "transform2act", "fixed: H_{2,0}"]\n'
+                    'tasks = ["LocomotionFlat", "PointNav"]\nseeds = [0, 1, 2]\n'
+                    '[[more_seeds]]\ntasks = ["PointNav"]\nmethods = ["transform2act", "sard"]\nseeds = [3, 4]\n'
+                    '[[more_seeds]]\ntasks = ["LocomotionFlat"]\nmethods = ["fixed:H_{2,0}"]\nseeds = [3]\n')
+    grid = load_grid(path)
+    assert grid.more_seeds == (MoreSeeds(("PointNav",), ("transform2act", "sard"), (3, 4)),
+                               MoreSeeds(("LocomotionFlat",), ("fixed:H_{2,0}",), (3,)))
+    runs = grid.runs()
+    assert len(runs) == 2 * 3 * 3 + 4 + 1
+    assert runs[:18] == Grid(grid.methods, grid.tasks, grid.seeds, grid.out).runs()  # the grid's own come first
+    assert [(s.task, s.method, s.seed) for s in runs[18:]] == [
+        ("PointNav", "sard", 3), ("PointNav", "transform2act", 3), ("PointNav", "sard", 4),
+        ("PointNav", "transform2act", 4), ("LocomotionFlat", "fixed:H_{2,0}", 3)]  # in the grid's order
+    assert runs[-1].out == grid.out / "LocomotionFlat" / "fixed-H_2_0" / "seed3" and runs[-1].config.seed == 3
+    assert len({s.out for s in runs}) == len(runs)
+
+
+def test_the_grid_file_in_the_docs_loads(tmp_path):
+    """docs/training.md's example grid file is a valid grid, and its [[more_seeds]] adds four runs."""
+    text = (Path(__file__).resolve().parents[2] / "docs" / "training.md").read_text()
+    block = text.split("```toml\n# grid.toml\n", 1)[1].split("```", 1)[0]
+    (tmp_path / "grid.toml").write_text(block)
+    grid = load_grid(tmp_path / "grid.toml")
+    assert len(grid.runs()) == len(grid.methods) * len(grid.tasks) * len(grid.seeds) + 4
+    assert [(s.method, s.seed) for s in grid.runs()[-4:]] == [("sard", 3), ("transform2act", 3), ("sard", 4),
+                                                             ("transform2act", 4)]
+
+
+def test_more_seeds_errors():
+    def grid(*more):
+        return Grid(("sard", "transform2act"), ("PointNav",), (0, 1), Path("x"), more_seeds=more)
+
+    with pytest.raises(ValueError, match=r"tasks \['Patrol'\] are not the grid's; its tasks are \['PointNav'\]"):
+        grid({"tasks": ["Patrol"], "methods": ["sard"], "seeds": [2]})
+    with pytest.raises(ValueError, match=r"methods \['fixed:K_0'\] are not the grid's"):
+        grid({"tasks": ["PointNav"], "methods": ["fixed: K_0"], "seeds": [2]})
+    with pytest.raises(ValueError, match=r"seed 1 of \('PointNav', 'sard'\) is already run"):
+        grid({"tasks": ["PointNav"], "methods": ["sard"], "seeds": [1, 2]})
+    with pytest.raises(ValueError, match=r"seed 2 of \('PointNav', 'sard'\) is already run"):
+        grid({"tasks": ["PointNav"], "methods": ["sard"], "seeds": [2]}, MoreSeeds(("PointNav",), ("sard",), (2,)))
+    with pytest.raises(ValueError, match=r"MoreSeeds.seeds must hold ints >= 0, got -1"):
+        grid({"tasks": ["PointNav"], "methods": ["sard"], "seeds": [-1]})
+    with pytest.raises(ValueError, match=r"MoreSeeds.seeds must be a non-empty list, got \(\)"):
+        grid({"tasks": ["PointNav"], "methods": ["sard"], "seeds": []})
+    with pytest.raises(ValueError, match=r"MoreSeeds.tasks has duplicates"):
+        grid({"tasks": ["PointNav", "PointNav"], "methods": ["sard"], "seeds": [2]})
+    with pytest.raises(ValueError, match=r"Grid.more_seeds: .*'seed'.*the fields are \['methods', 'seeds', 'tasks'\]"):
+        grid({"tasks": ["PointNav"], "methods": ["sard"], "seed": [2]})
+    with pytest.raises(ValueError, match=r"Grid.more_seeds must hold MoreSeeds or dicts, got 3"):
+        grid(3)
 
 
 def test_the_handcrafted_ant_runs_in_a_grid_and_reports(tmp_path):

@@ -79,6 +79,20 @@ def test_the_table_numbers_equal_the_metrics_in_the_run_files(runs_dir, report):
     assert (report.parent / "table.md").read_text() in report.read_text()
 
 
+def test_a_method_with_more_seeds_on_one_task_counts_each_cell(runs_dir):
+    """A grid's [[more_seeds]] gives a method more seeds on some tasks: its header lists the counts and each of its
+    cells its own, where a method with one count keeps the plain header and cells."""
+    runs = load_runs([runs_dir])
+    sard = [r for r in runs if r.method == "sard"]
+    runs += [replace(sard[0], task="PointNav")]  # the same run files, read as a second task's single seed
+    (table,) = [b for b in table_blocks(runs) if isinstance(b, Table)]
+    assert table.header == ("Task", "sard (n = 1/2)", "fixed:H_{2,0} (n = 2)")
+    cells = summary_table(runs)
+    flat, nav = ([getattr(c, "text", c) for c in row] for row in table.rows)
+    assert flat[0] == "LocomotionFlat" and flat[1].endswith(" (n = 2)") and "(n" not in flat[2]
+    assert nav[0] == "PointNav" and nav[1] == f"{cells['sard', 'PointNav'].mean:.2f} ± 0.00 (n = 1)" and nav[2] == "–"
+
+
 def test_final_return_is_the_last_iterations_mean_return(runs_dir):
     for run in load_runs([runs_dir]):
         last = json.loads((run.path / "metrics.jsonl").read_text().splitlines()[-1])
