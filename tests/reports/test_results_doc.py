@@ -22,7 +22,7 @@ from sard.report import (
 ROOT = Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "benchmarks" / "paper" / "comparison"
 #: The comparison's stages so far (docs/results.md, "By budget"): the last is the committed runs' own budget.
-STAGES = (262_144, 524_288)
+STAGES = (262_144, 524_288, 1_048_576)
 #: The folders that keep an earlier stage's tables as committed then (seeds 0 to 2), and that stage's budget.
 COMMITTED_STAGES = {"stage1": 262_144, "stage2a": 524_288}
 
@@ -66,57 +66,72 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     is rewritten for it."""
     runs = load_runs([RESULTS / "runs"])
     doc, readme = (ROOT / "docs" / "results.md").read_text(), (ROOT / "README.md").read_text()
-    assert {r.config.timesteps for r in runs} == {524_288} and len(runs) == 24
-    assert "stage 2a (524,288 steps per run) is complete, three seeds of every cell" in doc
-    assert "at 524,288\nsteps per run and three seeds, SARD beats none of them" in readme
+    assert {r.config.timesteps for r in runs} == {1_048_576} and len(runs) == 24
+    assert {r.seed for r in runs} == {0, 1, 2}
+    assert "stage 2b (1,048,576 steps per run) is complete, three seeds of every cell" in doc
+    assert "at 1,048,576\nsteps per run (2% of the paper's budget) and three seeds, SARD beats none of them" in readme
     tests = {(task, baseline): (final, area) for task, baseline, final, area in comparisons(runs)}
     verdicts = {key: (final.verdict(), area.verdict()) for key, (final, area) in tests.items()}
     assert verdicts == {
-        ("LocomotionFlat", "transform2act"): ("cannot tell", "lower"),
+        ("LocomotionFlat", "transform2act"): ("cannot tell", "cannot tell"),
         ("LocomotionFlat", "handcrafted-ant"): ("lower", "lower"),
         ("LocomotionFlat", "fixed:H_{2,0}"): ("cannot tell", "cannot tell"),
         ("PointNav", "transform2act"): ("cannot tell", "cannot tell"),
         ("PointNav", "handcrafted-ant"): ("lower", "lower"),
         ("PointNav", "fixed:H_{2,0}"): ("cannot tell", "cannot tell")}
     p = {key: (round(final.p, 3), round(area.p, 3)) for key, (final, area) in tests.items()}
-    assert p["LocomotionFlat", "transform2act"] == (0.616, 0.003) and "p = 0.62" in doc and "(p = 0.003)" in doc
-    assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.070, 0.065) and "(p = 0.070 and 0.065)" in doc
-    assert p["PointNav", "transform2act"] == (0.135, 0.079) and "p = 0.135 on the final return, 0.079" in doc
-    assert min(p["PointNav", "fixed:H_{2,0}"]) >= 0.16 and "p ≥ 0.16 on both measures" in doc
-    assert max(p["LocomotionFlat", "handcrafted-ant"] + p["PointNav", "handcrafted-ant"]) < 0.02
-    stage1 = {(t, b): f for t, b, f, _ in comparisons(load_runs([RESULTS / "runs"], until=STAGES[0]))}
-    assert round(stage1["LocomotionFlat", "transform2act"].p, 3) == 0.007 and "it was below it at p = 0.007" in doc
-    searches = [search_summary(r) for r in runs if r.method == "sard"]
-    assert {min(len(r.metrics) for r in runs if r.method == "sard"), max(len(r.metrics) for r in runs
-                                                                          if r.method == "sard")} == {53, 55}
-    assert (min(s.points for s in searches), max(s.points for s in searches)) == (25, 31)
-    assert (min(s.switches for s in searches), max(s.switches for s in searches)) == (26, 32)
-    held = [max(count for _, count in s.held) for s in searches]
-    assert (min(held), max(held)) == (12, 26)
+    assert p["LocomotionFlat", "transform2act"] == (0.911, 0.160)
+    assert "(p = 0.91 on the final return, 0.16 on the curve area)" in doc
+    assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.128, 0.055) and "(p = 0.128 and\n    0.055)" in doc
+    assert round(tests["LocomotionFlat", "fixed:H_{2,0}"][0].diff) == -42 and "ahead by 42" in doc
+    assert min(p["PointNav", "transform2act"] + p["PointNav", "fixed:H_{2,0}"]) >= 0.20
+    assert "can tell neither apart (p ≥ 0.20 on both measures)" in doc
+    assert max(p["LocomotionFlat", "handcrafted-ant"] + p["PointNav", "handcrafted-ant"]) < 0.005
+    assert "(p < 0.005 on both measures)" in doc
+    earlier = {steps: {(t, b): (f, a) for t, b, f, a in comparisons(load_runs([RESULTS / "runs"], until=steps))}
+               for steps in STAGES[:2]}
+    assert round(earlier[STAGES[0]]["LocomotionFlat", "transform2act"][0].p, 3) == 0.007
+    assert earlier[STAGES[0]]["LocomotionFlat", "transform2act"][1].verdict() == "lower"
+    assert round(earlier[STAGES[1]]["LocomotionFlat", "transform2act"][1].p, 3) == 0.003
+    assert "(p = 0.007 on the final return), and at stage 2a still on the curve area (p = 0.003)" in doc
+    searches = [(r, search_summary(r)) for r in runs if r.method == "sard"]
+    assert (min(len(r.metrics) for r, _ in searches), max(len(r.metrics) for r, _ in searches)) == (100, 105)
+    assert (min(s.switches for _, s in searches), max(s.switches for _, s in searches)) == (28, 55)
+    assert "In 100 to 105 iterations the six SARD runs switched 28 to 55 times" in doc
     assert len(list(runs[0].config.space().points)) == 40
-    assert "In 53 to 55 iterations each SARD run tried 25 to 31 of the 40 points" in doc
-    assert "switched 26 to 32 times, but each held one point for 12 to 26 iterations" in doc
-    finals = [s.final.name for s in searches]
-    assert len(set(finals)) == 6 and "H_4" not in finals and "H_{2,0}" not in finals
+    whole = [s for _, s in searches if s.points == 40]
+    rest = [s for _, s in searches if s.points < 40]
+    assert len(whole) == 3 and (min(s.points for s in rest), max(s.points for s in rest)) == (25, 28)
+    assert "three of them\n  tried all 40 points of the K = 3 space, the others 25 to 28" in doc
+    held = [max(count for _, count in s.held) for _, s in searches]
+    assert (min(held), max(held)) == (23, 77) and "Each held one point for 23 to 77 iterations" in doc
+    assert (min(s.settled_at for s in whole), max(s.settled_at for s in whole)) == (81, 102)
+    assert (min(s.settled_at for s in rest), max(s.settled_at for s in rest)) == (33, 61)
+    assert "settled late (at iterations 81 to 102), the\n  other three by iteration 33 to 61" in doc
+    finals = [s.final.name for _, s in searches]
+    assert "H_4" not in finals and "H_{2,0}" not in finals and len(set(finals)) == 5
+    assert finals.count("H_2->H_1@1/3") == 2 and "two\n  ended on the same point (`H_2->H_1@1/3`)" in doc
     cells = {(m, t, steps): c for steps in STAGES
              for (m, t), c in summary_table(load_runs([RESULTS / "runs"], until=steps)).items()}
-    for method in ("sard", "transform2act", "fixed:H_{2,0}"):  # the means the prose cites
-        assert f"({cells[method, 'LocomotionFlat', STAGES[-1]].mean:.1f} ± " in doc
-        assert f"({cells[method, 'PointNav', STAGES[-1]].mean:.1f} ± " in doc
-        assert f"{cells[method, 'LocomotionFlat', STAGES[0]].mean:.1f} to " in doc
-        assert f"{cells[method, 'PointNav', STAGES[0]].mean:.1f} to " in doc
-    for task in ("PointNav", "LocomotionFlat"):  # SARD's relative gain is the largest, its absolute one is not
-        gain = {m: (cells[m, task, STAGES[-1]].mean, cells[m, task, STAGES[0]].mean) for m in
-                ("sard", "transform2act", "fixed:H_{2,0}", "handcrafted-ant")}
-        assert max(gain, key=lambda m: gain[m][0] / gain[m][1]) == "sard"
-        assert all(gain[m][0] - gain[m][1] >= gain["sard"][0] - gain["sard"][1] for m in ("fixed:H_{2,0}",
-                                                                                          "handcrafted-ant"))
-    assert "SARD gained the most relative to where it started" in doc and "did not shrink" in doc
+    for method in ("sard", "transform2act", "fixed:H_{2,0}"):  # the means the prose cites, and the gains
+        for task in ("LocomotionFlat", "PointNav"):
+            last, before = cells[method, task, STAGES[-1]], cells[method, task, STAGES[1]]
+            assert f"({last.mean:.1f} ± {last.std:.1f})" in doc, (method, task)
+            assert f"{before.mean:.1f} to {last.mean:.1f}" in doc, (method, task)
+    gains = {(m, t): cells[m, t, STAGES[-1]].mean / cells[m, t, STAGES[1]].mean
+             for m in ("sard", "transform2act", "fixed:H_{2,0}", "handcrafted-ant") for t in ("LocomotionFlat",
+                                                                                              "PointNav")}
+    assert all(1.8 < g < 2.7 for g in gains.values()) and "every method roughly doubled its final return" in doc
+    assert [f"{gains[m, t]:.1f}" for m in ("sard", "transform2act", "fixed:H_{2,0}")
+            for t in ("LocomotionFlat", "PointNav")] == ["2.0", "1.9", "1.9", "2.6", "2.0", "2.2"]
+    assert "SARD's rose 2.0 times on\n  LocomotionFlat" in doc and "1.9 times on PointNav" in doc
+    assert "Transform2Act's 1.9 and 2.6 times" in doc and "`H_{2,0}`'s 2.0 and 2.2 times" in doc
     for task in ("PointNav", "LocomotionFlat"):  # beside the paper: SARD's mean over Transform2Act's
         ratio = cells["sard", task, STAGES[-1]].mean / cells["transform2act", task, STAGES[-1]].mean
-        assert f"| {ratio:.2f} (p = " in doc
-    early = [search_summary(r) for r in load_runs([RESULTS / "runs"], until=STAGES[0]) if r.method == "sard"]
-    assert max(count for s in early for _, count in s.held) == 5 and "more than 5 iterations" in doc
+        final = tests[task, "transform2act"][0]
+        assert f"| {ratio:.2f} (p = {final.p:.3f}) |" in doc or f"| {ratio:.2f} (p = {final.p:.2f}) |" in doc
+    assert "this grid's 1,048,576 steps per run are 2.1% of the paper's 50M" in doc
+    assert round(50_000_000 / STAGES[-1]) == 48 and "measured at 48 times this budget" in doc
 
 
 def test_the_planar_conclusions_are_those_of_the_committed_runs():

@@ -12,68 +12,58 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.721227">
+    <body name="torso" pos="0 0 0.830405">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
         <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0323218 0.361894" pos="-0.160581 0 -0.0802903" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.035554 0.361894" pos="-0.160581 0 -0.0802903" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.484268 0 -0.242134">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0446194 0.252606" pos="-0.0879101 0 -0.043955" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0490813 0.252606" pos="-0.0879101 0 -0.043955" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="-0.313848 0 -0.156924">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0447823 0.116434" pos="-0.0506315 0 -0.0253157" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0492605 0.116434" pos="-0.0506315 0 -0.0253157" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <geom name="limb_geom_0" size="0.0327269 0.277486" pos="-0.220508 0 -0.110254" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0359996 0.277486" pos="-0.220508 0 -0.110254" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.468699 0 -0.234349">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.096476 0.321097" pos="0.144633 0 -0.0723165" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.106124 0.321097" pos="0.144633 0 -0.0723165" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.431831 0 -0.215916">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0300545 0.244166" pos="0.0817833 0 -0.0408916" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0330599 0.244166" pos="0.0817833 0 -0.0408916" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
         <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0527686 0.271028" pos="0 0.142097 -0.0710483" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0580454 0.271028" pos="0 0.142097 -0.0710483" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0 0.384511 -0.192256">
+        <geom name="limb_geom_1" size="0.0311217 0.291244" pos="0 0.213473 -0.106737" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0342339 0.291244" pos="0 0.213473 -0.106737" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0 0.47397 -0.236985">
           <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0587976 0.166577" pos="0 0.022101 -0.0110505" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0646773 0.166577" pos="0 0.022101 -0.0110505" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0 0.171092 -0.0855461">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0454207 0.240711" pos="0 0.0735563 -0.0367782" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0499628 0.240711" pos="0 0.0735563 -0.0367782" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
+          <geom name="limb_geom_1_0" size="0.0362708 0.300573" pos="0 0.210346 -0.105173" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0398978 0.300573" pos="0 0.210346 -0.105173" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
         <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0323218 0.361894" pos="0.160581 0 -0.0802903" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.035554 0.361894" pos="0.160581 0 -0.0802903" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.484268 0 -0.242134">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0446194 0.252606" pos="0.0879101 0 -0.043955" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0490813 0.252606" pos="0.0879101 0 -0.043955" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="0.313848 0 -0.156924">
-            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0447823 0.116434" pos="0.0506315 0 -0.0253157" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.0492605 0.116434" pos="0.0506315 0 -0.0253157" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <geom name="limb_geom_2" size="0.0327269 0.277486" pos="0.220508 0 -0.110254" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0359996 0.277486" pos="0.220508 0 -0.110254" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.468699 0 -0.234349">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.096476 0.321097" pos="-0.144633 0 -0.0723165" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.106124 0.321097" pos="-0.144633 0 -0.0723165" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.431831 0 -0.215916">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0300545 0.244166" pos="-0.0817833 0 -0.0408916" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0330599 0.244166" pos="-0.0817833 0 -0.0408916" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
         <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0527686 0.271028" pos="0 -0.142097 -0.0710483" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0580454 0.271028" pos="0 -0.142097 -0.0710483" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0 -0.384511 -0.192256">
+        <geom name="limb_geom_3" size="0.0311217 0.291244" pos="0 -0.213473 -0.106737" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0342339 0.291244" pos="0 -0.213473 -0.106737" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0 -0.47397 -0.236985">
           <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0587976 0.166577" pos="0 -0.022101 -0.0110505" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0646773 0.166577" pos="0 -0.022101 -0.0110505" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0 -0.171092 -0.0855461">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0454207 0.240711" pos="0 -0.0735563 -0.0367782" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0499628 0.240711" pos="0 -0.0735563 -0.0367782" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
+          <geom name="limb_geom_3_0" size="0.0362708 0.300573" pos="0 -0.210346 -0.105173" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0398978 0.300573" pos="0 -0.210346 -0.105173" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
     </body>
@@ -89,24 +79,20 @@
     <exclude body1="limb_2" body2="limb_2_0"/>
     <exclude body1="limb_3" body2="limb_3_0"/>
     <exclude body1="limb_0_0" body2="limb_0_0_0"/>
-    <exclude body1="limb_1_0" body2="limb_1_0_0"/>
     <exclude body1="limb_2_0" body2="limb_2_0_0"/>
-    <exclude body1="limb_3_0" body2="limb_3_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="396.371"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="390.558"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="396.371"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="390.558"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="384.291"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="335.618"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="384.291"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="335.618"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="354.785"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="372.5"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="354.785"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="372.5"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="378.74"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="215.893"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="378.74"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="215.893"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="398.132"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="213.455"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="398.132"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="213.455"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="27.6904"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="27.6904"/>
   </actuator>
 
   <sensor>
@@ -119,9 +105,7 @@
     <touch site="touch_site_2_0" name="touch_2_0"/>
     <touch site="touch_site_3_0" name="touch_3_0"/>
     <touch site="touch_site_0_0_0" name="touch_0_0_0"/>
-    <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
     <touch site="touch_site_2_0_0" name="touch_2_0_0"/>
-    <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>
     <velocimeter site="imu" name="torso_vel"/>

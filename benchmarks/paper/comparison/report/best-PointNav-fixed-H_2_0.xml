@@ -12,58 +12,58 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.593606">
+    <body name="torso" pos="0 0 0.639947">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
         <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0403444 0.221957" pos="0.0647807 0 -0.0323904" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0443788 0.221957" pos="0.0647807 0 -0.0323904" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="0.263305 0 -0.131653">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0466765 0.0924909" pos="-0.0481747 0 0.0240873" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0513442 0.0924909" pos="-0.0481747 0 0.0240873" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.0345517 0 -0.0172759">
+        <geom name="limb_geom_0" size="0.0458127 0.252156" pos="0.166887 0 -0.0834437" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.050394 0.252156" pos="0.166887 0 -0.0834437" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="0.392423 0 -0.196211">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0844 0.136005" pos="0.0139203 0 0.00696015" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.09284 0.136005" pos="0.0139203 0 0.00696015" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="-0.107727 0 -0.0538633">
             <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0775029 0.0826821" pos="0.0645204 0 0.0322602" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0852532 0.0826821" pos="0.0645204 0 0.0322602" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_0_0_0" size="0.0683843 0.144063" pos="-0.0969407 0 -0.0484703" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0752228 0.144063" pos="-0.0969407 0 -0.0484703" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
         <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0904019 0.323019" pos="0 -0.122393 -0.0611963" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0994421 0.323019" pos="0 -0.122393 -0.0611963" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0 -0.41131 -0.205655">
+        <geom name="limb_geom_1" size="0.0376893 0.365639" pos="0 -0.154012 -0.0770061" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0414582 0.365639" pos="0 -0.154012 -0.0770061" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0 -0.48105 -0.240525">
           <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0775294 0.212176" pos="0 -0.0310664 -0.0155332" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0852823 0.212176" pos="0 -0.0310664 -0.0155332" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_1_0" size="0.0438481 0.252995" pos="0 -0.0848615 -0.0424307" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0482329 0.252995" pos="0 -0.0848615 -0.0424307" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
         <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0403444 0.221957" pos="-0.0647807 0 -0.0323904" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0443788 0.221957" pos="-0.0647807 0 -0.0323904" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="-0.263305 0 -0.131653">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0466765 0.0924909" pos="0.0481747 0 0.0240873" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0513442 0.0924909" pos="0.0481747 0 0.0240873" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.0345517 0 -0.0172759">
+        <geom name="limb_geom_2" size="0.0458127 0.252156" pos="-0.166887 0 -0.0834437" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.050394 0.252156" pos="-0.166887 0 -0.0834437" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="-0.392423 0 -0.196211">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0844 0.136005" pos="-0.0139203 0 0.00696015" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.09284 0.136005" pos="-0.0139203 0 0.00696015" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="0.107727 0 -0.0538633">
             <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0775029 0.0826821" pos="-0.0645204 0 0.0322602" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.0852532 0.0826821" pos="-0.0645204 0 0.0322602" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_2_0_0" size="0.0683843 0.144063" pos="0.0969407 0 -0.0484703" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0752228 0.144063" pos="0.0969407 0 -0.0484703" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
         <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0904019 0.323019" pos="0 0.122393 -0.0611963" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0994421 0.323019" pos="0 0.122393 -0.0611963" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0 0.41131 -0.205655">
+        <geom name="limb_geom_3" size="0.0376893 0.365639" pos="0 0.154012 -0.0770061" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0414582 0.365639" pos="0 0.154012 -0.0770061" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0 0.48105 -0.240525">
           <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0775294 0.212176" pos="0 0.0310664 -0.0155332" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0852823 0.212176" pos="0 0.0310664 -0.0155332" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_3_0" size="0.0438481 0.252995" pos="0 0.0848615 -0.0424307" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0482329 0.252995" pos="0 0.0848615 -0.0424307" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
     </body>
@@ -83,16 +83,16 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="261.382"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="381.811"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="261.382"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="381.811"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="181.388"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="165.918"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="181.388"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="165.918"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="174.34"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="174.34"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="161.307"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="385.826"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="161.307"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="385.826"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="389.768"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="218.692"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="389.768"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="218.692"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="138.986"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="138.986"/>
   </actuator>
 
   <sensor>

@@ -12,58 +12,58 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.857775">
+    <body name="torso" pos="0 0 0.830405">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
         <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0320904 0.29762" pos="-0.202566 0 -0.101283" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0352994 0.29762" pos="-0.202566 0 -0.101283" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.468765 0 -0.234383">
+        <geom name="limb_geom_0" size="0.0327269 0.277486" pos="-0.220508 0 -0.110254" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0359996 0.277486" pos="-0.220508 0 -0.110254" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.468699 0 -0.234349">
           <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0856184 0.300132" pos="0.199522 0 -0.099761" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0941802 0.300132" pos="0.199522 0 -0.099761" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.467968 0 -0.233984">
+          <geom name="limb_geom_0_0" size="0.096476 0.321097" pos="0.144633 0 -0.0723165" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.106124 0.321097" pos="0.144633 0 -0.0723165" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.431831 0 -0.215916">
             <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.091386 0.124618" pos="0.0845822 0 -0.0422911" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.100525 0.124618" pos="0.0845822 0 -0.0422911" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_0_0_0" size="0.0300545 0.244166" pos="0.0817833 0 -0.0408916" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0330599 0.244166" pos="0.0817833 0 -0.0408916" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
         <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0483559 0.154247" pos="0 0.0666987 -0.0333494" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0531914 0.154247" pos="0 0.0666987 -0.0333494" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0 0.204661 -0.102331">
+        <geom name="limb_geom_1" size="0.0311217 0.291244" pos="0 0.213473 -0.106737" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0342339 0.291244" pos="0 0.213473 -0.106737" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0 0.47397 -0.236985">
           <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0700825 0.308033" pos="0 0.158042 -0.0790211" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0770907 0.308033" pos="0 0.158042 -0.0790211" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_1_0" size="0.0362708 0.300573" pos="0 0.210346 -0.105173" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0398978 0.300573" pos="0 0.210346 -0.105173" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
         <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0320904 0.29762" pos="0.202566 0 -0.101283" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0352994 0.29762" pos="0.202566 0 -0.101283" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.468765 0 -0.234383">
+        <geom name="limb_geom_2" size="0.0327269 0.277486" pos="0.220508 0 -0.110254" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0359996 0.277486" pos="0.220508 0 -0.110254" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.468699 0 -0.234349">
           <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0856184 0.300132" pos="-0.199522 0 -0.099761" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0941802 0.300132" pos="-0.199522 0 -0.099761" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.467968 0 -0.233984">
+          <geom name="limb_geom_2_0" size="0.096476 0.321097" pos="-0.144633 0 -0.0723165" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.106124 0.321097" pos="-0.144633 0 -0.0723165" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.431831 0 -0.215916">
             <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.091386 0.124618" pos="-0.0845822 0 -0.0422911" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.100525 0.124618" pos="-0.0845822 0 -0.0422911" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_2_0_0" size="0.0300545 0.244166" pos="-0.0817833 0 -0.0408916" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0330599 0.244166" pos="-0.0817833 0 -0.0408916" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
         <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0483559 0.154247" pos="0 -0.0666987 -0.0333494" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0531914 0.154247" pos="0 -0.0666987 -0.0333494" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0 -0.204661 -0.102331">
+        <geom name="limb_geom_3" size="0.0311217 0.291244" pos="0 -0.213473 -0.106737" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0342339 0.291244" pos="0 -0.213473 -0.106737" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0 -0.47397 -0.236985">
           <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0700825 0.308033" pos="0 -0.158042 -0.0790211" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0770907 0.308033" pos="0 -0.158042 -0.0790211" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_3_0" size="0.0362708 0.300573" pos="0 -0.210346 -0.105173" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0398978 0.300573" pos="0 -0.210346 -0.105173" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
     </body>
@@ -83,16 +83,16 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="369.496"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="368.683"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="369.496"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="368.683"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="315.329"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="370.543"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="315.329"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="370.543"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="135.566"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="135.566"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="378.74"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="215.893"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="378.74"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="215.893"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="398.132"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="213.455"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="398.132"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="213.455"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="27.6904"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="27.6904"/>
   </actuator>
 
   <sensor>

@@ -12,57 +12,67 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.869023">
+    <body name="torso" pos="0 0 0.955777">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
         <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0557012 0.327022" pos="0.166125 0 -0.0830624" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0612714 0.327022" pos="0.166125 0 -0.0830624" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="0.458623 0 -0.229311">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0673081 0.176659" pos="-0.0442724 0 -0.0221362" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0740389 0.176659" pos="-0.0442724 0 -0.0221362" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <geom name="limb_geom_0" size="0.0316133 0.323842" pos="0.176202 0 -0.0881012" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0347746 0.323842" pos="0.176202 0 -0.0881012" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="0.465855 0 -0.232928">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0328494 0.316786" pos="0.126663 0 -0.0633317" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0361343 0.316786" pos="0.126663 0 -0.0633317" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.410006 0 -0.205003">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0458241 0.30822" pos="0.114357 0 -0.0571783" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0504065 0.30822" pos="0.114357 0 -0.0571783" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
         <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0408108 0.347895" pos="0 -0.179172 -0.0895861" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0448919 0.347895" pos="0 -0.179172 -0.0895861" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0 -0.490339 -0.24517">
+        <geom name="limb_geom_1" size="0.0421338 0.369036" pos="0 -0.166506 -0.0832532" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0463472 0.369036" pos="0 -0.166506 -0.0832532" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0 -0.496582 -0.248291">
           <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0543488 0.291398" pos="0 -0.226107 -0.113054" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0597837 0.291398" pos="0 -0.226107 -0.113054" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0 -0.486741 -0.243371">
+          <geom name="limb_geom_1_0" size="0.0555881 0.308264" pos="0 -0.222949 -0.111475" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0611469 0.308264" pos="0 -0.222949 -0.111475" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="0 -0.498669 -0.249334">
             <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0371228 0.245081" pos="0 -0.0675133 -0.0337566" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0408351 0.245081" pos="0 -0.0675133 -0.0337566" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_1_0_0" size="0.099816 0.202831" pos="0 -0.135254 -0.067627" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.109798 0.202831" pos="0 -0.135254 -0.067627" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
         <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0557012 0.327022" pos="-0.166125 0 -0.0830624" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0612714 0.327022" pos="-0.166125 0 -0.0830624" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="-0.458623 0 -0.229311">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0673081 0.176659" pos="0.0442724 0 -0.0221362" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0740389 0.176659" pos="0.0442724 0 -0.0221362" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <geom name="limb_geom_2" size="0.0316133 0.323842" pos="-0.176202 0 -0.0881012" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0347746 0.323842" pos="-0.176202 0 -0.0881012" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="-0.465855 0 -0.232928">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0328494 0.316786" pos="-0.126663 0 -0.0633317" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0361343 0.316786" pos="-0.126663 0 -0.0633317" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.410006 0 -0.205003">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0458241 0.30822" pos="-0.114357 0 -0.0571783" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0504065 0.30822" pos="-0.114357 0 -0.0571783" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
         <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0408108 0.347895" pos="0 0.179172 -0.0895861" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0448919 0.347895" pos="0 0.179172 -0.0895861" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0 0.490339 -0.24517">
+        <geom name="limb_geom_3" size="0.0421338 0.369036" pos="0 0.166506 -0.0832532" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0463472 0.369036" pos="0 0.166506 -0.0832532" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0 0.496582 -0.248291">
           <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0543488 0.291398" pos="0 0.226107 -0.113054" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0597837 0.291398" pos="0 0.226107 -0.113054" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0 0.486741 -0.243371">
+          <geom name="limb_geom_3_0" size="0.0555881 0.308264" pos="0 0.222949 -0.111475" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0611469 0.308264" pos="0 0.222949 -0.111475" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="0 0.498669 -0.249334">
             <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0371228 0.245081" pos="0 0.0675133 -0.0337566" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0408351 0.245081" pos="0 0.0675133 -0.0337566" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_3_0_0" size="0.099816 0.202831" pos="0 0.135254 -0.067627" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.109798 0.202831" pos="0 0.135254 -0.067627" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
@@ -78,21 +88,25 @@
     <exclude body1="limb_1" body2="limb_1_0"/>
     <exclude body1="limb_2" body2="limb_2_0"/>
     <exclude body1="limb_3" body2="limb_3_0"/>
+    <exclude body1="limb_0_0" body2="limb_0_0_0"/>
     <exclude body1="limb_1_0" body2="limb_1_0_0"/>
+    <exclude body1="limb_2_0" body2="limb_2_0_0"/>
     <exclude body1="limb_3_0" body2="limb_3_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="157.181"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="386.25"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="157.181"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="386.25"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="378.639"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="339.604"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="378.639"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="339.604"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="271.777"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="271.777"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="316.49"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="392.831"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="316.49"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="392.831"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="85.7069"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="396.687"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="85.7069"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="396.687"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="280.852"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="392.739"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="280.852"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="392.739"/>
   </actuator>
 
   <sensor>
@@ -104,7 +118,9 @@
     <touch site="touch_site_1_0" name="touch_1_0"/>
     <touch site="touch_site_2_0" name="touch_2_0"/>
     <touch site="touch_site_3_0" name="touch_3_0"/>
+    <touch site="touch_site_0_0_0" name="touch_0_0_0"/>
     <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
+    <touch site="touch_site_2_0_0" name="touch_2_0_0"/>
     <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>

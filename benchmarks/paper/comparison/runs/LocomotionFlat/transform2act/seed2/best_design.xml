@@ -12,58 +12,63 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.85829">
+    <body name="torso" pos="0 0 1.04759">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.628588 -0.777738 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0971951 0.327362" pos="-0.158067 -0.127754 -0.10162" quat="0.850651 -0.330468 0.408881 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.106915 0.327362" pos="-0.158067 -0.127754 -0.10162" quat="0.850651 -0.330468 0.408881 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.38579 -0.311806 -0.248021">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.203401 -0.979096 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0521986 0.34533" pos="-0.174709 -0.0362947 -0.0892196" quat="0.850651 -0.106934 0.514741 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0574184 0.34533" pos="-0.174709 -0.0362947 -0.0892196" quat="0.850651 -0.106934 0.514741 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="-0.477125 -0.0991196 -0.243656">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.121344 -0.99261 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0733029 0.130423" pos="-0.0694502 0.00849012 -0.0349836" quat="0.850651 0.0637944 0.521846 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0806332 0.130423" pos="-0.0694502 0.00849012 -0.0349836" quat="0.850651 0.0637944 0.521846 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.735582 -0.677435 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.0996328 0.31533" pos="-0.14173 -0.153895 -0.104608" quat="0.850651 -0.386719 0.356149 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.109596 0.31533" pos="-0.14173 -0.153895 -0.104608" quat="0.850651 -0.386719 0.356149 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.332794 -0.361359 -0.245628">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.567127 -0.82363 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0404027 0.296715" pos="-0.192932 -0.132847 -0.117123" quat="0.850651 -0.298156 0.433008 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.044443 0.296715" pos="-0.192932 -0.132847 -0.117123" quat="0.850651 -0.298156 0.433008 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="-0.411515 -0.283357 -0.249818">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.278527 -0.960428 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.033703 0.344428" pos="-0.175465 0.0508852 -0.0913471" quat="0.850651 0.14643 0.504927 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0370733 0.344428" pos="-0.175465 0.0508852 -0.0913471" quat="0.850651 0.14643 0.504927 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.973759 0.227583 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0800066 0.330899" pos="0.040503 0.1733 -0.0889849" quat="0.850651 0.511935 -0.119648 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0880073 0.330899" pos="0.040503 0.1733 -0.0889849" quat="0.850651 0.511935 -0.119648 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0.10786 0.461499 -0.236968">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.259112 -0.965847 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0880169 0.27582" pos="-0.142576 0.0382494 -0.0738085" quat="0.850651 0.136223 0.507776 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0968186 0.27582" pos="-0.142576 0.0382494 -0.0738085" quat="0.850651 0.136223 0.507776 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="-0.380851 0.102173 -0.197159">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.439282 -0.898349 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0647874 0.227559" pos="-0.0418197 0.0204494 -0.0232759" quat="0.850651 0.230944 0.47229 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0712661 0.227559" pos="-0.0418197 0.0204494 -0.0232759" quat="0.850651 0.230944 0.47229 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.378358 0.925659 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0955945 0.339101" pos="0.179567 0.0733973 -0.0969944" quat="0.850651 0.198915 -0.486648 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.105154 0.339101" pos="0.179567 0.0733973 -0.0969944" quat="0.850651 0.198915 -0.486648 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.460321 0.188154 -0.248645">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.972305 -0.233716 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0854536 0.369478" pos="-0.039538 0.164486 -0.0845856" quat="0.850651 0.511171 0.122872 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0939989 0.369478" pos="-0.039538 0.164486 -0.0845856" quat="0.850651 0.511171 0.122872 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="-0.116775 0.485805 -0.249821">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.160957 -0.986961 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.099411 0.367504" pos="-0.168495 0.0274786 -0.0853603" quat="0.850651 0.0846199 0.518876 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.109352 0.367504" pos="-0.168495 0.0274786 -0.0853603" quat="0.850651 0.0846199 0.518876 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.612841 0.790206 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0500701 0.215353" pos="0.0844919 -0.0655274 -0.053462" quat="0.850651 -0.32219 -0.415436 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0550771 0.215353" pos="0.0844919 -0.0655274 -0.053462" quat="0.850651 -0.32219 -0.415436 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.236699 -0.183571 -0.149771">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.672753 -0.739867 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0842632 0.231837" pos="-0.0786219 0.07149 -0.0531325" quat="0.850651 0.353687 0.388971 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0926896 0.231837" pos="-0.0786219 0.07149 -0.0531325" quat="0.850651 0.353687 0.388971 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.315391 0.948962 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.0890416 0.353514" pos="0.163998 -0.0545054 -0.0864092" quat="0.850651 -0.165811 -0.498899 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0979457 0.353514" pos="0.163998 -0.0545054 -0.0864092" quat="0.850651 -0.165811 -0.498899 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.464053 -0.15423 -0.244506">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.873662 -0.486533 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0303605 0.178779" pos="-0.0258443 0.0464083 -0.0265596" quat="0.850651 0.459311 0.255786 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0333965 0.178779" pos="-0.0258443 0.0464083 -0.0265596" quat="0.850651 0.459311 0.255786 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.61279 0.790246 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0644535 0.333121" pos="0.120756 0.0936395 -0.0764042" quat="0.850651 0.322163 -0.415457 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0708989 0.333121" pos="0.120756 0.0936395 -0.0764042" quat="0.850651 0.322163 -0.415457 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0.356212 0.276222 -0.22538">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.171111 -0.985252 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0833348 0.240332" pos="-0.162148 -0.0281607 -0.0822876" quat="0.850651 -0.0899586 0.517977 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0916682 0.240332" pos="-0.162148 -0.0281607 -0.0822876" quat="0.850651 -0.0899586 0.517977 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.72444 0.689338 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0895456 0.369747" pos="0.115944 0.121848 -0.084098" quat="0.850651 0.380861 -0.362406 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0985001 0.369747" pos="0.115944 0.121848 -0.084098" quat="0.850651 0.380861 -0.362406 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0.343916 0.361429 -0.249454">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.257107 -0.966383 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0847762 0.294046" pos="-0.222618 -0.0592277 -0.115181" quat="0.850651 -0.135169 0.508058 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0932538 0.294046" pos="-0.222618 -0.0592277 -0.115181" quat="0.850651 -0.135169 0.508058 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="-0.47678 -0.126848 -0.246683">
+            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.341443 -0.939902 0" limited="true"/>
+            <geom name="limb_geom_3_0_0" size="0.0789295 0.246241" pos="-0.177727 0.0645637 -0.0945453" quat="0.850651 0.179507 0.494136 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.0868225 0.246241" pos="-0.177727 0.0645637 -0.0945453" quat="0.850651 0.179507 0.494136 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
     </body>
@@ -80,19 +85,21 @@
     <exclude body1="limb_3" body2="limb_3_0"/>
     <exclude body1="limb_0_0" body2="limb_0_0_0"/>
     <exclude body1="limb_1_0" body2="limb_1_0_0"/>
+    <exclude body1="limb_3_0" body2="limb_3_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="199.474"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="180.954"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="120.837"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="248.424"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="356.48"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="71.1527"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="231.443"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="350.711"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="348.153"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="93.1677"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="314.342"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="204.019"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="53.4911"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="399.672"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="392.115"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="169.162"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="361.911"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="294.522"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="377.818"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="40.3144"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="316.804"/>
   </actuator>
 
   <sensor>
@@ -106,6 +113,7 @@
     <touch site="touch_site_3_0" name="touch_3_0"/>
     <touch site="touch_site_0_0_0" name="touch_0_0_0"/>
     <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
+    <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>
     <velocimeter site="imu" name="torso_vel"/>

@@ -12,57 +12,67 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.643311">
+    <body name="torso" pos="0 0 0.690759">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
         <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0716565 0.231587" pos="-0.17965 0 -0.089825" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0788222 0.231587" pos="-0.17965 0 -0.089825" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.386787 0 -0.193394">
+        <geom name="limb_geom_0" size="0.0365472 0.322838" pos="-0.147836 0 -0.0739178" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0402019 0.322838" pos="-0.147836 0 -0.0739178" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.436591 0 -0.218295">
           <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0628349 0.206367" pos="-0.127352 0 -0.063676" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0691183 0.206367" pos="-0.127352 0 -0.063676" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_0_0" size="0.0684773 0.288671" pos="-0.145006 0 -0.0725028" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.075325 0.288671" pos="-0.145006 0 -0.0725028" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="-0.403201 0 -0.2016">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0356939 0.0873816" pos="0.00781732 0 0.00390866" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0392633 0.0873816" pos="0.00781732 0 0.00390866" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0707259 0.278544" pos="0 -0.147837 -0.0739185" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0777985 0.278544" pos="0 -0.147837 -0.0739185" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0 -0.396974 -0.198487">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0855926 0.180315" pos="0 0.085029 -0.0425145" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0941519 0.180315" pos="0 0.085029 -0.0425145" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0 0.246307 -0.123154">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0707602 0.142754" pos="0 0.025863 0.0129315" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0778363 0.142754" pos="0 0.025863 0.0129315" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0583634 0.195088" pos="0 0.0111073 -0.00555363" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0641998 0.195088" pos="0 0.0111073 -0.00555363" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0 0.185599 -0.0927997">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0811406 0.089751" pos="0 0.0118727 0.00593635" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0892547 0.089751" pos="0 0.0118727 0.00593635" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="0 -0.0684031 -0.0342015">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.0854684 0.0792947" pos="0 -0.0629 0.03145" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.0940153 0.0792947" pos="0 -0.0629 0.03145" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
         <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0716565 0.231587" pos="0.17965 0 -0.089825" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0788222 0.231587" pos="0.17965 0 -0.089825" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.386787 0 -0.193394">
+        <geom name="limb_geom_2" size="0.0365472 0.322838" pos="0.147836 0 -0.0739178" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0402019 0.322838" pos="0.147836 0 -0.0739178" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.436591 0 -0.218295">
           <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0628349 0.206367" pos="0.127352 0 -0.063676" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0691183 0.206367" pos="0.127352 0 -0.063676" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_2_0" size="0.0684773 0.288671" pos="0.145006 0 -0.0725028" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.075325 0.288671" pos="0.145006 0 -0.0725028" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="0.403201 0 -0.2016">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0356939 0.0873816" pos="-0.00781732 0 0.00390866" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0392633 0.0873816" pos="-0.00781732 0 0.00390866" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0707259 0.278544" pos="0 0.147837 -0.0739185" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0777985 0.278544" pos="0 0.147837 -0.0739185" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0 0.396974 -0.198487">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0855926 0.180315" pos="0 -0.085029 -0.0425145" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0941519 0.180315" pos="0 -0.085029 -0.0425145" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0 -0.246307 -0.123154">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0707602 0.142754" pos="0 -0.025863 0.0129315" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0778363 0.142754" pos="0 -0.025863 0.0129315" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0583634 0.195088" pos="0 -0.0111073 -0.00555363" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0641998 0.195088" pos="0 -0.0111073 -0.00555363" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0 -0.185599 -0.0927997">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0811406 0.089751" pos="0 -0.0118727 0.00593635" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0892547 0.089751" pos="0 -0.0118727 0.00593635" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="0 0.0684031 -0.0342015">
+            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
+            <geom name="limb_geom_3_0_0" size="0.0854684 0.0792947" pos="0 0.0629 0.03145" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.0940153 0.0792947" pos="0 0.0629 0.03145" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
@@ -78,21 +88,25 @@
     <exclude body1="limb_1" body2="limb_1_0"/>
     <exclude body1="limb_2" body2="limb_2_0"/>
     <exclude body1="limb_3" body2="limb_3_0"/>
+    <exclude body1="limb_0_0" body2="limb_0_0_0"/>
     <exclude body1="limb_1_0" body2="limb_1_0_0"/>
+    <exclude body1="limb_2_0" body2="limb_2_0_0"/>
     <exclude body1="limb_3_0" body2="limb_3_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="361.283"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="378.334"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="361.283"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="378.334"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="88.4661"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="286.253"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="88.4661"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="286.253"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="177.143"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="177.143"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="391.796"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="269.755"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="391.796"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="269.755"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="197.716"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="334.542"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="197.716"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="334.542"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="95.3279"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="353.47"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="95.3279"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="353.47"/>
   </actuator>
 
   <sensor>
@@ -104,7 +118,9 @@
     <touch site="touch_site_1_0" name="touch_1_0"/>
     <touch site="touch_site_2_0" name="touch_2_0"/>
     <touch site="touch_site_3_0" name="touch_3_0"/>
+    <touch site="touch_site_0_0_0" name="touch_0_0_0"/>
     <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
+    <touch site="touch_site_2_0_0" name="touch_2_0_0"/>
     <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>

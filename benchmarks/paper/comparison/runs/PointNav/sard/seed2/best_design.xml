@@ -12,58 +12,48 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.674938">
+    <body name="torso" pos="0 0 0.649401">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0497571 0.335746" pos="0.137826 0 -0.068913" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0547328 0.335746" pos="0.137826 0 -0.068913" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="0.438127 0 -0.219063">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0756197 0.277523" pos="0.112286 0 -0.0561431" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0831816 0.277523" pos="0.112286 0 -0.0561431" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.00472851 0.999989 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.0352245 0.323438" pos="0.196373 0.000928562 -0.0981877" quat="0.850651 0.00248592 -0.525725 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.038747 0.323438" pos="0.196373 0.000928562 -0.0981877" quat="0.850651 0.00248592 -0.525725 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="0.485662 0.00229648 -0.242834">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.141789 -0.989897 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0682712 0.240857" pos="-0.0605451 -0.00867227 -0.0305815" quat="0.850651 -0.074543 0.52042 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0750983 0.240857" pos="-0.0605451 -0.00867227 -0.0305815" quat="0.850651 -0.074543 0.52042 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999986 0.00534134 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0489131 0.263896" pos="0.00105963 0.19838 -0.0991914" quat="0.850651 0.525724 -0.00280811 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0538044 0.263896" pos="0.00105963 0.19838 -0.0991914" quat="0.850651 0.525724 -0.00280811 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0.00232038 0.434412 -0.217209">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.856062 0.516874 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0847098 0.211174" pos="0.0169428 -0.0280612 -0.0163897" quat="0.850651 -0.450058 -0.271737 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0931808 0.211174" pos="0.0169428 -0.0280612 -0.0163897" quat="0.850651 -0.450058 -0.271737 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0.11457 -0.189754 -0.110829">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.258751 -0.965944 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0874662 0.070777" pos="-0.000119296 -3.19564e-05 -6.17512e-05" quat="0.850651 -0.136034 0.507827 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0962129 0.070777" pos="-0.000119296 -3.19564e-05 -6.17512e-05" quat="0.850651 -0.136034 0.507827 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999989 0.00472851 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0352245 0.323438" pos="0.000928562 0.196373 -0.0981877" quat="0.850651 0.525725 -0.00248592 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.038747 0.323438" pos="0.000928562 0.196373 -0.0981877" quat="0.850651 0.525725 -0.00248592 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.00229648 0.485662 -0.242834">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.989897 -0.141789 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0682712 0.240857" pos="-0.00867227 -0.0605451 -0.0305815" quat="0.850651 -0.52042 0.074543 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0750983 0.240857" pos="-0.00867227 -0.0605451 -0.0305815" quat="0.850651 -0.52042 0.074543 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0497571 0.337787" pos="-0.139651 0 -0.0698255" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0547328 0.337787" pos="-0.139651 0 -0.0698255" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="-0.441777 0 -0.220888">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0756197 0.226733" pos="-0.0668578 0 -0.0334289" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0831816 0.226733" pos="-0.0668578 0 -0.0334289" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.00472851 -0.999989 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.0352245 0.323438" pos="-0.196373 -0.000928562 -0.0981877" quat="0.850651 -0.00248592 0.525725 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.038747 0.323438" pos="-0.196373 -0.000928562 -0.0981877" quat="0.850651 -0.00248592 0.525725 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="-0.485662 -0.00229648 -0.242834">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.141789 0.989897 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0682712 0.240857" pos="0.0605451 0.00867227 -0.0305815" quat="0.850651 0.074543 -0.52042 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0750983 0.240857" pos="0.0605451 0.00867227 -0.0305815" quat="0.850651 0.074543 -0.52042 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999986 0.00534134 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0489131 0.263896" pos="0.00105963 -0.19838 -0.0991914" quat="0.850651 -0.525724 -0.00280811 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0538044 0.263896" pos="0.00105963 -0.19838 -0.0991914" quat="0.850651 -0.525724 -0.00280811 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0.00232038 -0.434412 -0.217209">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.856062 0.516874 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0847098 0.211174" pos="0.0169428 0.0280612 -0.0163897" quat="0.850651 0.450058 -0.271737 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0931808 0.211174" pos="0.0169428 0.0280612 -0.0163897" quat="0.850651 0.450058 -0.271737 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0.11457 0.189754 -0.110829">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.258751 -0.965944 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0874662 0.070777" pos="-0.000119296 3.19564e-05 -6.17512e-05" quat="0.850651 0.136034 0.507827 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0962129 0.070777" pos="-0.000119296 3.19564e-05 -6.17512e-05" quat="0.850651 0.136034 0.507827 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999989 -0.00472851 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0352245 0.323438" pos="-0.000928562 -0.196373 -0.0981877" quat="0.850651 -0.525725 0.00248592 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.038747 0.323438" pos="-0.000928562 -0.196373 -0.0981877" quat="0.850651 -0.525725 0.00248592 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="-0.00229648 -0.485662 -0.242834">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.989897 0.141789 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0682712 0.240857" pos="0.00867227 0.0605451 -0.0305815" quat="0.850651 0.52042 -0.074543 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0750983 0.240857" pos="0.00867227 0.0605451 -0.0305815" quat="0.850651 0.52042 -0.074543 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
     </body>
@@ -78,21 +68,17 @@
     <exclude body1="limb_1" body2="limb_1_0"/>
     <exclude body1="limb_2" body2="limb_2_0"/>
     <exclude body1="limb_3" body2="limb_3_0"/>
-    <exclude body1="limb_1_0" body2="limb_1_0_0"/>
-    <exclude body1="limb_3_0" body2="limb_3_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="345.706"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="236.378"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="345.706"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="236.378"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="284.134"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="377.271"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="284.134"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="377.271"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="121.316"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="121.316"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="397.926"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="397.926"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="397.926"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="397.926"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="260.325"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="260.325"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="260.325"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="260.325"/>
   </actuator>
 
   <sensor>
@@ -104,8 +90,6 @@
     <touch site="touch_site_1_0" name="touch_1_0"/>
     <touch site="touch_site_2_0" name="touch_2_0"/>
     <touch site="touch_site_3_0" name="touch_3_0"/>
-    <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
-    <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>
     <velocimeter site="imu" name="torso_vel"/>
