@@ -66,17 +66,19 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     is rewritten for it."""
     runs = load_runs([RESULTS / "runs"])
     doc, readme = (ROOT / "docs" / "results.md").read_text(), (ROOT / "README.md").read_text()
-    assert {r.config.timesteps for r in runs} == {1_048_576} and len(runs) == 24
-    assert {r.seed for r in runs} == {0, 1, 2}
-    assert "stage 2b (1,048,576 steps per run) is complete, three seeds of every cell" in doc
-    assert "at 1,048,576\nsteps per run (2% of the paper's budget) and three seeds, SARD beats none of them" in readme
+    assert {r.config.timesteps for r in runs} == {1_048_576} and len(runs) == 28
+    seeds = {(m, t): sorted(r.seed for r in runs if (r.method, r.task) == (m, t)) for m, t in summary_table(runs)}
+    assert all(v == ([0, 1, 2, 3, 4] if (m, t) in {("sard", "PointNav"), ("transform2act", "PointNav")} else [0, 1, 2])
+               for (m, t), v in seeds.items())
+    assert "stage 2b (1,048,576 steps per run) is complete, three seeds of every cell and five of\nPointNav's" in doc
+    assert "SARD is ahead of Transform2Act only on PointNav's final return, at\np = 0.047 with five seeds" in readme
     tests = {(task, baseline): (final, area) for task, baseline, final, area in comparisons(runs)}
     verdicts = {key: (final.verdict(), area.verdict()) for key, (final, area) in tests.items()}
     assert verdicts == {
         ("LocomotionFlat", "transform2act"): ("cannot tell", "cannot tell"),
         ("LocomotionFlat", "handcrafted-ant"): ("lower", "lower"),
         ("LocomotionFlat", "fixed:H_{2,0}"): ("cannot tell", "cannot tell"),
-        ("PointNav", "transform2act"): ("cannot tell", "cannot tell"),
+        ("PointNav", "transform2act"): ("higher", "cannot tell"),
         ("PointNav", "handcrafted-ant"): ("lower", "lower"),
         ("PointNav", "fixed:H_{2,0}"): ("cannot tell", "cannot tell")}
     p = {key: (round(final.p, 3), round(area.p, 3)) for key, (final, area) in tests.items()}
@@ -84,10 +86,17 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     assert "(p = 0.91 on the final return, 0.16 on the curve area)" in doc
     assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.128, 0.055) and "(p = 0.128 and\n    0.055)" in doc
     assert round(tests["LocomotionFlat", "fixed:H_{2,0}"][0].diff) == -42 and "ahead by 42" in doc
-    assert min(p["PointNav", "transform2act"] + p["PointNav", "fixed:H_{2,0}"]) >= 0.20
-    assert "can tell neither apart (p ≥ 0.20 on both measures)" in doc
-    assert max(p["LocomotionFlat", "handcrafted-ant"] + p["PointNav", "handcrafted-ant"]) < 0.005
-    assert "(p < 0.005 on both measures)" in doc
+    assert p["PointNav", "transform2act"] == (0.047, 0.098)
+    assert "at\n    p = 0.047, the only test of the grid" in doc and "cannot tell\n    (p = 0.098)" in doc
+    assert sum(v.count("higher") for v in verdicts.values()) == 1 and len(verdicts) * 2 == 12
+    assert "one of twelve tests at this stage" in doc
+    first3 = [r for r in runs if r.seed in (0, 1, 2)]
+    (three,) = [f for t, b, f, _ in comparisons(first3) if (t, b) == ("PointNav", "transform2act")]
+    assert round(three.p, 3) == 0.307 and "(with their first three seeds,\n    p = 0.307)" in doc
+    assert (round(p["PointNav", "fixed:H_{2,0}"][0], 2), round(p["PointNav", "fixed:H_{2,0}"][1], 2)) == (0.48, 0.19)
+    assert "(p = 0.48 and 0.19)" in doc
+    assert max(p["LocomotionFlat", "handcrafted-ant"] + p["PointNav", "handcrafted-ant"]) < 0.01
+    assert "(p < 0.01 on both measures)" in doc
     earlier = {steps: {(t, b): (f, a) for t, b, f, a in comparisons(load_runs([RESULTS / "runs"], until=steps))}
                for steps in STAGES[:2]}
     assert round(earlier[STAGES[0]]["LocomotionFlat", "transform2act"][0].p, 3) == 0.007
@@ -97,20 +106,16 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     searches = [(r, search_summary(r)) for r in runs if r.method == "sard"]
     assert (min(len(r.metrics) for r, _ in searches), max(len(r.metrics) for r, _ in searches)) == (100, 105)
     assert (min(s.switches for _, s in searches), max(s.switches for _, s in searches)) == (28, 55)
-    assert "In 100 to 105 iterations the six SARD runs switched 28 to 55 times" in doc
+    assert len(searches) == 8 and "In 100 to 105 iterations the eight SARD runs switched 28 to 55 times" in doc
     assert len(list(runs[0].config.space().points)) == 40
-    whole = [s for _, s in searches if s.points == 40]
-    rest = [s for _, s in searches if s.points < 40]
-    assert len(whole) == 3 and (min(s.points for s in rest), max(s.points for s in rest)) == (25, 28)
-    assert "three of them\n  tried all 40 points of the K = 3 space, the others 25 to 28" in doc
+    assert (min(s.points for _, s in searches), max(s.points for _, s in searches)) == (25, 40)
+    assert sum(s.points == 40 for _, s in searches) == 3 and "tried 25 to 40\n  of the 40 points" in doc
+    assert "(three of them all 40)" in doc
     held = [max(count for _, count in s.held) for _, s in searches]
     assert (min(held), max(held)) == (23, 77) and "Each held one point for 23 to 77 iterations" in doc
-    assert (min(s.settled_at for s in whole), max(s.settled_at for s in whole)) == (81, 102)
-    assert (min(s.settled_at for s in rest), max(s.settled_at for s in rest)) == (33, 61)
-    assert "settled late (at iterations 81 to 102), the\n  other three by iteration 33 to 61" in doc
     finals = [s.final.name for _, s in searches]
-    assert "H_4" not in finals and "H_{2,0}" not in finals and len(set(finals)) == 5
-    assert finals.count("H_2->H_1@1/3") == 2 and "two\n  ended on the same point (`H_2->H_1@1/3`)" in doc
+    assert "H_4" not in finals and "H_{2,0}" not in finals and len(set(finals)) == 7
+    assert finals.count("H_2->H_1@1/3") == 2 and "two ended\n  on the same point (`H_2->H_1@1/3`)" in doc
     cells = {(m, t, steps): c for steps in STAGES
              for (m, t), c in summary_table(load_runs([RESULTS / "runs"], until=steps)).items()}
     for method in ("sard", "transform2act", "fixed:H_{2,0}"):  # the means the prose cites, and the gains
@@ -123,9 +128,11 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
                                                                                               "PointNav")}
     assert all(1.8 < g < 2.7 for g in gains.values()) and "every method roughly doubled its final return" in doc
     assert [f"{gains[m, t]:.1f}" for m in ("sard", "transform2act", "fixed:H_{2,0}")
-            for t in ("LocomotionFlat", "PointNav")] == ["2.0", "1.9", "1.9", "2.6", "2.0", "2.2"]
-    assert "SARD's rose 2.0 times on\n  LocomotionFlat" in doc and "1.9 times on PointNav" in doc
-    assert "Transform2Act's 1.9 and 2.6 times" in doc and "`H_{2,0}`'s 2.0 and 2.2 times" in doc
+            for t in ("LocomotionFlat", "PointNav")] == ["2.0", "2.5", "1.9", "2.7", "2.0", "2.2"]
+    assert "SARD's rose 2.0 times on\n  LocomotionFlat" in doc and "2.5 times on PointNav" in doc
+    assert "Transform2Act's 1.9 and 2.7 times" in doc and "`H_{2,0}`'s 2.0 and 2.2 times" in doc
+    ratio = cells["sard", "PointNav", STAGES[-1]].mean / cells["transform2act", "PointNav", STAGES[-1]].mean
+    assert f"{ratio:.2f}" == "1.64" and "the paper's ratio of means there is 2.63, this grid's 1.64" in doc
     for task in ("PointNav", "LocomotionFlat"):  # beside the paper: SARD's mean over Transform2Act's
         ratio = cells["sard", task, STAGES[-1]].mean / cells["transform2act", task, STAGES[-1]].mean
         final = tests[task, "transform2act"][0]
