@@ -131,6 +131,11 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
             for t in ("LocomotionFlat", "PointNav")] == ["2.0", "2.5", "1.9", "2.7", "2.0", "2.2"]
     assert "SARD's rose 2.0 times on\n  LocomotionFlat" in doc and "2.5 times on PointNav" in doc
     assert "Transform2Act's 1.9 and 2.7 times" in doc and "`H_{2,0}`'s 2.0 and 2.2 times" in doc
+    early = [cells["sard", t, STAGES[1]].mean / cells["sard", t, STAGES[0]].mean
+             for t in ("LocomotionFlat", "PointNav")]
+    assert [round(g) for g in early] == [4, 3] and "three- to fourfold catch-up" in doc
+    assert all(f"{cells['sard', t, STAGES[0]].mean:.1f} to {cells['sard', t, STAGES[1]].mean:.1f}" in doc
+               for t in ("LocomotionFlat", "PointNav"))
     ratio = cells["sard", "PointNav", STAGES[-1]].mean / cells["transform2act", "PointNav", STAGES[-1]].mean
     assert f"{ratio:.2f}" == "1.64" and "the paper's ratio of means there is 2.63, this grid's 1.64" in doc
     for task in ("PointNav", "LocomotionFlat"):  # beside the paper: SARD's mean over Transform2Act's
