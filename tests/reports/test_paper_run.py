@@ -100,7 +100,7 @@ def test_the_paper_run_names_a_bad_grid(tmp_path, capsys):
         assert "--budgets" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize(("name", "runs"), [("comparison.toml", 24), ("planar.toml", 18)])
+@pytest.mark.parametrize(("name", "runs"), [("comparison.toml", 24 + 4 + 4), ("planar.toml", 18)])
 def test_the_committed_grids_load_with_one_budget(name, runs):
     from sard.experiments import load_grid
 
