@@ -85,6 +85,7 @@ from .tasks import TASKS
 
 __all__ = ["Grid", "MoreSeeds", "load_grid", "main", "run_grid", "run_one", "run_state"]
 
+
 def _seeds(value: Any, where: str) -> None:
     for s in value:
         if isinstance(s, bool) or not isinstance(s, int) or s < 0:
@@ -204,12 +205,12 @@ class Grid:
             more.append(MoreSeeds(entry.tasks, methods, entry.seeds))
         cells = {(t, m, s) for t in self.tasks for m in self.methods for s in self.seeds}
         for entry in more:
-            again = sorted({(t, m, s) for t in entry.tasks for m in entry.methods for s in entry.seeds} & cells)
-            if again:
+            added = {(t, m, s) for t in entry.tasks for m in entry.methods for s in entry.seeds}
+            if again := sorted(added & cells):
                 task, method, seed = again[0]
                 raise ValueError(f"Grid.more_seeds: seed {seed} of ({task!r}, {method!r}) is already run; give "
                                  f"each run once")
-            cells |= {(t, m, s) for t in entry.tasks for m in entry.methods for s in entry.seeds}
+            cells |= added
         object.__setattr__(self, "more_seeds", tuple(more))
 
     def runs(self) -> list[RunSpec]:
