@@ -392,10 +392,18 @@ def _figure(ncols: int = 1, nrows: int = 1, size: tuple[float, float] = (7.0, 4.
     return fig, fig.subplots(nrows, ncols, squeeze=False)
 
 
+def _savefig(fig: Any, path: Path, dpi: int) -> None:
+    """Write ``fig`` so that the same figure gives the same bytes: no date in the metadata, fixed SVG ids."""
+    from matplotlib import rc_context
+
+    with rc_context({"svg.hashsalt": "symdesign"}):
+        fig.savefig(path, dpi=dpi, metadata={"Date": None} if path.suffix == ".svg" else None)
+
+
 def _save(fig: Any, stem: Path) -> list[Path]:
     paths = [stem.with_suffix(".png"), stem.with_suffix(".svg")]
     for p in paths:
-        fig.savefig(p, dpi=110)
+        _savefig(fig, p, dpi=110)
     return paths
 
 
@@ -560,7 +568,7 @@ def plot_overview(runs: Sequence[Run], path: str | os.PathLike, stills: dict[str
             axes[i, 2].set_title(f"best robot ({stills[task].stem.split('-', 2)[-1]})", fontsize=9)
         else:
             axes[i, 2].text(0.5, 0.5, "no render", ha="center", va="center")
-    fig.savefig(path, dpi=100)
+    _savefig(fig, Path(path), dpi=100)
     return Path(path)
 
 

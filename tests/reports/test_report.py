@@ -113,6 +113,16 @@ def test_plots_are_valid_png_and_svg(report):
             assert im.format == "GIF" and im.n_frames > 1, gif.name
 
 
+def test_the_plots_are_the_same_bytes_when_written_again(runs_dir, tmp_path):
+    """Re-rendering a committed report changes a plot file only where its data changed (no dates, no random ids)."""
+    first = write_report([runs_dir], tmp_path / "a", render=False)
+    second = write_report([runs_dir], tmp_path / "b", render=False)
+    plots = sorted(p.name for p in first.parent.iterdir() if p.suffix in (".svg", ".png"))
+    assert plots and plots == sorted(p.name for p in second.parent.iterdir() if p.suffix in (".svg", ".png"))
+    for name in plots:
+        assert (first.parent / name).read_bytes() == (second.parent / name).read_bytes(), name
+
+
 def test_the_best_robot_files_come_from_the_best_run(runs_dir, report):
     best = max((json.loads(p.read_text()) for p in runs_dir.glob("search-*/best_design.json")),
                key=lambda b: b["return"])

@@ -8,6 +8,7 @@ at the file layer everywhere).
 from __future__ import annotations
 
 import json
+import math
 import os
 import random
 import shutil
@@ -79,14 +80,44 @@ def metrics(out: Path) -> list[dict]:
     return strip([json.loads(line) for line in (out / "metrics.jsonl").read_text().splitlines()])
 
 
+#: Float tolerances of :func:`same_run`: a run resumed by another process agrees with the uninterrupted run to float32
+#: rounding, not always to the last bit (CI saw one such run: its first update's losses 2e-7 apart, relatively).
+RTOL, ATOL = 1e-5, 1e-6
+
+
+def _same_value(g: object, w: object) -> bool:
+    if isinstance(g, float) and isinstance(w, float):
+        return math.isclose(g, w, rel_tol=RTOL, abs_tol=ATOL)
+    if isinstance(g, list) and isinstance(w, list):
+        return len(g) == len(w) and all(_same_value(x, y) for x, y in zip(g, w))
+    if isinstance(g, dict) and isinstance(w, dict):
+        return g.keys() == w.keys() and all(_same_value(g[k], w[k]) for k in g)
+    return g == w
+
+
 def same_run(got: list[dict], want: list[dict]) -> None:
-    """Assert that two runs' records are equal; on failure, name each differing iteration and key with both values
-    (pytest's truncated diff of two lists of dicts hides them)."""
-    diffs = [f"iteration {w.get('iteration')}: " + ", ".join(f"{k}: {g.get(k)!r} != {w.get(k)!r}"
-                                                              for k in sorted(set(g) | set(w)) if g.get(k) != w.get(k))
-             for g, w in zip(got, want) if g != w]
-    assert len(got) == len(want) and not diffs, (f"{len(got)} records against {len(want)}; "
-                                                   + "; ".join(diffs))
+    """Assert that two runs' records are the same run: equal iterations, points, step counts and every other
+    non-float field, floats equal to :data:`RTOL` / :data:`ATOL`. On failure, name each differing iteration and key
+    with both values (pytest's truncated diff of two lists of dicts hides them)."""
+    diffs = []
+    for g, w in zip(got, want):
+        bad = [f"{k}: {g.get(k)!r} != {w.get(k)!r}" for k in sorted(set(g) | set(w))
+               if not _same_value(g.get(k), w.get(k))]
+        if bad:
+            diffs.append(f"iteration {w.get('iteration')}: " + ", ".join(bad))
+    assert len(got) == len(want) and not diffs, f"{len(got)} records against {len(want)}; " + "; ".join(diffs)
+
+
+def test_same_run() -> None:
+    record = {"iteration": 1, "point": "H_4", "total_steps": 138, "policy_loss": 0.0973866228, "kl": 1.19e-07,
+              "values": [1.0, 2.0]}
+    same_run([record], [record])
+    same_run([{**record, "policy_loss": 0.0973866408, "kl": 4.77e-07}], [record])  # what CI saw: float32 rounding
+    for change in ({"point": "K_1"}, {"total_steps": 139}, {"policy_loss": 0.0974}, {"values": [1.0, 2.1]}):
+        with pytest.raises(AssertionError, match=f"iteration 1: {next(iter(change))}: "):
+            same_run([{**record, **change}], [record])
+    with pytest.raises(AssertionError, match="1 records against 2"):
+        same_run([record], [record, {**record, "iteration": 2}])
 
 
 @pytest.fixture(scope="module")
@@ -211,7 +242,7 @@ def test_a_flipped_bit_resumes_from_the_previous_checkpoint_for_real(base: dict[
     same_run(metrics(out), base["three"])  # iteration 2 retrained from iteration 1's checkpoint: the same run
     a, b = load_checkpoint(out / "checkpoint.pt"), load_checkpoint(base["root"] / "three" / "checkpoint.pt")
     for k in a["agent"]:
-        torch.testing.assert_close(a["agent"][k], b["agent"][k], rtol=0, atol=0)
+        torch.testing.assert_close(a["agent"][k], b["agent"][k], rtol=RTOL, atol=ATOL)
 
 
 def test_both_checkpoints_corrupt_is_an_error_naming_both(base: dict[str, object], tmp_path: Path) -> None:
