@@ -3,10 +3,12 @@ run files."""
 
 from __future__ import annotations
 
+from fractions import Fraction
 from pathlib import Path
 
 import pytest
 
+import symdesign as sd
 from sard.page import to_markdown
 from sard.report import (
     at_budget,
@@ -63,74 +65,100 @@ def test_every_stage_is_read_from_the_same_runs():
 def test_the_written_conclusions_are_those_of_the_committed_runs():
     """The hand-written part of docs/results.md (and the README's sentence) states verdicts, p values and the search's
     behaviour at a stage; this pins them to the committed runs, so that a new collection fails here until the prose
-    is rewritten for it."""
+    is rewritten for it. Phrases are matched with their line breaks read as spaces."""
     runs = load_runs([RESULTS / "runs"])
-    doc, readme = (ROOT / "docs" / "results.md").read_text(), (ROOT / "README.md").read_text()
-    assert {r.config.timesteps for r in runs} == {1_048_576} and len(runs) == 28
+    doc = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert {r.config.timesteps for r in runs} == {1_048_576} and len(runs) == 32
+    five = {("sard", "PointNav"), ("transform2act", "PointNav"), ("sard", "LocomotionFlat"),
+            ("fixed:H_{2,0}", "LocomotionFlat")}
     seeds = {(m, t): sorted(r.seed for r in runs if (r.method, r.task) == (m, t)) for m, t in summary_table(runs)}
-    assert all(v == ([0, 1, 2, 3, 4] if (m, t) in {("sard", "PointNav"), ("transform2act", "PointNav")} else [0, 1, 2])
-               for (m, t), v in seeds.items())
-    assert "stage 2b (1,048,576 steps per run) is complete, three seeds of every cell and five of\nPointNav's" in doc
-    assert "SARD is ahead of Transform2Act only on PointNav's final return, at\np = 0.047 with five seeds" in readme
+    assert all(v == ([0, 1, 2, 3, 4] if (m, t) in five else [0, 1, 2]) for (m, t), v in seeds.items())
+    assert ("stage 2b (1,048,576 steps per run) is complete, three seeds of every cell and five of PointNav's SARD "
+            "and Transform2Act and of LocomotionFlat's SARD and fixed `H_{2,0}`") in doc
+    assert ("SARD is ahead of Transform2Act only on PointNav's final return, at p = 0.047 with five seeds; on "
+            "LocomotionFlat the fixed `H_{2,0}` prior is ahead of SARD (p = 0.012, five seeds)") in readme
     tests = {(task, baseline): (final, area) for task, baseline, final, area in comparisons(runs)}
     verdicts = {key: (final.verdict(), area.verdict()) for key, (final, area) in tests.items()}
     assert verdicts == {
         ("LocomotionFlat", "transform2act"): ("cannot tell", "cannot tell"),
         ("LocomotionFlat", "handcrafted-ant"): ("lower", "lower"),
-        ("LocomotionFlat", "fixed:H_{2,0}"): ("cannot tell", "cannot tell"),
+        ("LocomotionFlat", "fixed:H_{2,0}"): ("lower", "lower"),
         ("PointNav", "transform2act"): ("higher", "cannot tell"),
         ("PointNav", "handcrafted-ant"): ("lower", "lower"),
         ("PointNav", "fixed:H_{2,0}"): ("cannot tell", "cannot tell")}
-    p = {key: (round(final.p, 3), round(area.p, 3)) for key, (final, area) in tests.items()}
-    assert p["LocomotionFlat", "transform2act"] == (0.911, 0.160)
-    assert "(p = 0.91 on the final return, 0.16 on the curve area)" in doc
-    assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.128, 0.055) and "(p = 0.128 and\n    0.055)" in doc
-    assert round(tests["LocomotionFlat", "fixed:H_{2,0}"][0].diff) == -42 and "ahead by 42" in doc
-    assert p["PointNav", "transform2act"] == (0.047, 0.098)
-    assert "at\n    p = 0.047, the only test of the grid" in doc and "cannot tell\n    (p = 0.098)" in doc
-    assert sum(v.count("higher") for v in verdicts.values()) == 1 and len(verdicts) * 2 == 12
+    counts = [sum(v.count(word) for v in verdicts.values()) for word in ("higher", "lower", "cannot tell")]
+    assert counts == [1, 6, 5]
+    assert "Of the twelve tests at this stage, one says higher, six lower and five cannot tell" in doc
     assert "one of twelve tests at this stage" in doc
-    first3 = [r for r in runs if r.seed in (0, 1, 2)]
-    (three,) = [f for t, b, f, _ in comparisons(first3) if (t, b) == ("PointNav", "transform2act")]
-    assert round(three.p, 3) == 0.307 and "(with their first three seeds,\n    p = 0.307)" in doc
+    p = {key: (round(final.p, 3), round(area.p, 3)) for key, (final, area) in tests.items()}
+    assert p["LocomotionFlat", "transform2act"] == (0.720, 0.112)
+    assert "(p = 0.72 on the final return, 0.11 on the curve area)" in doc
+    assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.012, 0.002)
+    assert "SARD is lower on both measures (p = 0.012 and 0.002)" in doc
+    assert round(tests["LocomotionFlat", "fixed:H_{2,0}"][0].diff) == -40 and "by 40 on the final return" in doc
+    assert p["PointNav", "transform2act"] == (0.047, 0.098)
+    assert "at p = 0.047, the only test of the grid" in doc and "cannot tell (p = 0.098)" in doc
+    first3 = {(t, b): (f, a) for t, b, f, a in comparisons([r for r in runs if r.seed in (0, 1, 2)])}
+    assert round(first3["PointNav", "transform2act"][0].p, 3) == 0.307
+    assert "(with their first three seeds, p = 0.307)" in doc
+    lf3 = first3["LocomotionFlat", "fixed:H_{2,0}"]
+    assert (round(lf3[0].p, 3), round(lf3[1].p, 3)) == (0.128, 0.055)
+    assert "With three seeds the test could not tell (p = 0.128 and 0.055)" in doc
+    assert "curve areas then differed at p = 0.055 (their final returns at p = 0.128)" in doc
     assert (round(p["PointNav", "fixed:H_{2,0}"][0], 2), round(p["PointNav", "fixed:H_{2,0}"][1], 2)) == (0.48, 0.19)
     assert "(p = 0.48 and 0.19)" in doc
     assert max(p["LocomotionFlat", "handcrafted-ant"] + p["PointNav", "handcrafted-ant"]) < 0.01
     assert "(p < 0.01 on both measures)" in doc
     earlier = {steps: {(t, b): (f, a) for t, b, f, a in comparisons(load_runs([RESULTS / "runs"], until=steps))}
                for steps in STAGES[:2]}
-    assert round(earlier[STAGES[0]]["LocomotionFlat", "transform2act"][0].p, 3) == 0.007
+    assert round(earlier[STAGES[0]]["LocomotionFlat", "transform2act"][0].p, 3) == 0.009
     assert earlier[STAGES[0]]["LocomotionFlat", "transform2act"][1].verdict() == "lower"
-    assert round(earlier[STAGES[1]]["LocomotionFlat", "transform2act"][1].p, 3) == 0.003
-    assert "(p = 0.007 on the final return), and at stage 2a still on the curve area (p = 0.003)" in doc
+    assert round(earlier[STAGES[1]]["LocomotionFlat", "transform2act"][1].p, 3) == 0.001
+    assert "(p = 0.009 on the final return), and at stage 2a still on the curve area (p = 0.001)" in doc
+    prior = [earlier[steps]["LocomotionFlat", "fixed:H_{2,0}"] for steps in STAGES[:2]]
+    assert all(c.verdict() == "lower" and round(c.p, 3) <= 0.003 for pair in prior for c in pair)
+    assert "(SARD lower at 262,144 and at 524,288 steps, p ≤ 0.003 on both measures)" in doc
     searches = [(r, search_summary(r)) for r in runs if r.method == "sard"]
     assert (min(len(r.metrics) for r, _ in searches), max(len(r.metrics) for r, _ in searches)) == (100, 105)
     assert (min(s.switches for _, s in searches), max(s.switches for _, s in searches)) == (28, 55)
-    assert len(searches) == 8 and "In 100 to 105 iterations the eight SARD runs switched 28 to 55 times" in doc
+    assert len(searches) == 10 and "In 100 to 105 iterations the ten SARD runs switched 28 to 55 times" in doc
     assert len(list(runs[0].config.space().points)) == 40
     assert (min(s.points for _, s in searches), max(s.points for _, s in searches)) == (25, 40)
-    assert sum(s.points == 40 for _, s in searches) == 3 and "tried 25 to 40\n  of the 40 points" in doc
+    assert sum(s.points == 40 for _, s in searches) == 3 and "tried 25 to 40 of the 40 points" in doc
     assert "(three of them all 40)" in doc
     held = [max(count for _, count in s.held) for _, s in searches]
     assert (min(held), max(held)) == (23, 77) and "Each held one point for 23 to 77 iterations" in doc
     finals = [s.final.name for _, s in searches]
-    assert "H_4" not in finals and "H_{2,0}" not in finals and len(set(finals)) == 7
-    assert finals.count("H_2->H_1@1/3") == 2 and "two ended\n  on the same point (`H_2->H_1@1/3`)" in doc
+    assert "H_4" not in finals and "H_{2,0}" not in finals and len(set(finals)) == 8
+    assert "the ten runs ended on eight distinct points" in doc
+    toward = [f for f in finals if f.split("@")[0].endswith("->H_{2,0}")]
+    assert sorted(toward) == ["K_0->H_{2,0}@1/3", "K_2->H_{2,0}@1/3", "K_2->H_{2,0}@1/3"]
+    assert ("three ended on a midpoint of an edge that ends there (`K_0->H_{2,0}@1/3` once, "
+            "`K_2->H_{2,0}@1/3` twice)") in doc
+    nearest = {}  # the paper's count (its section on the learned symmetry): a midpoint as its nearer subgroup
+    for r, s in searches:
+        lower, upper, t = sd.point_endpoints(s.final)
+        nearest[r.task, r.seed] = (lower if t < Fraction(1, 2) else upper).name
+    assert sorted(k for k, v in nearest.items() if v == "H_{1,0}") == [("PointNav", 0), ("PointNav", 2)]
+    assert "H_{2,0}" not in nearest.values()
+    assert ("none ended at `H_{2,0}` and two, both on PointNav, at `H_{1,0}`; the paper's runs ended at `H_{2,0}` in "
+            "45.83% and at `H_{1,0}` in 29.17% of its experiments") in doc
     cells = {(m, t, steps): c for steps in STAGES
              for (m, t), c in summary_table(load_runs([RESULTS / "runs"], until=steps)).items()}
     for method in ("sard", "transform2act", "fixed:H_{2,0}"):  # the means the prose cites, and the gains
         for task in ("LocomotionFlat", "PointNav"):
             last, before = cells[method, task, STAGES[-1]], cells[method, task, STAGES[1]]
-            assert f"({last.mean:.1f} ± {last.std:.1f})" in doc, (method, task)
+            assert f"({last.mean:.1f} ± {last.std:.1f}" in doc, (method, task)
             assert f"{before.mean:.1f} to {last.mean:.1f}" in doc, (method, task)
     gains = {(m, t): cells[m, t, STAGES[-1]].mean / cells[m, t, STAGES[1]].mean
              for m in ("sard", "transform2act", "fixed:H_{2,0}", "handcrafted-ant") for t in ("LocomotionFlat",
                                                                                               "PointNav")}
     assert all(1.8 < g < 2.7 for g in gains.values()) and "every method roughly doubled its final return" in doc
     assert [f"{gains[m, t]:.1f}" for m in ("sard", "transform2act", "fixed:H_{2,0}")
-            for t in ("LocomotionFlat", "PointNav")] == ["2.0", "2.5", "1.9", "2.7", "2.0", "2.2"]
-    assert "SARD's rose 2.0 times on\n  LocomotionFlat" in doc and "2.5 times on PointNav" in doc
-    assert "Transform2Act's 1.9 and 2.7 times" in doc and "`H_{2,0}`'s 2.0 and 2.2 times" in doc
+            for t in ("LocomotionFlat", "PointNav")] == ["2.0", "2.5", "1.9", "2.7", "1.9", "2.2"]
+    assert "SARD's rose 2.0 times on LocomotionFlat" in doc and "2.5 times on PointNav" in doc
+    assert "Transform2Act's 1.9 and 2.7 times" in doc and "`H_{2,0}`'s 1.9 and 2.2 times" in doc
     early = [cells["sard", t, STAGES[1]].mean / cells["sard", t, STAGES[0]].mean
              for t in ("LocomotionFlat", "PointNav")]
     assert [round(g) for g in early] == [4, 3] and "three- to fourfold catch-up" in doc
