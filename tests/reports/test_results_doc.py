@@ -25,8 +25,9 @@ ROOT = Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "benchmarks" / "paper" / "comparison"
 #: The comparison's stages so far (docs/results.md, "By budget"): the last is the committed runs' own budget.
 STAGES = (262_144, 524_288, 1_048_576)
-#: The folders that keep an earlier stage's tables as committed then (seeds 0 to 2), and that stage's budget.
-COMMITTED_STAGES = {"stage1": 262_144, "stage2a": 524_288}
+#: The folders that keep an earlier stage's tables as committed then: that stage's budget and the seeds it had.
+COMMITTED_STAGES = {"stage1": (262_144, (0, 1, 2)), "stage2a": (524_288, (0, 1, 2)),
+                    "stage2b": (1_048_576, (0, 1, 2, 3, 4))}
 
 
 @pytest.mark.parametrize(("page", "results"), [("results.md", RESULTS), ("planar.md", RESULTS.parent / "planar")])
@@ -48,16 +49,16 @@ def test_the_results_page_tables_are_the_committed_grid(page, results):
 
 def test_every_stage_is_read_from_the_same_runs():
     """docs/results.md's "By budget" tables are the committed runs read at each stage's budget; read at an earlier
-    stage's, the seeds it had give the tables it committed (kept in stage1/ and stage2a/), and at the last stage's
-    they are the runs themselves."""
+    stage's, the seeds it had give the tables it committed (kept in stage1/, stage2a/ and stage2b/), and at the last
+    stage's they are the runs themselves."""
     runs = load_runs([RESULTS / "runs"])
     assert {r.config.timesteps for r in runs} == {STAGES[-1]}
     budgets = to_markdown(budget_blocks(runs, STAGES))
     assert (RESULTS / "report" / "budgets.md").read_text() == budgets
     assert budgets in (ROOT / "docs" / "results.md").read_text()
     assert all(at_budget(r, STAGES[-1]) == r for r in runs)
-    for folder, steps in COMMITTED_STAGES.items():  # the earlier stages' seeds, read at their budgets
-        earlier = [r for r in load_runs([RESULTS / "runs"], until=steps) if r.seed in (0, 1, 2)]
+    for folder, (steps, had) in COMMITTED_STAGES.items():  # the earlier stages' seeds, read at their budgets
+        earlier = [r for r in load_runs([RESULTS / "runs"], until=steps) if r.seed in had]
         assert table_markdown(earlier) == (RESULTS / folder / "table.md").read_text(), folder
         assert to_markdown(comparison_blocks(earlier)) == (RESULTS / folder / "comparison.md").read_text(), folder
 
