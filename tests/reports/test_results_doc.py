@@ -24,7 +24,7 @@ from sard.report import (
 ROOT = Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "benchmarks" / "paper" / "comparison"
 #: The comparison's stages so far (docs/results.md, "By budget"): the last is the committed runs' own budget.
-STAGES = (262_144, 524_288, 1_048_576)
+STAGES = (262_144, 524_288, 1_048_576, 1_179_648)
 #: The folders that keep an earlier stage's tables as committed then: that stage's budget and the seeds it had.
 COMMITTED_STAGES = {"stage1": (262_144, (0, 1, 2)), "stage2a": (524_288, (0, 1, 2)),
                     "stage2b": (1_048_576, (0, 1, 2, 3, 4))}
@@ -67,92 +67,113 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     """The hand-written part of docs/results.md (and the README's sentence) states verdicts, p values and the search's
     behaviour at a stage; this pins them to the committed runs, so that a new collection fails here until the prose
     is rewritten for it. Phrases are matched with their line breaks read as spaces."""
+    s1, s2a, s2b, s2c = STAGES
     runs = load_runs([RESULTS / "runs"])
     doc = " ".join((ROOT / "docs" / "results.md").read_text().split())
     readme = " ".join((ROOT / "README.md").read_text().split())
-    assert {r.config.timesteps for r in runs} == {1_048_576} and len(runs) == 32
+    assert {r.config.timesteps for r in runs} == {s2c} and len(runs) == 32
     five = {("sard", "PointNav"), ("transform2act", "PointNav"), ("sard", "LocomotionFlat"),
             ("fixed:H_{2,0}", "LocomotionFlat")}
     seeds = {(m, t): sorted(r.seed for r in runs if (r.method, r.task) == (m, t)) for m, t in summary_table(runs)}
     assert all(v == ([0, 1, 2, 3, 4] if (m, t) in five else [0, 1, 2]) for (m, t), v in seeds.items())
-    assert ("stage 2b (1,048,576 steps per run) is complete, three seeds of every cell and five of PointNav's SARD "
+    assert ("stage 2c (1,179,648 steps per run) is complete, three seeds of every cell and five of PointNav's SARD "
             "and Transform2Act and of LocomotionFlat's SARD and fixed `H_{2,0}`") in doc
-    assert ("SARD is ahead of Transform2Act only on PointNav's final return, at p = 0.047 with five seeds; on "
-            "LocomotionFlat the fixed `H_{2,0}` prior is ahead of SARD (p = 0.012, five seeds)") in readme
+    designed = [r.metrics[-1]["env_steps"] for r in runs if r.method != "handcrafted-ant"]
+    assert min(designed) >= 1_000_000 and (round(min(designed) / 1e6, 2), round(max(designed) / 1e6, 2)) == (1.06, 1.12)
+    assert all(r.metrics[-1]["design_steps"] == 0 for r in runs if r.method == "handcrafted-ant")
+    at2b = [r for r in load_runs([RESULTS / "runs"], until=s2b) if r.method != "handcrafted-ant"]
+    assert max(r.metrics[-1]["env_steps"] for r in at2b) < 1_000_000
+    assert "every run has at least 1M control steps (1.06M to 1.12M of a designed robot's" in doc
+    assert ("at 1,179,648 steps per run (2.4% of the paper's budget), SARD beats no baseline. It cannot be told from "
+            "Transform2Act on either task (its lead on PointNav's final return, p = 0.047 one stage earlier, did not "
+            "last), the fixed `H_{2,0}` prior is ahead of it on LocomotionFlat (p = 0.005, five seeds)") in readme
     tests = {(task, baseline): (final, area) for task, baseline, final, area in comparisons(runs)}
     verdicts = {key: (final.verdict(), area.verdict()) for key, (final, area) in tests.items()}
     assert verdicts == {
         ("LocomotionFlat", "transform2act"): ("cannot tell", "cannot tell"),
         ("LocomotionFlat", "handcrafted-ant"): ("lower", "lower"),
         ("LocomotionFlat", "fixed:H_{2,0}"): ("lower", "lower"),
-        ("PointNav", "transform2act"): ("higher", "cannot tell"),
+        ("PointNav", "transform2act"): ("cannot tell", "cannot tell"),
         ("PointNav", "handcrafted-ant"): ("lower", "lower"),
         ("PointNav", "fixed:H_{2,0}"): ("cannot tell", "cannot tell")}
     counts = [sum(v.count(word) for v in verdicts.values()) for word in ("higher", "lower", "cannot tell")]
-    assert counts == [1, 6, 5]
-    assert "Of the twelve tests at this stage, one says higher, six lower and five cannot tell" in doc
-    assert "one of twelve tests at this stage" in doc
+    assert counts == [0, 6, 6]
+    assert "Of the twelve tests at this stage, none says higher, six lower and six cannot tell" in doc
     p = {key: (round(final.p, 3), round(area.p, 3)) for key, (final, area) in tests.items()}
-    assert p["LocomotionFlat", "transform2act"] == (0.720, 0.112)
-    assert "(p = 0.72 on the final return, 0.11 on the curve area)" in doc
-    assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.012, 0.002)
-    assert "SARD is lower on both measures (p = 0.012 and 0.002)" in doc
-    assert round(tests["LocomotionFlat", "fixed:H_{2,0}"][0].diff) == -40 and "by 40 on the final return" in doc
-    assert p["PointNav", "transform2act"] == (0.047, 0.098)
-    assert "at p = 0.047, the only test of the grid" in doc and "cannot tell (p = 0.098)" in doc
-    first3 = {(t, b): (f, a) for t, b, f, a in comparisons([r for r in runs if r.seed in (0, 1, 2)])}
+    assert p["PointNav", "transform2act"] == (0.601, 0.104)
+    assert "cannot be told apart (p = 0.60 on the final return, 0.10 on the curve area)" in doc
+    before = {(t, b): (f, a) for t, b, f, a in comparisons(load_runs([RESULTS / "runs"], until=s2b))}
+    f2b, a2b = before["PointNav", "transform2act"]
+    assert (round(f2b.p, 3), f2b.verdict(), round(a2b.p, 3)) == (0.047, "higher", 0.098)
+    assert sum(f.verdict() == "higher" or a.verdict() == "higher" for f, a in before.values()) == 1
+    assert "Transform2Act's at p = 0.047, the only \"higher\" this grid has produced" in doc
+    assert "the curve area moves less (p = 0.098 at stage 2b)" in doc
+    assert round(s2c - s2b) == 131_072 and "did not last the next 131,072 steps" in doc
+    pn2b = {r.seed: r.metrics[-1]["mean_return"] for r in load_runs([RESULTS / "runs"], until=s2b)
+            if (r.method, r.task) == ("sard", "PointNav")}
+    pn2c = {r.seed: r.metrics[-1]["mean_return"] for r in runs if (r.method, r.task) == ("sard", "PointNav")}
+    assert (round(pn2b[2], 1), round(pn2c[2], 1)) == (157.0, 49.4) and "(seed 2) dropped from 157.0 to 49.4" in doc
+    first3 = {(t, b): (f, a) for t, b, f, a in comparisons([r for r in load_runs([RESULTS / "runs"], until=s2b)
+                                                             if r.seed in (0, 1, 2)])}
     assert round(first3["PointNav", "transform2act"][0].p, 3) == 0.307
     assert "(with their first three seeds, p = 0.307)" in doc
     lf3 = first3["LocomotionFlat", "fixed:H_{2,0}"]
     assert (round(lf3[0].p, 3), round(lf3[1].p, 3)) == (0.128, 0.055)
-    assert "With three seeds the test could not tell (p = 0.128 and 0.055)" in doc
+    assert "With three seeds, at stage 2b, the test could not tell (p = 0.128 and 0.055)" in doc
     assert "curve areas then differed at p = 0.055 (their final returns at p = 0.128)" in doc
-    assert (round(p["PointNav", "fixed:H_{2,0}"][0], 2), round(p["PointNav", "fixed:H_{2,0}"][1], 2)) == (0.48, 0.19)
-    assert "(p = 0.48 and 0.19)" in doc
+    assert (round(p["PointNav", "fixed:H_{2,0}"][0], 2), round(p["PointNav", "fixed:H_{2,0}"][1], 2)) == (0.22, 0.21)
+    assert "the test cannot tell (p = 0.22 and 0.21)" in doc
+    assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.005, 0.002)
+    assert "SARD is lower on both measures (p = 0.005 and 0.002)" in doc
+    assert round(tests["LocomotionFlat", "fixed:H_{2,0}"][0].diff) == -45 and "by 45 on the final return" in doc
+    every = [c for steps in STAGES for c in {(t, b): (f, a) for t, b, f, a in comparisons(
+        load_runs([RESULTS / "runs"], until=steps))}["LocomotionFlat", "fixed:H_{2,0}"]]
+    assert all(c.verdict() == "lower" for c in every) and round(max(c.p for c in every), 3) == 0.012
+    assert "(SARD lower on both measures, p ≤ 0.012)" in doc
+    assert p["LocomotionFlat", "transform2act"] == (0.741, 0.145)
+    assert "(p = 0.741 on the final return, 0.145 on the curve area)" in doc
     assert max(p["LocomotionFlat", "handcrafted-ant"] + p["PointNav", "handcrafted-ant"]) < 0.01
     assert "(p < 0.01 on both measures)" in doc
     earlier = {steps: {(t, b): (f, a) for t, b, f, a in comparisons(load_runs([RESULTS / "runs"], until=steps))}
-               for steps in STAGES[:2]}
-    assert round(earlier[STAGES[0]]["LocomotionFlat", "transform2act"][0].p, 3) == 0.009
-    assert earlier[STAGES[0]]["LocomotionFlat", "transform2act"][1].verdict() == "lower"
-    assert round(earlier[STAGES[1]]["LocomotionFlat", "transform2act"][1].p, 3) == 0.001
+               for steps in (s1, s2a)}
+    assert round(earlier[s1]["LocomotionFlat", "transform2act"][0].p, 3) == 0.009
+    assert earlier[s1]["LocomotionFlat", "transform2act"][1].verdict() == "lower"
+    assert round(earlier[s2a]["LocomotionFlat", "transform2act"][1].p, 3) == 0.001
     assert "(p = 0.009 on the final return), and at stage 2a still on the curve area (p = 0.001)" in doc
-    prior = [earlier[steps]["LocomotionFlat", "fixed:H_{2,0}"] for steps in STAGES[:2]]
-    assert all(c.verdict() == "lower" and round(c.p, 3) <= 0.003 for pair in prior for c in pair)
-    assert "(SARD lower at 262,144 and at 524,288 steps, p ≤ 0.003 on both measures)" in doc
     searches = [(r, search_summary(r)) for r in runs if r.method == "sard"]
-    assert (min(len(r.metrics) for r, _ in searches), max(len(r.metrics) for r, _ in searches)) == (100, 105)
-    assert (min(s.switches for _, s in searches), max(s.switches for _, s in searches)) == (28, 55)
-    assert len(searches) == 10 and "In 100 to 105 iterations the ten SARD runs switched 28 to 55 times" in doc
+    assert (min(len(r.metrics) for r, _ in searches), max(len(r.metrics) for r, _ in searches)) == (111, 118)
+    assert (min(s.switches for _, s in searches), max(s.switches for _, s in searches)) == (28, 61)
+    assert len(searches) == 10 and "In 111 to 118 iterations the ten SARD runs switched 28 to 61 times" in doc
     assert len(list(runs[0].config.space().points)) == 40
     assert (min(s.points for _, s in searches), max(s.points for _, s in searches)) == (25, 40)
     assert sum(s.points == 40 for _, s in searches) == 3 and "tried 25 to 40 of the 40 points" in doc
     assert "(three of them all 40)" in doc
     held = [max(count for _, count in s.held) for _, s in searches]
-    assert (min(held), max(held)) == (23, 77) and "Each held one point for 23 to 77 iterations" in doc
+    assert (min(held), max(held)) == (30, 90) and "Each held one point for 30 to 90 iterations" in doc
     finals = [s.final.name for _, s in searches]
     assert "H_4" not in finals and "H_{2,0}" not in finals and len(set(finals)) == 8
     assert "the ten runs ended on eight distinct points" in doc
-    toward = [f for f in finals if f.split("@")[0].endswith("->H_{2,0}")]
-    assert sorted(toward) == ["K_0->H_{2,0}@1/3", "K_2->H_{2,0}@1/3", "K_2->H_{2,0}@1/3"]
-    assert ("three ended on a midpoint of an edge that ends there (`K_0->H_{2,0}@1/3` once, "
-            "`K_2->H_{2,0}@1/3` twice)") in doc
+    toward = sorted(f for f in finals if f.split("@")[0].endswith("->H_{2,0}"))
+    assert toward == ["H_2->H_{2,0}@1/3", "K_0->H_{2,0}@1/3"] + ["K_2->H_{2,0}@1/3"] * 3
+    assert ("five ended on a midpoint of an edge that ends there, a third of the way from the smaller group "
+            "(`K_2->H_{2,0}@1/3` three times, `K_0->H_{2,0}@1/3` and `H_2->H_{2,0}@1/3` once each)") in doc
     nearest = {}  # the paper's count (its section on the learned symmetry): a midpoint as its nearer subgroup
     for r, s in searches:
         lower, upper, t = sd.point_endpoints(s.final)
         nearest[r.task, r.seed] = (lower if t < Fraction(1, 2) else upper).name
-    assert sorted(k for k, v in nearest.items() if v == "H_{1,0}") == [("PointNav", 0), ("PointNav", 2)]
+    assert sorted(k for k, v in nearest.items() if v == "H_{1,0}") == [("PointNav", 0)]
     assert "H_{2,0}" not in nearest.values()
-    assert ("none ended at `H_{2,0}` and two, both on PointNav, at `H_{1,0}`; the paper's runs ended at `H_{2,0}` in "
+    assert ("none ended at `H_{2,0}` and one, on PointNav, at `H_{1,0}`; the paper's runs ended at `H_{2,0}` in "
             "45.83% and at `H_{1,0}` in 29.17% of its experiments") in doc
     cells = {(m, t, steps): c for steps in STAGES
              for (m, t), c in summary_table(load_runs([RESULTS / "runs"], until=steps)).items()}
     for method in ("sard", "transform2act", "fixed:H_{2,0}"):  # the means the prose cites, and the gains
         for task in ("LocomotionFlat", "PointNav"):
-            last, before = cells[method, task, STAGES[-1]], cells[method, task, STAGES[1]]
+            last, mid, early = (cells[method, task, x] for x in (s2c, s2b, s2a))
             assert f"({last.mean:.1f} ± {last.std:.1f}" in doc, (method, task)
-            assert f"{before.mean:.1f} to {last.mean:.1f}" in doc, (method, task)
-    gains = {(m, t): cells[m, t, STAGES[-1]].mean / cells[m, t, STAGES[1]].mean
+            assert f"{early.mean:.1f} to {mid.mean:.1f}" in doc, (method, task)
+    assert "SARD's mean fell from 120.9 to 104.8 while Transform2Act's rose from 73.9 to 87.4" in doc
+    gains = {(m, t): cells[m, t, s2b].mean / cells[m, t, s2a].mean
              for m in ("sard", "transform2act", "fixed:H_{2,0}", "handcrafted-ant") for t in ("LocomotionFlat",
                                                                                               "PointNav")}
     assert all(1.8 < g < 2.7 for g in gains.values()) and "every method roughly doubled its final return" in doc
@@ -160,19 +181,24 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
             for t in ("LocomotionFlat", "PointNav")] == ["2.0", "2.5", "1.9", "2.7", "1.9", "2.2"]
     assert "SARD's rose 2.0 times on LocomotionFlat" in doc and "2.5 times on PointNav" in doc
     assert "Transform2Act's 1.9 and 2.7 times" in doc and "`H_{2,0}`'s 1.9 and 2.2 times" in doc
-    early = [cells["sard", t, STAGES[1]].mean / cells["sard", t, STAGES[0]].mean
-             for t in ("LocomotionFlat", "PointNav")]
-    assert [round(g) for g in early] == [4, 3] and "three- to fourfold catch-up" in doc
-    assert all(f"{cells['sard', t, STAGES[0]].mean:.1f} to {cells['sard', t, STAGES[1]].mean:.1f}" in doc
+    catch_up = [cells["sard", t, s2a].mean / cells["sard", t, s1].mean for t in ("LocomotionFlat", "PointNav")]
+    assert [round(g) for g in catch_up] == [4, 3] and "three- to fourfold catch-up" in doc
+    assert all(f"{cells['sard', t, s1].mean:.1f} to {cells['sard', t, s2a].mean:.1f}" in doc
                for t in ("LocomotionFlat", "PointNav"))
-    ratio = cells["sard", "PointNav", STAGES[-1]].mean / cells["transform2act", "PointNav", STAGES[-1]].mean
-    assert f"{ratio:.2f}" == "1.64" and "the paper's ratio of means there is 2.63, this grid's 1.64" in doc
+    last_gains = {k: cells[(*k, s2c)].mean / cells[(*k, s2b)].mean
+                  for k in summary_table(runs)}
+    rest = [g for k, g in last_gains.items() if k != ("sard", "PointNav")]
+    assert (f"{min(rest):.2f}", f"{max(rest):.2f}", f"{last_gains['sard', 'PointNav']:.2f}") == ("1.07", "1.18", "0.87")
+    assert ("every final return rose 1.07 to 1.18 times but SARD's on PointNav, which fell to 0.87 of its value"
+            in doc)
+    ratio = cells["sard", "PointNav", s2c].mean / cells["transform2act", "PointNav", s2c].mean
+    assert f"{ratio:.2f}" == "1.20" and "the paper's ratio of means there is 2.63, this grid's 1.20" in doc
     for task in ("PointNav", "LocomotionFlat"):  # beside the paper: SARD's mean over Transform2Act's
-        ratio = cells["sard", task, STAGES[-1]].mean / cells["transform2act", task, STAGES[-1]].mean
+        ratio = cells["sard", task, s2c].mean / cells["transform2act", task, s2c].mean
         final = tests[task, "transform2act"][0]
-        assert f"| {ratio:.2f} (p = {final.p:.3f}) |" in doc or f"| {ratio:.2f} (p = {final.p:.2f}) |" in doc
-    assert "this grid's 1,048,576 steps per run are 2.1% of the paper's 50M" in doc
-    assert round(50_000_000 / STAGES[-1]) == 48 and "measured at 48 times this budget" in doc
+        assert f"| {ratio:.2f} (p = {final.p:.2f}) |" in doc
+    assert "this grid's 1,179,648 steps per run are 2.4% of the paper's 50M" in doc
+    assert round(50_000_000 / s2c) == 42 and "measured at 42 times this budget" in doc
 
 
 def test_the_planar_conclusions_are_those_of_the_committed_runs():

@@ -12,67 +12,67 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.68342">
+    <body name="torso" pos="0 0 0.621679">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
         <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0949664 0.364415" pos="-0.173315 0 -0.0866574" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.104463 0.364415" pos="-0.173315 0 -0.0866574" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.499257 0 -0.249629">
+        <geom name="limb_geom_0" size="0.059793 0.291302" pos="-0.180636 0 -0.0903181" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0657723 0.291302" pos="-0.180636 0 -0.0903181" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.441185 0 -0.220592">
           <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0529461 0.187219" pos="-0.00955847 0 -0.00477923" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0582407 0.187219" pos="-0.00955847 0 -0.00477923" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="-0.177013 0 -0.0885063">
+          <geom name="limb_geom_0_0" size="0.0437822 0.185821" pos="-0.0250176 0 -0.0125088" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0481604 0.185821" pos="-0.0250176 0 -0.0125088" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="-0.191221 0 -0.0956105">
             <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0459432 0.179156" pos="-0.0384422 0 -0.0192211" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0505375 0.179156" pos="-0.0384422 0 -0.0192211" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_0_0_0" size="0.045331 0.0851718" pos="-0.0441095 0 -0.0220548" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0498641 0.0851718" pos="-0.0441095 0 -0.0220548" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
         <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0479921 0.255423" pos="0 0.198174 -0.0990872" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0527913 0.255423" pos="0 0.198174 -0.0990872" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0 0.426632 -0.213316">
+        <geom name="limb_geom_1" size="0.0363053 0.149617" pos="0 0.122635 -0.0613177" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0399359 0.149617" pos="0 0.122635 -0.0613177" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0 0.256456 -0.128228">
           <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.038507 0.315514" pos="0 0.123434 -0.0617169" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0423577 0.315514" pos="0 0.123434 -0.0617169" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0 0.405638 -0.202819">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0314099 0.0959108" pos="0 0.0500804 0.0250402" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0345508 0.0959108" pos="0 0.0500804 0.0250402" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_1_0" size="0.0348192 0.297421" pos="0 0.0932766 -0.0466383" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0383011 0.297421" pos="0 0.0932766 -0.0466383" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="0 0.359298 -0.179649">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.0305226 0.10316" pos="0 -0.050403 0.0252015" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.0335748 0.10316" pos="0 -0.050403 0.0252015" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
         <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0949664 0.364415" pos="0.173315 0 -0.0866574" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.104463 0.364415" pos="0.173315 0 -0.0866574" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.499257 0 -0.249629">
+        <geom name="limb_geom_2" size="0.059793 0.291302" pos="0.180636 0 -0.0903181" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0657723 0.291302" pos="0.180636 0 -0.0903181" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.441185 0 -0.220592">
           <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0529461 0.187219" pos="0.00955847 0 -0.00477923" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0582407 0.187219" pos="0.00955847 0 -0.00477923" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="0.177013 0 -0.0885063">
+          <geom name="limb_geom_2_0" size="0.0437822 0.185821" pos="0.0250176 0 -0.0125088" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0481604 0.185821" pos="0.0250176 0 -0.0125088" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="0.191221 0 -0.0956105">
             <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0459432 0.179156" pos="0.0384422 0 -0.0192211" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.0505375 0.179156" pos="0.0384422 0 -0.0192211" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_2_0_0" size="0.045331 0.0851718" pos="0.0441095 0 -0.0220548" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0498641 0.0851718" pos="0.0441095 0 -0.0220548" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
         <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0479921 0.255423" pos="0 -0.198174 -0.0990872" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0527913 0.255423" pos="0 -0.198174 -0.0990872" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0 -0.426632 -0.213316">
+        <geom name="limb_geom_3" size="0.0363053 0.149617" pos="0 -0.122635 -0.0613177" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0399359 0.149617" pos="0 -0.122635 -0.0613177" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0 -0.256456 -0.128228">
           <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.038507 0.315514" pos="0 -0.123434 -0.0617169" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0423577 0.315514" pos="0 -0.123434 -0.0617169" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0 -0.405638 -0.202819">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0314099 0.0959108" pos="0 -0.0500804 0.0250402" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0345508 0.0959108" pos="0 -0.0500804 0.0250402" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_3_0" size="0.0348192 0.297421" pos="0 -0.0932766 -0.0466383" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0383011 0.297421" pos="0 -0.0932766 -0.0466383" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="0 -0.359298 -0.179649">
+            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
+            <geom name="limb_geom_3_0_0" size="0.0305226 0.10316" pos="0 0.050403 0.0252015" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.0335748 0.10316" pos="0 0.050403 0.0252015" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
@@ -95,18 +95,18 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="392.623"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="389.461"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="392.623"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="389.461"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="374.021"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="371.038"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="374.021"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="371.038"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="305.325"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="368.826"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="305.325"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="368.826"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="392.219"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="396.535"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="392.219"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="396.535"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="393.814"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="309.391"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="393.814"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="309.391"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="228.558"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="353.615"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="228.558"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="353.615"/>
   </actuator>
 
   <sensor>

@@ -12,67 +12,67 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.770625">
+    <body name="torso" pos="0 0 0.893498">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
         <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0317021 0.366751" pos="-0.164986 0 -0.082493" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0348723 0.366751" pos="-0.164986 0 -0.082493" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.493018 0 -0.246509">
+        <geom name="limb_geom_0" size="0.0354972 0.372211" pos="-0.163336 0 -0.0816681" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0390469 0.372211" pos="-0.163336 0 -0.0816681" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.496252 0 -0.248126">
           <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0417521 0.367973" pos="0.152569 0 -0.0762843" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0459273 0.367973" pos="0.152569 0 -0.0762843" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.481694 0 -0.240847">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0753337 0.0903061" pos="0.0649013 0 0.0324506" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.082867 0.0903061" pos="0.0649013 0 0.0324506" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_0_0" size="0.0304821 0.358138" pos="0.145244 0 -0.072622" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0335303 0.358138" pos="0.145244 0 -0.072622" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.465573 0 -0.232786">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0434726 0.280011" pos="0.0877759 0 -0.0438879" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0478199 0.280011" pos="0.0877759 0 -0.0438879" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
         <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0574473 0.167655" pos="0 0.0219169 0.0109585" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0631921 0.167655" pos="0 0.0219169 0.0109585" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0 -0.128038 -0.0640191">
+        <geom name="limb_geom_1" size="0.0305284 0.344207" pos="0 -0.140737 -0.0703687" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0335812 0.344207" pos="0 -0.140737 -0.0703687" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0 -0.448606 -0.224303">
           <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.03011 0.275878" pos="0 0.166841 -0.0834207" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.033121 0.275878" pos="0 0.166841 -0.0834207" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0 0.413594 -0.206797">
+          <geom name="limb_geom_1_0" size="0.0302049 0.240708" pos="0 0.205858 -0.102929" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0332254 0.240708" pos="0 0.205858 -0.102929" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="0 0.421153 -0.210577">
             <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0328943 0.138295" pos="0 -0.0489201 -0.02446" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0361837 0.138295" pos="0 -0.0489201 -0.02446" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_1_0_0" size="0.0307362 0.166451" pos="0 -0.0718683 -0.0359341" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.0338098 0.166451" pos="0 -0.0718683 -0.0359341" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
         <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0317021 0.366751" pos="0.164986 0 -0.082493" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0348723 0.366751" pos="0.164986 0 -0.082493" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.493018 0 -0.246509">
+        <geom name="limb_geom_2" size="0.0354972 0.372211" pos="0.163336 0 -0.0816681" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0390469 0.372211" pos="0.163336 0 -0.0816681" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.496252 0 -0.248126">
           <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0417521 0.367973" pos="-0.152569 0 -0.0762843" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0459273 0.367973" pos="-0.152569 0 -0.0762843" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.481694 0 -0.240847">
-            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0753337 0.0903061" pos="-0.0649013 0 0.0324506" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.082867 0.0903061" pos="-0.0649013 0 0.0324506" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <geom name="limb_geom_2_0" size="0.0304821 0.358138" pos="-0.145244 0 -0.072622" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0335303 0.358138" pos="-0.145244 0 -0.072622" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.465573 0 -0.232786">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0434726 0.280011" pos="-0.0877759 0 -0.0438879" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0478199 0.280011" pos="-0.0877759 0 -0.0438879" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
         <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0574473 0.167655" pos="0 -0.0219169 0.0109585" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0631921 0.167655" pos="0 -0.0219169 0.0109585" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0 0.128038 -0.0640191">
+        <geom name="limb_geom_3" size="0.0305284 0.344207" pos="0 0.140737 -0.0703687" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0335812 0.344207" pos="0 0.140737 -0.0703687" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0 0.448606 -0.224303">
           <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="1 0 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.03011 0.275878" pos="0 -0.166841 -0.0834207" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.033121 0.275878" pos="0 -0.166841 -0.0834207" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0 -0.413594 -0.206797">
+          <geom name="limb_geom_3_0" size="0.0302049 0.240708" pos="0 -0.205858 -0.102929" quat="0.850651 -0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0332254 0.240708" pos="0 -0.205858 -0.102929" quat="0.850651 -0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="0 -0.421153 -0.210577">
             <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-1 0 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0328943 0.138295" pos="0 0.0489201 -0.02446" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0361837 0.138295" pos="0 0.0489201 -0.02446" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_3_0_0" size="0.0307362 0.166451" pos="0 0.0718683 -0.0359341" quat="0.850651 0.525731 0 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.0338098 0.166451" pos="0 0.0718683 -0.0359341" quat="0.850651 0.525731 0 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
@@ -95,18 +95,18 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="399.603"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="306.67"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="399.603"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="306.67"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="398.214"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="381.636"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="398.214"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="381.636"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="320.286"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="387.545"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="320.286"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="387.545"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="397.922"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="348.477"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="397.922"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="348.477"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="399.917"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="390.91"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="399.917"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="390.91"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="98.1293"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="390.962"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="98.1293"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="390.962"/>
   </actuator>
 
   <sensor>

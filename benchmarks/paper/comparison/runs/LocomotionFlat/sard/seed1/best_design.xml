@@ -12,67 +12,67 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.960388">
+    <body name="torso" pos="0 0 0.971997">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.17911 -0.983829 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0333663 0.371645" pos="-0.157619 0.0286953 -0.0801051" quat="0.850651 0.094164 0.517229 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0367029 0.371645" pos="-0.157619 0.0286953 -0.0801051" quat="0.850651 0.094164 0.517229 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.484654 0.0882334 -0.24631">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.105252 0.994446 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0306539 0.356285" pos="0.173548 -0.0183683 -0.0872585" quat="0.850651 -0.0553344 -0.522811 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0337193 0.356285" pos="0.173548 -0.0183683 -0.0872585" quat="0.850651 -0.0553344 -0.522811 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.490449 -0.0519092 -0.246594">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.00404205 0.999992 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0997167 0.258443" pos="0.104376 0.000421896 -0.0521884" quat="0.850651 0.00212503 -0.525727 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.109688 0.258443" pos="0.104376 0.000421896 -0.0521884" quat="0.850651 0.00212503 -0.525727 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0682234 -0.99767 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.030194 0.374812" pos="-0.161424 0.0110387 -0.0809007" quat="0.850651 0.0358672 0.524506 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0332134 0.374812" pos="-0.161424 0.0110387 -0.0809007" quat="0.850651 0.0358672 0.524506 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.495885 0.03391 -0.248522">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0785515 0.99691 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0307977 0.343987" pos="0.187328 -0.0147605 -0.0939543" quat="0.850651 -0.041297 -0.524107 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0338775 0.343987" pos="0.187328 -0.0147605 -0.0939543" quat="0.850651 -0.041297 -0.524107 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.494049 -0.0389286 -0.24779">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0236755 0.99972 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0999354 0.212339" pos="0.161533 0.00382544 -0.0807891" quat="0.850651 0.0124469 -0.525584 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.109929 0.212339" pos="0.161533 0.00382544 -0.0807891" quat="0.850651 0.0124469 -0.525584 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.983829 0.17911 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0333663 0.371645" pos="0.0286953 -0.157619 -0.0801051" quat="0.850651 -0.517229 -0.094164 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0367029 0.371645" pos="0.0286953 -0.157619 -0.0801051" quat="0.850651 -0.517229 -0.094164 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0.0882334 -0.484654 -0.24631">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.994446 -0.105252 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0306539 0.356285" pos="-0.0183683 0.173548 -0.0872585" quat="0.850651 0.522811 0.0553344 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0337193 0.356285" pos="-0.0183683 0.173548 -0.0872585" quat="0.850651 0.522811 0.0553344 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="-0.0519092 0.490448 -0.246594">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999992 0.00404205 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0997167 0.258443" pos="0.000421896 0.104376 -0.0521884" quat="0.850651 0.525727 -0.00212503 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.109688 0.258443" pos="0.000421896 0.104376 -0.0521884" quat="0.850651 0.525727 -0.00212503 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.99767 0.0682234 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.030194 0.374812" pos="0.0110387 -0.161425 -0.0809007" quat="0.850651 -0.524506 -0.0358672 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0332134 0.374812" pos="0.0110387 -0.161425 -0.0809007" quat="0.850651 -0.524506 -0.0358672 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.03391 -0.495885 -0.248522">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.99691 -0.0785515 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0307977 0.343987" pos="-0.0147605 0.187328 -0.0939543" quat="0.850651 0.524107 0.041297 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0338775 0.343987" pos="-0.0147605 0.187328 -0.0939543" quat="0.850651 0.524107 0.041297 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="-0.0389286 0.494049 -0.24779">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.99972 0.0236755 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.0999354 0.212339" pos="0.00382544 0.161533 -0.0807891" quat="0.850651 0.525584 -0.0124469 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.109929 0.212339" pos="0.00382544 0.161533 -0.0807891" quat="0.850651 0.525584 -0.0124469 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.17911 0.983829 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0333663 0.371645" pos="0.157619 -0.0286953 -0.0801051" quat="0.850651 -0.094164 -0.517229 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0367029 0.371645" pos="0.157619 -0.0286953 -0.0801051" quat="0.850651 -0.094164 -0.517229 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.484654 -0.0882334 -0.24631">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.105252 -0.994446 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0306539 0.356285" pos="-0.173548 0.0183683 -0.0872585" quat="0.850651 0.0553344 0.522811 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0337193 0.356285" pos="-0.173548 0.0183683 -0.0872585" quat="0.850651 0.0553344 0.522811 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.490449 0.0519092 -0.246594">
-            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.00404205 -0.999992 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0997167 0.258443" pos="-0.104376 -0.000421896 -0.0521884" quat="0.850651 -0.00212503 0.525727 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.109688 0.258443" pos="-0.104376 -0.000421896 -0.0521884" quat="0.850651 -0.00212503 0.525727 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0682234 0.99767 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.030194 0.374812" pos="0.161424 -0.0110387 -0.0809007" quat="0.850651 -0.0358672 -0.524506 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0332134 0.374812" pos="0.161424 -0.0110387 -0.0809007" quat="0.850651 -0.0358672 -0.524506 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.495885 -0.03391 -0.248522">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0785515 -0.99691 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0307977 0.343987" pos="-0.187328 0.0147605 -0.0939543" quat="0.850651 0.041297 0.524107 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0338775 0.343987" pos="-0.187328 0.0147605 -0.0939543" quat="0.850651 0.041297 0.524107 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.494049 0.0389286 -0.24779">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0236755 -0.99972 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0999354 0.212339" pos="-0.161533 -0.00382544 -0.0807891" quat="0.850651 -0.0124469 0.525584 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.109929 0.212339" pos="-0.161533 -0.00382544 -0.0807891" quat="0.850651 -0.0124469 0.525584 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.983829 -0.17911 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0333663 0.371645" pos="-0.0286953 0.157619 -0.0801051" quat="0.850651 0.517229 0.094164 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0367029 0.371645" pos="-0.0286953 0.157619 -0.0801051" quat="0.850651 0.517229 0.094164 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="-0.0882334 0.484654 -0.24631">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.994446 0.105252 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0306539 0.356285" pos="0.0183683 -0.173548 -0.0872585" quat="0.850651 -0.522811 -0.0553344 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0337193 0.356285" pos="0.0183683 -0.173548 -0.0872585" quat="0.850651 -0.522811 -0.0553344 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0.0519092 -0.490448 -0.246594">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999992 -0.00404205 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0997167 0.258443" pos="-0.000421896 -0.104376 -0.0521884" quat="0.850651 -0.525727 0.00212503 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.109688 0.258443" pos="-0.000421896 -0.104376 -0.0521884" quat="0.850651 -0.525727 0.00212503 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.99767 -0.0682234 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.030194 0.374812" pos="-0.0110387 0.161425 -0.0809007" quat="0.850651 0.524506 0.0358672 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0332134 0.374812" pos="-0.0110387 0.161425 -0.0809007" quat="0.850651 0.524506 0.0358672 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="-0.03391 0.495885 -0.248522">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.99691 0.0785515 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0307977 0.343987" pos="0.0147605 -0.187328 -0.0939543" quat="0.850651 -0.524107 -0.041297 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0338775 0.343987" pos="0.0147605 -0.187328 -0.0939543" quat="0.850651 -0.524107 -0.041297 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="0.0389286 -0.494049 -0.24779">
+            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.99972 -0.0236755 0" limited="true"/>
+            <geom name="limb_geom_3_0_0" size="0.0999354 0.212339" pos="-0.00382544 -0.161533 -0.0807891" quat="0.850651 -0.525584 0.0124469 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.109929 0.212339" pos="-0.00382544 -0.161533 -0.0807891" quat="0.850651 -0.525584 0.0124469 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
@@ -95,18 +95,18 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="394.472"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="394.472"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="394.472"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="394.472"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="397.876"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="397.876"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="397.876"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="397.876"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="322.492"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="322.492"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="322.492"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="322.492"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="391.972"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="391.972"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="391.972"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="391.972"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="399.769"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="399.769"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="399.769"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="399.769"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="387.504"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="387.504"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="387.504"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="387.504"/>
   </actuator>
 
   <sensor>

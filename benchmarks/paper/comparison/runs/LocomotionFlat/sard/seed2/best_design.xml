@@ -12,68 +12,58 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.932998">
+    <body name="torso" pos="0 0 0.947831">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.318744 -0.947841 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0323653 0.28496" pos="-0.228065 0.0766945 -0.120308" quat="0.850651 0.167573 0.49831 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0356018 0.28496" pos="-0.228065 0.0766945 -0.120308" quat="0.850651 0.167573 0.49831 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.469647 0.157935 -0.247746">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.00167474 0.999999 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0403994 0.370966" pos="0.158943 0.00026619 -0.0794717" quat="0.850651 0.000880465 -0.52573 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0444394 0.370966" pos="0.158943 0.00026619 -0.0794717" quat="0.850651 0.000880465 -0.52573 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.490745 0.000821874 -0.245373">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.158468 0.987364 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0419995 0.288917" pos="0.13561 -0.0217648 -0.0686725" quat="0.850651 -0.0833116 -0.519088 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0461994 0.288917" pos="0.13561 -0.0217648 -0.0686725" quat="0.850651 -0.0833116 -0.519088 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.159425 -0.98721 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.0372625 0.295559" pos="-0.232273 0.0375099 -0.117641" quat="0.850651 0.0838149 0.519007 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0409888 0.295559" pos="-0.232273 0.0375099 -0.117641" quat="0.850651 0.0838149 0.519007 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.493247 0.079655 -0.249819">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0410161 0.999158 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0389518 0.369821" pos="0.166802 0.00684731 -0.0834711" quat="0.850651 0.0215634 -0.525289 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0428469 0.369821" pos="0.166802 0.00684731 -0.0834711" quat="0.850651 0.0215634 -0.525289 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.497301 0.0204145 -0.24886">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.410805 0.911723 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0430605 0.314969" pos="0.11895 0.0535966 -0.0652336" quat="0.850651 0.215973 -0.479321 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0473666 0.314969" pos="0.11895 0.0535966 -0.0652336" quat="0.850651 0.215973 -0.479321 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999846 0.0175273 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0323653 0.162546" pos="0.00229826 -0.131104 -0.0655623" quat="0.850651 -0.52565 -0.00921466 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0356018 0.162546" pos="0.00229826 -0.131104 -0.0655623" quat="0.850651 -0.52565 -0.00921466 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0.00484648 -0.276468 -0.138255">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.815406 0.57889 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0403994 0.340723" pos="0.0763517 0.107546 -0.0659466" quat="0.850651 0.428684 -0.304341 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0444394 0.340723" pos="0.0763517 0.107546 -0.0659466" quat="0.850651 0.428684 -0.304341 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0.25277 0.356043 -0.218323">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.95423 -0.299075 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0419995 0.259975" pos="-0.0333344 0.106357 -0.0557292" quat="0.850651 0.501668 0.157233 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0461994 0.259975" pos="-0.0333344 0.106357 -0.0557292" quat="0.850651 0.501668 0.157233 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.84649 0.532404 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0628092 0.232805" pos="0.0456722 -0.072616 -0.0428924" quat="0.850651 -0.445026 -0.279902 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0690902 0.232805" pos="0.0456722 -0.072616 -0.0428924" quat="0.850651 -0.445026 -0.279902 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.156533 -0.248879 -0.147006">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.963956 0.266061 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0515464 0.294158" pos="0.02375 0.0860477 -0.0446326" quat="0.850651 0.506782 -0.139877 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.056701 0.294158" pos="0.02375 0.0860477 -0.0446326" quat="0.850651 0.506782 -0.139877 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.318744 0.947841 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0323653 0.28496" pos="0.228065 -0.0766945 -0.120308" quat="0.850651 -0.167573 -0.49831 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0356018 0.28496" pos="0.228065 -0.0766945 -0.120308" quat="0.850651 -0.167573 -0.49831 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.469647 -0.157935 -0.247746">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.00167474 -0.999999 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0403994 0.370966" pos="-0.158943 -0.00026619 -0.0794717" quat="0.850651 -0.000880465 0.52573 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0444394 0.370966" pos="-0.158943 -0.00026619 -0.0794717" quat="0.850651 -0.000880465 0.52573 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.490745 -0.000821874 -0.245373">
-            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.158468 -0.987364 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0419995 0.288917" pos="-0.13561 0.0217648 -0.0686725" quat="0.850651 0.0833116 0.519088 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.0461994 0.288917" pos="-0.13561 0.0217648 -0.0686725" quat="0.850651 0.0833116 0.519088 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.159425 0.98721 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.0372625 0.295559" pos="0.232273 -0.0375099 -0.117641" quat="0.850651 -0.0838149 -0.519007 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0409888 0.295559" pos="0.232273 -0.0375099 -0.117641" quat="0.850651 -0.0838149 -0.519007 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.493247 -0.079655 -0.249819">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0410161 -0.999158 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0389518 0.369821" pos="-0.166802 -0.00684731 -0.0834711" quat="0.850651 -0.0215634 0.525289 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0428469 0.369821" pos="-0.166802 -0.00684731 -0.0834711" quat="0.850651 -0.0215634 0.525289 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.497301 -0.0204145 -0.24886">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.410805 -0.911723 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0430605 0.314969" pos="-0.11895 -0.0535966 -0.0652336" quat="0.850651 -0.215973 0.479321 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0473666 0.314969" pos="-0.11895 -0.0535966 -0.0652336" quat="0.850651 -0.215973 0.479321 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999846 -0.0175273 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0323653 0.162546" pos="-0.00229826 0.131104 -0.0655623" quat="0.850651 0.52565 0.00921466 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0356018 0.162546" pos="-0.00229826 0.131104 -0.0655623" quat="0.850651 0.52565 0.00921466 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="-0.00484648 0.276468 -0.138255">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.815406 -0.57889 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0403994 0.340723" pos="-0.0763517 -0.107546 -0.0659466" quat="0.850651 -0.428684 0.304341 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0444394 0.340723" pos="-0.0763517 -0.107546 -0.0659466" quat="0.850651 -0.428684 0.304341 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="-0.25277 -0.356043 -0.218323">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.95423 0.299075 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0419995 0.259975" pos="0.0333344 -0.106357 -0.0557292" quat="0.850651 -0.501668 -0.157233 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0461994 0.259975" pos="0.0333344 -0.106357 -0.0557292" quat="0.850651 -0.501668 -0.157233 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.84649 -0.532404 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0628092 0.232805" pos="-0.0456722 0.072616 -0.0428924" quat="0.850651 0.445026 0.279902 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0690902 0.232805" pos="-0.0456722 0.072616 -0.0428924" quat="0.850651 0.445026 0.279902 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="-0.156533 0.248879 -0.147006">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.963956 -0.266061 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0515464 0.294158" pos="-0.02375 -0.0860477 -0.0446326" quat="0.850651 -0.506782 0.139877 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.056701 0.294158" pos="-0.02375 -0.0860477 -0.0446326" quat="0.850651 -0.506782 0.139877 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
     </body>
@@ -89,24 +79,20 @@
     <exclude body1="limb_2" body2="limb_2_0"/>
     <exclude body1="limb_3" body2="limb_3_0"/>
     <exclude body1="limb_0_0" body2="limb_0_0_0"/>
-    <exclude body1="limb_1_0" body2="limb_1_0_0"/>
     <exclude body1="limb_2_0" body2="limb_2_0_0"/>
-    <exclude body1="limb_3_0" body2="limb_3_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="398.443"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="398.443"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="398.443"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="398.443"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="390.793"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="390.793"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="390.793"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="390.793"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="207.914"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="207.914"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="207.914"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="207.914"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="398.656"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="144.171"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="398.656"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="144.171"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="397.828"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="378.394"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="397.828"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="378.394"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="286.732"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="286.732"/>
   </actuator>
 
   <sensor>
@@ -119,9 +105,7 @@
     <touch site="touch_site_2_0" name="touch_2_0"/>
     <touch site="touch_site_3_0" name="touch_3_0"/>
     <touch site="touch_site_0_0_0" name="touch_0_0_0"/>
-    <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
     <touch site="touch_site_2_0_0" name="touch_2_0_0"/>
-    <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>
     <velocimeter site="imu" name="torso_vel"/>

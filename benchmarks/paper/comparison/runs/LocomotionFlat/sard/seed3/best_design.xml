@@ -12,68 +12,58 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.833983">
+    <body name="torso" pos="0 0 0.899601">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
         <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0321636 0.362755" pos="-0.152989 0 -0.0764943" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.03538 0.362755" pos="-0.152989 0 -0.0764943" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.477446 0 -0.238723">
+        <geom name="limb_geom_0" size="0.0332301 0.373429" pos="-0.163292 0 -0.0816462" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0365531 0.373429" pos="-0.163292 0 -0.0816462" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.497297 0 -0.248649">
           <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.059419 0.183325" pos="0.102475 0 -0.0512377" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0653609 0.183325" pos="0.102475 0 -0.0512377" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.266447 0 -0.133223">
+          <geom name="limb_geom_0_0" size="0.0763437 0.310336" pos="0.108592 0 -0.0542959" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.083978 0.310336" pos="0.108592 0 -0.0542959" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.386165 0 -0.193082">
             <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0372639 0.215041" pos="0.083193 0 -0.0415965" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0409903 0.215041" pos="0.083193 0 -0.0415965" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_0_0_0" size="0.0352618 0.115398" pos="0.0106853 0 -0.00534265" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.038788 0.115398" pos="0.0106853 0 -0.00534265" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.983277 -0.182116 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0353808 0.296209" pos="-0.0363193 -0.196094 -0.0997146" quat="0.850651 -0.516939 0.0957441 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0389189 0.296209" pos="-0.0363193 -0.196094 -0.0997146" quat="0.850651 -0.516939 0.0957441 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="-0.0845687 -0.456601 -0.232183">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.677569 0.735459 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0321761 0.17465" pos="0.0537461 0.0495156 -0.0365392" quat="0.850651 0.356219 -0.386654 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0353937 0.17465" pos="0.0537461 0.0495156 -0.0365392" quat="0.850651 0.356219 -0.386654 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0.168634 0.15536 -0.114645">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0684513 -0.997654 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0500018 0.170285" pos="-0.0599322 0.00411208 -0.0300365" quat="0.850651 0.035987 0.524498 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.055002 0.170285" pos="-0.0599322 0.00411208 -0.0300365" quat="0.850651 0.035987 0.524498 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.995371 0.0961042 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0357868 0.332125" pos="0.0168675 -0.1747 -0.0877562" quat="0.850651 -0.523298 -0.050525 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0393655 0.332125" pos="0.0168675 -0.1747 -0.0877562" quat="0.850651 -0.523298 -0.050525 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.0454164 -0.470387 -0.236287">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999995 -0.00317552 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0318774 0.313312" pos="-0.000512525 -0.161398 -0.0806993" quat="0.850651 -0.525728 0.00166947 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0350652 0.313312" pos="-0.000512525 -0.161398 -0.0806993" quat="0.850651 -0.525728 0.00166947 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
         <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 1 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0321636 0.352708" pos="0.144003 0 -0.0720013" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.03538 0.352708" pos="0.144003 0 -0.0720013" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.459474 0 -0.229737">
+        <geom name="limb_geom_2" size="0.0332301 0.371711" pos="0.161756 0 -0.0808778" quat="0.850651 0 -0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0365531 0.371711" pos="0.161756 0 -0.0808778" quat="0.850651 0 -0.525731 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.494224 0 -0.247112">
           <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.059419 0.313013" pos="-0.218471 0 -0.109236" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0653609 0.313013" pos="-0.218471 0 -0.109236" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.498439 0 -0.249219">
+          <geom name="limb_geom_2_0" size="0.0763437 0.37372" pos="-0.165285 0 -0.0826423" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.083978 0.37372" pos="-0.165285 0 -0.0826423" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.49955 0 -0.249775">
             <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0 -1 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0372639 0.192677" pos="-0.06319 0 -0.031595" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.0409903 0.192677" pos="-0.06319 0 -0.031595" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
+            <geom name="limb_geom_2_0_0" size="0.0352618 0.238942" pos="-0.121187 0 -0.0605933" quat="0.850651 0 0.525731 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.038788 0.238942" pos="-0.121187 0 -0.0605933" quat="0.850651 0 0.525731 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.983277 -0.182116 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0353808 0.296209" pos="-0.0363193 0.196094 -0.0997146" quat="0.850651 0.516939 0.0957441 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0389189 0.296209" pos="-0.0363193 0.196094 -0.0997146" quat="0.850651 0.516939 0.0957441 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="-0.0845687 0.456601 -0.232183">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.677569 0.735459 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0321761 0.17465" pos="0.0537461 -0.0495156 -0.0365392" quat="0.850651 -0.356219 -0.386654 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0353937 0.17465" pos="0.0537461 -0.0495156 -0.0365392" quat="0.850651 -0.356219 -0.386654 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="0.168634 -0.15536 -0.114645">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0684513 -0.997654 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0500018 0.170285" pos="-0.0599322 -0.00411208 -0.0300365" quat="0.850651 -0.035987 0.524498 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.055002 0.170285" pos="-0.0599322 -0.00411208 -0.0300365" quat="0.850651 -0.035987 0.524498 0" type="capsule" rgba="0 0 0 0"/>
-          </body>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.995371 0.0961042 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0357868 0.332125" pos="0.0168675 0.1747 -0.0877562" quat="0.850651 0.523298 -0.050525 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0393655 0.332125" pos="0.0168675 0.1747 -0.0877562" quat="0.850651 0.523298 -0.050525 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="0.0454164 0.470387 -0.236287">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999995 -0.00317552 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0318774 0.313312" pos="-0.000512525 0.161398 -0.0806993" quat="0.850651 0.525728 0.00166947 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0350652 0.313312" pos="-0.000512525 0.161398 -0.0806993" quat="0.850651 0.525728 0.00166947 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
     </body>
@@ -89,24 +79,20 @@
     <exclude body1="limb_2" body2="limb_2_0"/>
     <exclude body1="limb_3" body2="limb_3_0"/>
     <exclude body1="limb_0_0" body2="limb_0_0_0"/>
-    <exclude body1="limb_1_0" body2="limb_1_0_0"/>
     <exclude body1="limb_2_0" body2="limb_2_0_0"/>
-    <exclude body1="limb_3_0" body2="limb_3_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="396.529"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="25.3852"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="396.529"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="25.3852"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="399.25"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="151.805"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="399.25"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="151.805"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="144.248"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="211.048"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="144.248"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="211.048"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="399.207"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="38.988"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="399.207"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="38.988"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="399.507"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="47.4717"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="399.507"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="47.4717"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="66.2213"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="66.2213"/>
   </actuator>
 
   <sensor>
@@ -119,9 +105,7 @@
     <touch site="touch_site_2_0" name="touch_2_0"/>
     <touch site="touch_site_3_0" name="touch_3_0"/>
     <touch site="touch_site_0_0_0" name="touch_0_0_0"/>
-    <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
     <touch site="touch_site_2_0_0" name="touch_2_0_0"/>
-    <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>
     <velocimeter site="imu" name="torso_vel"/>

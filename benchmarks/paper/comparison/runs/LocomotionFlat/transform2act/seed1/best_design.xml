@@ -12,63 +12,63 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 1.00634">
+    <body name="torso" pos="0 0 1.027">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0563034 0.998414 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0877174 0.283225" pos="0.246206 0.0138842 -0.123298" quat="0.850651 0.0296005 -0.524897 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0964892 0.283225" pos="0.246206 0.0138842 -0.123298" quat="0.850651 0.0296005 -0.524897 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="0.499127 0.0281472 -0.24996">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0111125 -0.999938 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0991831 0.310517" pos="-0.221795 0.00246485 -0.110904" quat="0.850651 0.0058422 0.525699 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.109101 0.310517" pos="-0.221795 0.00246485 -0.110904" quat="0.850651 0.0058422 0.525699 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="-0.499512 0.00555118 -0.249771">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0834694 -0.99651 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0488699 0.370207" pos="-0.167738 0.01405 -0.0841626" quat="0.850651 0.0438825 0.523896 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0537568 0.370207" pos="-0.167738 0.01405 -0.0841626" quat="0.850651 0.0438825 0.523896 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.134184 0.990956 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.0946553 0.335957" pos="0.197483 -0.0267409 -0.0996427" quat="0.850651 -0.0705446 -0.520977 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.104121 0.335957" pos="0.197483 -0.0267409 -0.0996427" quat="0.850651 -0.0705446 -0.520977 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="0.495255 -0.0670617 -0.249887">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.202819 -0.979216 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0999136 0.295503" pos="-0.22992 0.0476219 -0.1174" quat="0.850651 0.106628 0.514804 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.109905 0.295503" pos="-0.22992 0.0476219 -0.1174" quat="0.850651 0.106628 0.514804 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="-0.488733 0.101228 -0.249553">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.25427 -0.967133 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0684486 0.370004" pos="-0.163312 -0.0429366 -0.0844309" quat="0.850651 -0.133678 0.508452 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0752935 0.370004" pos="-0.163312 -0.0429366 -0.0844309" quat="0.850651 -0.133678 0.508452 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.924288 0.381695 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0421569 0.356818" pos="0.0684402 -0.16573 -0.0896529" quat="0.850651 -0.485927 -0.200669 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0463726 0.356818" pos="0.0684402 -0.16573 -0.0896529" quat="0.850651 -0.485927 -0.200669 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0.190258 -0.460715 -0.249227">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.656439 -0.754379 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0546014 0.363936" pos="-0.12987 0.113009 -0.0860777" quat="0.850651 0.34511 0.396601 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0600615 0.363936" pos="-0.12987 0.113009 -0.0860777" quat="0.850651 0.34511 0.396601 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="-0.375432 0.32669 -0.248835">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.181436 -0.983403 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0433861 0.332556" pos="-0.186234 0.0343598 -0.0946886" quat="0.850651 0.0953865 0.517005 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0477247 0.332556" pos="-0.186234 0.0343598 -0.0946886" quat="0.850651 0.0953865 0.517005 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.986712 0.162476 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0309009 0.375393" pos="0.0261336 -0.158708 -0.0804228" quat="0.850651 -0.518745 -0.0854189 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.033991 0.375393" pos="0.0261336 -0.158708 -0.0804228" quat="0.850651 -0.518745 -0.0854189 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.0806869 -0.490008 -0.248303">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.544397 -0.838828 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0405278 0.373821" pos="-0.138512 0.0898943 -0.0825631" quat="0.850651 0.286207 0.440998 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0445805 0.373821" pos="-0.138512 0.0898943 -0.0825631" quat="0.850651 0.286207 0.440998 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="-0.418979 0.271917 -0.249741">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0569842 -0.998375 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.0877586 0.322356" pos="-0.193746 0.0110584 -0.0970307" quat="0.850651 0.0299584 0.524877 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.0965345 0.322356" pos="-0.193746 0.0110584 -0.0970307" quat="0.850651 0.0299584 0.524877 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.804128 0.594457 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0314195 0.345807" pos="0.112271 0.15187 -0.0944314" quat="0.850651 0.422755 -0.312524 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0345614 0.345807" pos="0.112271 0.15187 -0.0944314" quat="0.850651 0.422755 -0.312524 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.296136 0.400586 -0.249081">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.543435 -0.839451 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0712597 0.370816" pos="-0.13831 -0.0895379 -0.0823814" quat="0.850651 -0.285701 0.441325 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0783857 0.370816" pos="-0.13831 -0.0895379 -0.0823814" quat="0.850651 -0.285701 0.441325 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.416729 -0.269778 -0.248215">
-            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0701036 -0.99754 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0591482 0.334935" pos="-0.199727 -0.0140361 -0.10011" quat="0.850651 -0.0368556 0.524438 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.0650631 0.334935" pos="-0.199727 -0.0140361 -0.10011" quat="0.850651 -0.0368556 0.524438 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.61524 0.78834 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.0379639 0.316033" pos="0.170776 0.133278 -0.108314" quat="0.850651 0.323451 -0.414455 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0417603 0.316033" pos="0.170776 0.133278 -0.108314" quat="0.850651 0.323451 -0.414455 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.393615 0.307187 -0.249648">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.582599 -0.81276 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0454942 0.362965" pos="-0.139536 -0.100022 -0.085841" quat="0.850651 -0.30629 0.427293 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0500437 0.362965" pos="-0.139536 -0.100022 -0.085841" quat="0.850651 -0.30629 0.427293 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.403395 -0.28916 -0.248164">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.109108 -0.99403 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0632382 0.306547" pos="-0.22285 -0.0244608 -0.112094" quat="0.850651 -0.0573617 0.522592 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.069562 0.306547" pos="-0.22285 -0.0244608 -0.112094" quat="0.850651 -0.0573617 0.522592 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.426982 -0.90426 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0486799 0.359052" pos="-0.147943 -0.0698574 -0.0818036" quat="0.850651 -0.224478 0.475398 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0535479 0.359052" pos="-0.147943 -0.0698574 -0.0818036" quat="0.850651 -0.224478 0.475398 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="-0.438342 -0.206981 -0.242376">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.891808 -0.452415 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0703258 0.268644" pos="-0.102464 -0.201979 -0.113242" quat="0.850651 -0.468851 0.237849 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0773584 0.268644" pos="-0.102464 -0.201979 -0.113242" quat="0.850651 -0.468851 0.237849 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.205457 -0.978666 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0348104 0.370712" pos="-0.154938 0.0325271 -0.0791579" quat="0.850651 0.108015 0.514515 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0382914 0.370712" pos="-0.154938 0.0325271 -0.0791579" quat="0.850651 0.108015 0.514515 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="-0.479439 0.100652 -0.244945">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.977499 -0.210941 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0361459 0.307269" pos="-0.0470229 -0.217904 -0.11146" quat="0.850651 -0.513902 0.110898 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0397605 0.307269" pos="-0.0470229 -0.217904 -0.11146" quat="0.850651 -0.513902 0.110898 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
     </body>
@@ -89,17 +89,17 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="256.215"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="64.4531"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="388.64"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="247.752"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="392.994"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="389.596"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="369.477"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="318.264"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="103.085"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="362.857"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="44.54"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="366.668"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="160.5"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="292.083"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="363.054"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="398.393"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="388.454"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="320.355"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="319.629"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="194.417"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="340.514"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="140.724"/>
   </actuator>
 
   <sensor>

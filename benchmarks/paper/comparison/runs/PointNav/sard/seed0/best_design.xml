@@ -12,67 +12,67 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.889671">
+    <body name="torso" pos="0 0 0.928125">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0236759 -0.99972 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0319772 0.358669" pos="-0.146965 -0.0034805 -0.0735031" quat="0.850651 -0.0124472 0.525584 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0351749 0.358669" pos="-0.146965 -0.0034805 -0.0735031" quat="0.850651 -0.0124472 0.525584 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.467678 -0.0110758 -0.233905">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0726546 0.997357 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0323229 0.261398" pos="0.195078 0.0142109 -0.0977977" quat="0.850651 0.0381968 -0.524342 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0355552 0.261398" pos="0.195078 0.0142109 -0.0977977" quat="0.850651 0.0381968 -0.524342 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.428262 0.0311976 -0.214698">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.23076 0.973011 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0362005 0.298961" pos="0.138494 -0.0328453 -0.0711677" quat="0.850651 -0.121318 -0.511542 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0398205 0.298961" pos="0.138494 -0.0328453 -0.0711677" quat="0.850651 -0.121318 -0.511542 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0899252 -0.995949 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.0334748 0.33285" pos="-0.186247 0.0168165 -0.0935025" quat="0.850651 0.0472765 0.523601 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0368223 0.33285" pos="-0.186247 0.0168165 -0.0935025" quat="0.850651 0.0472765 0.523601 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.482751 0.0435881 -0.242358">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0484298 0.998827 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0302862 0.317021" pos="0.163778 0.00794105 -0.0819851" quat="0.850651 0.0254611 -0.525114 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0333148 0.317021" pos="0.163778 0.00794105 -0.0819851" quat="0.850651 0.0254611 -0.525114 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.446998 0.0216734 -0.223761">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.128176 0.991751 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.044089 0.260406" pos="0.201246 -0.0260093 -0.10146" quat="0.850651 -0.0673859 -0.521395 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.048498 0.260406" pos="0.201246 -0.0260093 -0.10146" quat="0.850651 -0.0673859 -0.521395 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.99972 -0.0236759 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0319772 0.358669" pos="-0.0034805 -0.146965 -0.0735031" quat="0.850651 -0.525584 0.0124472 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0351749 0.358669" pos="-0.0034805 -0.146965 -0.0735031" quat="0.850651 -0.525584 0.0124472 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="-0.0110758 -0.467678 -0.233905">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.997357 0.0726546 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0323229 0.261398" pos="0.0142109 0.195078 -0.0977977" quat="0.850651 0.524342 -0.0381968 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0355552 0.261398" pos="0.0142109 0.195078 -0.0977977" quat="0.850651 0.524342 -0.0381968 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="0.0311976 0.428262 -0.214698">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.973011 -0.23076 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0362005 0.298961" pos="-0.0328453 0.138494 -0.0711677" quat="0.850651 0.511542 0.121318 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.0398205 0.298961" pos="-0.0328453 0.138494 -0.0711677" quat="0.850651 0.511542 0.121318 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.995949 0.0899252 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0334748 0.33285" pos="0.0168165 -0.186247 -0.0935025" quat="0.850651 -0.523601 -0.0472765 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0368223 0.33285" pos="0.0168165 -0.186247 -0.0935025" quat="0.850651 -0.523601 -0.0472765 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.0435881 -0.482751 -0.242358">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.998827 0.0484298 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0302862 0.317021" pos="0.00794105 0.163778 -0.0819851" quat="0.850651 0.525114 -0.0254611 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0333148 0.317021" pos="0.00794105 0.163778 -0.0819851" quat="0.850651 0.525114 -0.0254611 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="0.0216734 0.446998 -0.223761">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.991751 -0.128176 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.044089 0.260406" pos="-0.0260093 0.201246 -0.10146" quat="0.850651 0.521395 0.0673859 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.048498 0.260406" pos="-0.0260093 0.201246 -0.10146" quat="0.850651 0.521395 0.0673859 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0236759 0.99972 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0319772 0.358669" pos="0.146965 0.0034805 -0.0735031" quat="0.850651 0.0124472 -0.525584 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.0351749 0.358669" pos="0.146965 0.0034805 -0.0735031" quat="0.850651 0.0124472 -0.525584 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="0.467678 0.0110758 -0.233905">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0726546 -0.997357 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0323229 0.261398" pos="-0.195078 -0.0142109 -0.0977977" quat="0.850651 -0.0381968 0.524342 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0355552 0.261398" pos="-0.195078 -0.0142109 -0.0977977" quat="0.850651 -0.0381968 0.524342 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_2_0_0" pos="-0.428262 -0.0311976 -0.214698">
-            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.23076 -0.973011 0" limited="true"/>
-            <geom name="limb_geom_2_0_0" size="0.0362005 0.298961" pos="-0.138494 0.0328453 -0.0711677" quat="0.850651 0.121318 0.511542 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_2_0_0" size="0.0398205 0.298961" pos="-0.138494 0.0328453 -0.0711677" quat="0.850651 0.121318 0.511542 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0899252 0.995949 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.0334748 0.33285" pos="0.186247 -0.0168165 -0.0935025" quat="0.850651 -0.0472765 -0.523601 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0368223 0.33285" pos="0.186247 -0.0168165 -0.0935025" quat="0.850651 -0.0472765 -0.523601 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="0.482751 -0.0435881 -0.242358">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0484298 -0.998827 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0302862 0.317021" pos="-0.163778 -0.00794105 -0.0819851" quat="0.850651 -0.0254611 0.525114 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0333148 0.317021" pos="-0.163778 -0.00794105 -0.0819851" quat="0.850651 -0.0254611 0.525114 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="-0.446998 -0.0216734 -0.223761">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.128176 -0.991751 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.044089 0.260406" pos="-0.201246 0.0260093 -0.10146" quat="0.850651 0.0673859 0.521395 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.048498 0.260406" pos="-0.201246 0.0260093 -0.10146" quat="0.850651 0.0673859 0.521395 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.99972 0.0236759 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0319772 0.358669" pos="0.0034805 0.146965 -0.0735031" quat="0.850651 0.525584 -0.0124472 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0351749 0.358669" pos="0.0034805 0.146965 -0.0735031" quat="0.850651 0.525584 -0.0124472 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="0.0110758 0.467678 -0.233905">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.997357 -0.0726546 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0323229 0.261398" pos="-0.0142109 -0.195078 -0.0977977" quat="0.850651 -0.524342 0.0381968 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0355552 0.261398" pos="-0.0142109 -0.195078 -0.0977977" quat="0.850651 -0.524342 0.0381968 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_3_0_0" pos="-0.0311976 -0.428262 -0.214698">
-            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.973011 0.23076 0" limited="true"/>
-            <geom name="limb_geom_3_0_0" size="0.0362005 0.298961" pos="0.0328453 -0.138494 -0.0711677" quat="0.850651 -0.511542 -0.121318 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_3_0_0" size="0.0398205 0.298961" pos="0.0328453 -0.138494 -0.0711677" quat="0.850651 -0.511542 -0.121318 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.995949 -0.0899252 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0334748 0.33285" pos="-0.0168165 0.186247 -0.0935025" quat="0.850651 0.523601 0.0472765 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0368223 0.33285" pos="-0.0168165 0.186247 -0.0935025" quat="0.850651 0.523601 0.0472765 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="-0.0435881 0.482751 -0.242358">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.998827 -0.0484298 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0302862 0.317021" pos="-0.00794105 -0.163778 -0.0819851" quat="0.850651 -0.525114 0.0254611 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0333148 0.317021" pos="-0.00794105 -0.163778 -0.0819851" quat="0.850651 -0.525114 0.0254611 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="-0.0216734 -0.446998 -0.223761">
+            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.991751 0.128176 0" limited="true"/>
+            <geom name="limb_geom_3_0_0" size="0.044089 0.260406" pos="0.0260093 -0.201246 -0.10146" quat="0.850651 -0.521395 -0.0673859 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.048498 0.260406" pos="0.0260093 -0.201246 -0.10146" quat="0.850651 -0.521395 -0.0673859 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
@@ -95,18 +95,18 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="383.327"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="383.327"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="383.327"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="383.327"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="396.526"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="396.526"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="396.526"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="396.526"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="217.357"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="217.357"/>
-    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="217.357"/>
-    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="217.357"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="385.727"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="385.727"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="385.727"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="385.727"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="395.535"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="395.535"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="395.535"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="395.535"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="318.993"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="318.993"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="318.993"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="318.993"/>
   </actuator>
 
   <sensor>

@@ -12,48 +12,68 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.649401">
+    <body name="torso" pos="0 0 0.662377">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.00472851 0.999989 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0352245 0.323438" pos="0.196373 0.000928562 -0.0981877" quat="0.850651 0.00248592 -0.525725 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.038747 0.323438" pos="0.196373 0.000928562 -0.0981877" quat="0.850651 0.00248592 -0.525725 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="0.485662 0.00229648 -0.242834">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.141789 -0.989897 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0682712 0.240857" pos="-0.0605451 -0.00867227 -0.0305815" quat="0.850651 -0.074543 0.52042 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0750983 0.240857" pos="-0.0605451 -0.00867227 -0.0305815" quat="0.850651 -0.074543 0.52042 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.128897 0.991658 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.031731 0.346669" pos="0.16259 -0.0211337 -0.0819788" quat="0.850651 -0.0677652 -0.521345 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0349041 0.346669" pos="0.16259 -0.0211337 -0.0819788" quat="0.850651 -0.0677652 -0.521345 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="0.470074 -0.0611008 -0.237014">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.0225934 -0.999745 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.0805949 0.182262" pos="-0.0592274 -0.00133849 -0.0296213" quat="0.850651 -0.0118781 0.525597 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0886543 0.182262" pos="-0.0592274 -0.00133849 -0.0296213" quat="0.850651 -0.0118781 0.525597 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="-0.222206 -0.00502169 -0.111132">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.847741 -0.530411 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0413347 0.083955" pos="-0.0375008 -0.0599365 -0.0353507" quat="0.850651 -0.445684 0.278853 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0454682 0.083955" pos="-0.0375008 -0.0599365 -0.0353507" quat="0.850651 -0.445684 0.278853 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999989 0.00472851 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0352245 0.323438" pos="0.000928562 0.196373 -0.0981877" quat="0.850651 0.525725 -0.00248592 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.038747 0.323438" pos="0.000928562 0.196373 -0.0981877" quat="0.850651 0.525725 -0.00248592 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0.00229648 0.485662 -0.242834">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.989897 -0.141789 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0682712 0.240857" pos="-0.00867227 -0.0605451 -0.0305815" quat="0.850651 -0.52042 0.074543 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0750983 0.240857" pos="-0.00867227 -0.0605451 -0.0305815" quat="0.850651 -0.52042 0.074543 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.991658 0.128897 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.031731 0.346669" pos="0.0211337 0.16259 -0.0819788" quat="0.850651 0.521345 -0.0677652 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0349041 0.346669" pos="0.0211337 0.16259 -0.0819788" quat="0.850651 0.521345 -0.0677652 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.0611008 0.470074 -0.237014">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999745 0.0225934 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0805949 0.182262" pos="0.00133849 -0.0592274 -0.0296213" quat="0.850651 -0.525597 -0.0118781 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0886543 0.182262" pos="0.00133849 -0.0592274 -0.0296213" quat="0.850651 -0.525597 -0.0118781 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="0.00502169 -0.222206 -0.111132">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.530411 0.847741 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.0413347 0.083955" pos="0.0599365 -0.0375008 -0.0353507" quat="0.850651 -0.278853 -0.445684 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.0454682 0.083955" pos="0.0599365 -0.0375008 -0.0353507" quat="0.850651 -0.278853 -0.445684 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.00472851 -0.999989 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0352245 0.323438" pos="-0.196373 -0.000928562 -0.0981877" quat="0.850651 -0.00248592 0.525725 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.038747 0.323438" pos="-0.196373 -0.000928562 -0.0981877" quat="0.850651 -0.00248592 0.525725 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_2_0" pos="-0.485662 -0.00229648 -0.242834">
-          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.141789 0.989897 0" limited="true"/>
-          <geom name="limb_geom_2_0" size="0.0682712 0.240857" pos="0.0605451 0.00867227 -0.0305815" quat="0.850651 0.074543 -0.52042 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_2_0" size="0.0750983 0.240857" pos="0.0605451 0.00867227 -0.0305815" quat="0.850651 0.074543 -0.52042 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.128897 -0.991658 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.031731 0.346669" pos="-0.16259 0.0211337 -0.0819788" quat="0.850651 0.0677652 0.521345 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.0349041 0.346669" pos="-0.16259 0.0211337 -0.0819788" quat="0.850651 0.0677652 0.521345 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_2_0" pos="-0.470074 0.0611008 -0.237014">
+          <joint name="joint_2_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.0225934 0.999745 0" limited="true"/>
+          <geom name="limb_geom_2_0" size="0.0805949 0.182262" pos="0.0592274 0.00133849 -0.0296213" quat="0.850651 0.0118781 -0.525597 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_2_0" size="0.0886543 0.182262" pos="0.0592274 0.00133849 -0.0296213" quat="0.850651 0.0118781 -0.525597 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_2_0_0" pos="0.222206 0.00502169 -0.111132">
+            <joint name="joint_2_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.847741 0.530411 0" limited="true"/>
+            <geom name="limb_geom_2_0_0" size="0.0413347 0.083955" pos="0.0375008 0.0599365 -0.0353507" quat="0.850651 0.445684 -0.278853 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_2_0_0" size="0.0454682 0.083955" pos="0.0375008 0.0599365 -0.0353507" quat="0.850651 0.445684 -0.278853 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999989 -0.00472851 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0352245 0.323438" pos="-0.000928562 -0.196373 -0.0981877" quat="0.850651 -0.525725 0.00248592 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.038747 0.323438" pos="-0.000928562 -0.196373 -0.0981877" quat="0.850651 -0.525725 0.00248592 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="-0.00229648 -0.485662 -0.242834">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.989897 0.141789 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0682712 0.240857" pos="0.00867227 0.0605451 -0.0305815" quat="0.850651 0.52042 -0.074543 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0750983 0.240857" pos="0.00867227 0.0605451 -0.0305815" quat="0.850651 0.52042 -0.074543 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.991658 -0.128897 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.031731 0.346669" pos="-0.0211337 -0.16259 -0.0819788" quat="0.850651 -0.521345 0.0677652 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0349041 0.346669" pos="-0.0211337 -0.16259 -0.0819788" quat="0.850651 -0.521345 0.0677652 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="-0.0611008 -0.470074 -0.237014">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999745 -0.0225934 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0805949 0.182262" pos="-0.00133849 0.0592274 -0.0296213" quat="0.850651 0.525597 0.0118781 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0886543 0.182262" pos="-0.00133849 0.0592274 -0.0296213" quat="0.850651 0.525597 0.0118781 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_3_0_0" pos="-0.00502169 0.222206 -0.111132">
+            <joint name="joint_3_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.530411 -0.847741 0" limited="true"/>
+            <geom name="limb_geom_3_0_0" size="0.0413347 0.083955" pos="-0.0599365 0.0375008 -0.0353507" quat="0.850651 0.278853 0.445684 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_3_0_0" size="0.0454682 0.083955" pos="-0.0599365 0.0375008 -0.0353507" quat="0.850651 0.278853 0.445684 0" type="capsule" rgba="0 0 0 0"/>
+          </body>
         </body>
       </body>
     </body>
@@ -68,17 +88,25 @@
     <exclude body1="limb_1" body2="limb_1_0"/>
     <exclude body1="limb_2" body2="limb_2_0"/>
     <exclude body1="limb_3" body2="limb_3_0"/>
+    <exclude body1="limb_0_0" body2="limb_0_0_0"/>
+    <exclude body1="limb_1_0" body2="limb_1_0_0"/>
+    <exclude body1="limb_2_0" body2="limb_2_0_0"/>
+    <exclude body1="limb_3_0" body2="limb_3_0_0"/>
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="397.926"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="397.926"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="397.926"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="397.926"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="260.325"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="260.325"/>
-    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="260.325"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="260.325"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="376.708"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="376.708"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="376.708"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="376.708"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="395.515"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="395.515"/>
+    <general name="motor_2_0" joint="joint_2_0" ctrlrange="-1 1" ctrllimited="true" gear="395.515"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="395.515"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="149.474"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="149.474"/>
+    <general name="motor_2_0_0" joint="joint_2_0_0" ctrlrange="-1 1" ctrllimited="true" gear="149.474"/>
+    <general name="motor_3_0_0" joint="joint_3_0_0" ctrlrange="-1 1" ctrllimited="true" gear="149.474"/>
   </actuator>
 
   <sensor>
@@ -90,6 +118,10 @@
     <touch site="touch_site_1_0" name="touch_1_0"/>
     <touch site="touch_site_2_0" name="touch_2_0"/>
     <touch site="touch_site_3_0" name="touch_3_0"/>
+    <touch site="touch_site_0_0_0" name="touch_0_0_0"/>
+    <touch site="touch_site_1_0_0" name="touch_1_0_0"/>
+    <touch site="touch_site_2_0_0" name="touch_2_0_0"/>
+    <touch site="touch_site_3_0_0" name="touch_3_0_0"/>
     <accelerometer site="imu" name="torso_accel"/>
     <gyro site="imu" name="torso_gyro"/>
     <velocimeter site="imu" name="torso_vel"/>

@@ -12,53 +12,53 @@
   <worldbody>
     <geom name="floor" size="75 75 0.1" type="plane" material="floor"/>
     <light pos="0 0 4" type="directional"/>
-    <body name="torso" pos="0 0 0.964275">
+    <body name="torso" pos="0 0 0.985316">
       <joint name="root" type="free"/>
       <geom name="torso_geom" size="0.25" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.8 0.6 0.4 1" density="500"/>
       <site name="imu" size="0.01"/>
       <body name="limb_0" pos="0.25 0 0">
-        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.999004 -0.0446145 0" limited="true"/>
-        <geom name="limb_geom_0" size="0.0373017 0.212079" pos="-0.00785704 -0.175934 -0.0880548" quat="0.850651 -0.525208 0.0234552 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_0" size="0.0410319 0.212079" pos="-0.00785704 -0.175934 -0.0880548" quat="0.850651 -0.525208 0.0234552 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_0_0" pos="-0.0163199 -0.365435 -0.182899">
-          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.884505 0.46653 0" limited="true"/>
-          <geom name="limb_geom_0_0" size="0.0539689 0.293724" pos="0.104336 0.197814 -0.111822" quat="0.850651 0.465012 -0.245269 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_0_0" size="0.0593658 0.293724" pos="0.104336 0.197814 -0.111822" quat="0.850651 0.465012 -0.245269 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_0_0_0" pos="0.226901 0.430186 -0.243179">
-            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.857663 -0.514213 0" limited="true"/>
-            <geom name="limb_geom_0_0_0" size="0.0439202 0.364043" pos="-0.0763116 0.127281 -0.0742024" quat="0.850651 0.4509 0.270338 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_0_0_0" size="0.0483122 0.364043" pos="-0.0763116 0.127281 -0.0742024" quat="0.850651 0.4509 0.270338 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.955943 -0.293551 0" limited="true"/>
+        <geom name="limb_geom_0" size="0.0637019 0.291627" pos="-0.0637899 -0.20773 -0.108652" quat="0.850651 -0.502569 0.154329 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_0" size="0.0700721 0.291627" pos="-0.0637899 -0.20773 -0.108652" quat="0.850651 -0.502569 0.154329 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_0_0" pos="-0.140359 -0.457077 -0.239071">
+          <joint name="joint_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.757501 0.652834 0" limited="true"/>
+          <geom name="limb_geom_0_0" size="0.048329 0.29745" pos="0.148254 0.172023 -0.113547" quat="0.850651 0.398242 -0.343215 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_0_0" size="0.0531619 0.29745" pos="0.148254 0.172023 -0.113547" quat="0.850651 0.398242 -0.343215 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_0_0_0" pos="0.321939 0.373555 -0.24657">
+            <joint name="joint_0_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.999215 0.0396166 0" limited="true"/>
+            <geom name="limb_geom_0_0_0" size="0.0653997 0.335415" pos="0.00667716 0.168412 -0.0842722" quat="0.850651 0.525318 -0.0208277 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_0_0_0" size="0.0719397 0.335415" pos="0.00667716 0.168412 -0.0842722" quat="0.850651 0.525318 -0.0208277 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_1" pos="0 0.25 0">
-        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.82967 0.558255 0" limited="true"/>
-        <geom name="limb_geom_1" size="0.0788799 0.321632" pos="0.11777 -0.175028 -0.10548" quat="0.850651 -0.436183 -0.293492 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_1" size="0.0867679 0.321632" pos="0.11777 -0.175028 -0.10548" quat="0.850651 -0.436183 -0.293492 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_1_0" pos="0.278366 -0.413704 -0.249319">
-          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.876312 -0.481743 0" limited="true"/>
-          <geom name="limb_geom_1_0" size="0.0805755 0.362427" pos="-0.0763509 0.138886 -0.0792443" quat="0.850651 0.460705 0.253267 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_1_0" size="0.0886331 0.362427" pos="-0.0763509 0.138886 -0.0792443" quat="0.850651 0.460705 0.253267 0" type="capsule" rgba="0 0 0 0"/>
-          <body name="limb_1_0_0" pos="-0.232515 0.422955 -0.241327">
-            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.27473 -0.961521 0" limited="true"/>
-            <geom name="limb_geom_1_0_0" size="0.0341455 0.296058" pos="-0.205926 0.058838 -0.107083" quat="0.850651 0.144434 0.505502 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-            <site name="touch_site_1_0_0" size="0.03756 0.296058" pos="-0.205926 0.058838 -0.107083" quat="0.850651 0.144434 0.505502 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_1" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.956828 0.290653 0" limited="true"/>
+        <geom name="limb_geom_1" size="0.0598116 0.318548" pos="0.0623504 -0.205257 -0.107259" quat="0.850651 -0.503034 -0.152805 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_1" size="0.0657927 0.318548" pos="0.0623504 -0.205257 -0.107259" quat="0.850651 -0.503034 -0.152805 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_1_0" pos="0.145163 -0.477875 -0.249718">
+          <joint name="joint_1_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.857022 -0.515279 0" limited="true"/>
+          <geom name="limb_geom_1_0" size="0.0727311 0.314632" pos="-0.0930533 0.154768 -0.0902941" quat="0.850651 0.450563 0.270898 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_1_0" size="0.0800042 0.314632" pos="-0.0930533 0.154768 -0.0902941" quat="0.850651 0.450563 0.270898 0" type="capsule" rgba="0 0 0 0"/>
+          <body name="limb_1_0_0" pos="-0.238061 0.395948 -0.231002">
+            <joint name="joint_1_0_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.180624 -0.983552 0" limited="true"/>
+            <geom name="limb_geom_1_0_0" size="0.0781028 0.202901" pos="-0.161073 -0.0295801 -0.0818832" quat="0.850651 -0.0949596 0.517084 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+            <site name="touch_site_1_0_0" size="0.0859131 0.202901" pos="-0.161073 -0.0295801 -0.0818832" quat="0.850651 -0.0949596 0.517084 0" type="capsule" rgba="0 0 0 0"/>
           </body>
         </body>
       </body>
       <body name="limb_2" pos="-0.25 0 0">
-        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.483343 -0.875431 0" limited="true"/>
-        <geom name="limb_geom_2" size="0.0959397 0.163609" pos="0.0100702 0.00555994 0.00575154" quat="0.850651 -0.254109 0.460241 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_2" size="0.105534 0.163609" pos="0.0100702 0.00555994 0.00575154" quat="0.850651 -0.254109 0.460241 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_2" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.813115 -0.582104 0" limited="true"/>
+        <geom name="limb_geom_2" size="0.0977024 0.319762" pos="-0.0862643 0.120499 -0.074097" quat="0.850651 0.42748 0.30603 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_2" size="0.107473 0.319762" pos="-0.0862643 0.120499 -0.074097" quat="0.850651 0.42748 0.30603 0" type="capsule" rgba="0 0 0 0"/>
       </body>
       <body name="limb_3" pos="0 -0.25 0">
-        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.668797 -0.743445 0" limited="true"/>
-        <geom name="limb_geom_3" size="0.0385847 0.354383" pos="-0.132794 -0.119461 -0.0893101" quat="0.850651 -0.351607 0.390852 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-        <site name="touch_site_3" size="0.0424432 0.354383" pos="-0.132794 -0.119461 -0.0893101" quat="0.850651 -0.351607 0.390852 0" type="capsule" rgba="0 0 0 0"/>
-        <body name="limb_3_0" pos="-0.368444 -0.331449 -0.247795">
-          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.891457 -0.453105 0" limited="true"/>
-          <geom name="limb_geom_3_0" size="0.0639636 0.251094" pos="-0.053984 0.10621 -0.0595712" quat="0.850651 0.468667 0.238211 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
-          <site name="touch_site_3_0" size="0.0703599 0.251094" pos="-0.053984 0.10621 -0.0595712" quat="0.850651 0.468667 0.238211 0" type="capsule" rgba="0 0 0 0"/>
+        <joint name="joint_3" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="0.905866 -0.423565 0" limited="true"/>
+        <geom name="limb_geom_3" size="0.0567808 0.30404" pos="-0.0962196 -0.205782 -0.113583" quat="0.850651 -0.476242 0.222681 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+        <site name="touch_site_3" size="0.0624589 0.30404" pos="-0.0962196 -0.205782 -0.113583" quat="0.850651 -0.476242 0.222681 0" type="capsule" rgba="0 0 0 0"/>
+        <body name="limb_3_0" pos="-0.211404 -0.452124 -0.249554">
+          <joint name="joint_3_0" solimplimit="0 0.99 0.01" stiffness="1" range="-1.0472 1.0472" armature="1" damping="1" axis="-0.984733 -0.17407 0" limited="true"/>
+          <geom name="limb_geom_3_0" size="0.0476082 0.331922" pos="-0.0283459 0.160356 -0.0814211" quat="0.850651 0.517705 0.091514 0" type="capsule" conaffinity="0" friction="0.7 0.1 0.1" rgba="0.3 0.55 0.8 1" density="500"/>
+          <site name="touch_site_3_0" size="0.0523691 0.331922" pos="-0.0283459 0.160356 -0.0814211" quat="0.850651 0.517705 0.091514 0" type="capsule" rgba="0 0 0 0"/>
         </body>
       </body>
     </body>
@@ -77,15 +77,15 @@
   </contact>
 
   <actuator>
-    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="68.7611"/>
-    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="385.152"/>
-    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="274.85"/>
-    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="384.663"/>
-    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="369.604"/>
-    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="385.945"/>
-    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="50.7315"/>
-    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="231.436"/>
-    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="327.369"/>
+    <general name="motor_0" joint="joint_0" ctrlrange="-1 1" ctrllimited="true" gear="192.201"/>
+    <general name="motor_1" joint="joint_1" ctrlrange="-1 1" ctrllimited="true" gear="380.824"/>
+    <general name="motor_2" joint="joint_2" ctrlrange="-1 1" ctrllimited="true" gear="162.788"/>
+    <general name="motor_3" joint="joint_3" ctrlrange="-1 1" ctrllimited="true" gear="356.408"/>
+    <general name="motor_0_0" joint="joint_0_0" ctrlrange="-1 1" ctrllimited="true" gear="379.912"/>
+    <general name="motor_1_0" joint="joint_1_0" ctrlrange="-1 1" ctrllimited="true" gear="353.406"/>
+    <general name="motor_3_0" joint="joint_3_0" ctrlrange="-1 1" ctrllimited="true" gear="143.078"/>
+    <general name="motor_0_0_0" joint="joint_0_0_0" ctrlrange="-1 1" ctrllimited="true" gear="294.084"/>
+    <general name="motor_1_0_0" joint="joint_1_0_0" ctrlrange="-1 1" ctrllimited="true" gear="212.499"/>
   </actuator>
 
   <sensor>
