@@ -63,12 +63,18 @@ def test_every_stage_is_read_from_the_same_runs():
         assert to_markdown(comparison_blocks(earlier)) == (RESULTS / folder / "comparison.md").read_text(), folder
 
 
+def _tests(runs: list) -> dict:
+    """SARD against each baseline, keyed by ``(task, baseline)``: ``(final return, curve area)`` comparisons."""
+    return {(task, baseline): (final, area) for task, baseline, final, area in comparisons(runs)}
+
+
 def test_the_written_conclusions_are_those_of_the_committed_runs():
     """The hand-written part of docs/results.md (and the README's sentence) states verdicts, p values and the search's
     behaviour at a stage; this pins them to the committed runs, so that a new collection fails here until the prose
     is rewritten for it. Phrases are matched with their line breaks read as spaces."""
     s1, s2a, s2b, s2c = STAGES
     runs = load_runs([RESULTS / "runs"])
+    staged = {steps: load_runs([RESULTS / "runs"], until=steps) for steps in STAGES}  # each stage read once
     doc = " ".join((ROOT / "docs" / "results.md").read_text().split())
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert {r.config.timesteps for r in runs} == {s2c} and len(runs) == 32
@@ -81,13 +87,13 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     designed = [r.metrics[-1]["env_steps"] for r in runs if r.method != "handcrafted-ant"]
     assert min(designed) >= 1_000_000 and (round(min(designed) / 1e6, 2), round(max(designed) / 1e6, 2)) == (1.06, 1.12)
     assert all(r.metrics[-1]["design_steps"] == 0 for r in runs if r.method == "handcrafted-ant")
-    at2b = [r for r in load_runs([RESULTS / "runs"], until=s2b) if r.method != "handcrafted-ant"]
+    at2b = [r for r in staged[s2b] if r.method != "handcrafted-ant"]
     assert max(r.metrics[-1]["env_steps"] for r in at2b) < 1_000_000
     assert "every run has at least 1M control steps (1.06M to 1.12M of a designed robot's" in doc
     assert ("at 1,179,648 steps per run (2.4% of the paper's budget), SARD beats no baseline. It cannot be told from "
             "Transform2Act on either task (its lead on PointNav's final return, p = 0.047 one stage earlier, did not "
             "last), the fixed `H_{2,0}` prior is ahead of it on LocomotionFlat (p = 0.005, five seeds)") in readme
-    tests = {(task, baseline): (final, area) for task, baseline, final, area in comparisons(runs)}
+    tests = _tests(runs)
     verdicts = {key: (final.verdict(), area.verdict()) for key, (final, area) in tests.items()}
     assert verdicts == {
         ("LocomotionFlat", "transform2act"): ("cannot tell", "cannot tell"),
@@ -102,19 +108,18 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     p = {key: (round(final.p, 3), round(area.p, 3)) for key, (final, area) in tests.items()}
     assert p["PointNav", "transform2act"] == (0.601, 0.104)
     assert "cannot be told apart (p = 0.60 on the final return, 0.10 on the curve area)" in doc
-    before = {(t, b): (f, a) for t, b, f, a in comparisons(load_runs([RESULTS / "runs"], until=s2b))}
+    before = _tests(staged[s2b])
     f2b, a2b = before["PointNav", "transform2act"]
     assert (round(f2b.p, 3), f2b.verdict(), round(a2b.p, 3)) == (0.047, "higher", 0.098)
     assert sum(f.verdict() == "higher" or a.verdict() == "higher" for f, a in before.values()) == 1
     assert "Transform2Act's at p = 0.047, the only \"higher\" this grid has produced" in doc
     assert "the curve area moves less (p = 0.098 at stage 2b)" in doc
     assert round(s2c - s2b) == 131_072 and "did not last the next 131,072 steps" in doc
-    pn2b = {r.seed: r.metrics[-1]["mean_return"] for r in load_runs([RESULTS / "runs"], until=s2b)
+    pn2b = {r.seed: r.metrics[-1]["mean_return"] for r in staged[s2b]
             if (r.method, r.task) == ("sard", "PointNav")}
     pn2c = {r.seed: r.metrics[-1]["mean_return"] for r in runs if (r.method, r.task) == ("sard", "PointNav")}
     assert (round(pn2b[2], 1), round(pn2c[2], 1)) == (157.0, 49.4) and "(seed 2) dropped from 157.0 to 49.4" in doc
-    first3 = {(t, b): (f, a) for t, b, f, a in comparisons([r for r in load_runs([RESULTS / "runs"], until=s2b)
-                                                             if r.seed in (0, 1, 2)])}
+    first3 = _tests([r for r in staged[s2b] if r.seed in (0, 1, 2)])
     assert round(first3["PointNav", "transform2act"][0].p, 3) == 0.307
     assert "(with their first three seeds, p = 0.307)" in doc
     lf3 = first3["LocomotionFlat", "fixed:H_{2,0}"]
@@ -126,16 +131,14 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     assert p["LocomotionFlat", "fixed:H_{2,0}"] == (0.005, 0.002)
     assert "SARD is lower on both measures (p = 0.005 and 0.002)" in doc
     assert round(tests["LocomotionFlat", "fixed:H_{2,0}"][0].diff) == -45 and "by 45 on the final return" in doc
-    every = [c for steps in STAGES for c in {(t, b): (f, a) for t, b, f, a in comparisons(
-        load_runs([RESULTS / "runs"], until=steps))}["LocomotionFlat", "fixed:H_{2,0}"]]
+    every = [c for steps in STAGES for c in _tests(staged[steps])["LocomotionFlat", "fixed:H_{2,0}"]]
     assert all(c.verdict() == "lower" for c in every) and round(max(c.p for c in every), 3) == 0.012
     assert "(SARD lower on both measures, p ≤ 0.012)" in doc
     assert p["LocomotionFlat", "transform2act"] == (0.741, 0.145)
     assert "(p = 0.741 on the final return, 0.145 on the curve area)" in doc
     assert max(p["LocomotionFlat", "handcrafted-ant"] + p["PointNav", "handcrafted-ant"]) < 0.01
     assert "(p < 0.01 on both measures)" in doc
-    earlier = {steps: {(t, b): (f, a) for t, b, f, a in comparisons(load_runs([RESULTS / "runs"], until=steps))}
-               for steps in (s1, s2a)}
+    earlier = {steps: _tests(staged[steps]) for steps in (s1, s2a)}
     assert round(earlier[s1]["LocomotionFlat", "transform2act"][0].p, 3) == 0.009
     assert earlier[s1]["LocomotionFlat", "transform2act"][1].verdict() == "lower"
     assert round(earlier[s2a]["LocomotionFlat", "transform2act"][1].p, 3) == 0.001
@@ -165,8 +168,7 @@ def test_the_written_conclusions_are_those_of_the_committed_runs():
     assert "H_{2,0}" not in nearest.values()
     assert ("none ended at `H_{2,0}` and one, on PointNav, at `H_{1,0}`; the paper's runs ended at `H_{2,0}` in "
             "45.83% and at `H_{1,0}` in 29.17% of its experiments") in doc
-    cells = {(m, t, steps): c for steps in STAGES
-             for (m, t), c in summary_table(load_runs([RESULTS / "runs"], until=steps)).items()}
+    cells = {(m, t, steps): c for steps in STAGES for (m, t), c in summary_table(staged[steps]).items()}
     for method in ("sard", "transform2act", "fixed:H_{2,0}"):  # the means the prose cites, and the gains
         for task in ("LocomotionFlat", "PointNav"):
             last, mid, early = (cells[method, task, x] for x in (s2c, s2b, s2a))
