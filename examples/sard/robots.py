@@ -39,7 +39,7 @@ limb, the horizontal part of the joint position (so a vertical leg swings radial
 1)``, ``cross(e_z, Q h) = det(Q) Q cross(e_z, h)``: a rotation carries the axis onto ``Q a``, a mirror onto
 ``-Q a``. A hinge axis is a pseudo-vector, and ``det(Q) Q a`` is exactly how a pseudo-vector transforms, so the
 mirrored limb's hinge is the mirror image of the original's: **the mirror image of a motion has the same joint
-angles and the same controls on mirrored joints** (simulated in ``tests/mujoco/test_symmetry_dynamics.py``:
+angles and the same controls on mirrored joints** (simulated in ``tests/sard/mujoco/test_paper_physics.py``:
 equal controls keep a symmetric design's motion symmetric to 1e-9 m; negated controls break it by decimetres).
 
 **Physics.** :class:`BuildConfig`'s defaults are the published SARD template's (density 500, timestep 0.01 s with

@@ -1,5 +1,5 @@
-"""Issue 16 (reliability), the core's findings: bounded inputs (5, 7), deep designs (6), numbers that are not bools
-(11), complex inputs (12), search checkpoints (13), plus a hypothesis suite over ``DesignGraph.from_dict`` and
+"""The core's input validation across modules: bounded inputs, deep designs, numbers that are not bools, complex
+inputs, search checkpoints, plus a hypothesis suite over ``DesignGraph.from_dict`` and
 ``SymmetrySearch.load_state_dict`` whose only allowed outcomes are success or a ValueError / TypeError naming the
 field."""
 

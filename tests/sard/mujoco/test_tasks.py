@@ -335,7 +335,7 @@ def _standing_env(**config: object) -> tasks.LocomotionFlatEnv:
 
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
 def test_non_finite_actions_are_refused_by_default(bad: float) -> None:
-    # issue 16, finding 10: NaN or infinite actions gave reward NaN / -inf with terminated=False
+    # NaN or infinite actions gave reward NaN / -inf with terminated=False
     env = _standing_env()
     action = np.zeros(4)
     action[2] = bad
@@ -354,7 +354,7 @@ def test_non_finite_actions_terminate_when_asked() -> None:
 
 @pytest.mark.parametrize("action", [np.zeros(4, dtype=complex), np.zeros(4, dtype=bool)])
 def test_complex_and_bool_actions_are_refused(action: np.ndarray) -> None:
-    # issue 16, findings 11 and 12: complex actions were cast to real, bool actions accepted
+    # complex actions were cast to real, bool actions accepted
     with pytest.raises(TypeError, match="action must hold real numbers"):
         _standing_env().step(action)
 

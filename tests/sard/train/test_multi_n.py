@@ -1,4 +1,4 @@
-"""One policy across n in {3, 4, 5} (issue 17, part 1): ``TrainConfig.n = (3, 4, 5)`` and ``--n 3,4,5`` train one
+"""One policy across n in {3, 4, 5}: ``TrainConfig.n = (3, 4, 5)`` and ``--n 3,4,5`` train one
 policy over :class:`symdesign.MultiSymmetrySpace`, every batch's designs have the point's n root slots and its
 symmetry, a resume repeats the uninterrupted run, and the report draws the joined lattices."""
 

@@ -1,7 +1,7 @@
 """Every docstring example sits under an ``Examples`` heading, so the API reference renders it as code.
 
 A ``>>>`` line that is not under a numpy-style ``Examples`` / ``--------`` heading renders as nested block quotes in
-the mkdocstrings reference (issue 19).
+the mkdocstrings reference.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 FILES = sorted([*(ROOT / "src" / "symdesign").rglob("*.py"), *(ROOT / "adapters").rglob("*.py")])
 
 

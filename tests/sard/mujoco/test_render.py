@@ -14,7 +14,7 @@ pytest.importorskip("gymnasium")
 
 from sard import render, tasks  # noqa: E402
 
-EXAMPLES = str(Path(__file__).resolve().parents[2] / "examples")
+EXAMPLES = str(Path(__file__).resolve().parents[3] / "examples")
 
 
 @pytest.fixture

@@ -30,7 +30,7 @@ from sard.report import (
 )
 from sard.train import _TIMING_KEYS, train
 
-EXAMPLES = str(Path(__file__).resolve().parents[2] / "examples")
+EXAMPLES = str(Path(__file__).resolve().parents[3] / "examples")
 TINY = dict(timesteps=600, batch_size=300, minibatch_size=100, num_envs=4, max_episode_steps=50, gnn=(16,),
             jsmlp=(16,))
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

@@ -1,4 +1,4 @@
-"""Tests of the NGE-like adapter (issue 5): symmetric mutations, the loop, executors, checkpoints, SARD vs NGE."""
+"""Tests of the NGE-like adapter: symmetric mutations, the loop, executors, checkpoints, SARD vs NGE."""
 
 from __future__ import annotations
 

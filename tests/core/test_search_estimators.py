@@ -1,4 +1,4 @@
-"""The estimators of issue 13 beside the paper's: trend, neighbours; candidates; summaries; exact resume."""
+"""The estimators beside the paper's: trend, neighbours; candidates; summaries; exact resume."""
 
 from __future__ import annotations
 

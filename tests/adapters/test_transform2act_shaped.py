@@ -1,4 +1,4 @@
-"""A Transform2Act-shaped policy wrapped end to end (issue 15): torso rows, XML node order, subclassed
+"""A Transform2Act-shaped policy wrapped end to end: torso rows, XML node order, subclassed
 distributions that sum log-probs over columns, positional outputs, mixed-stage minibatches, delta actions."""
 
 from __future__ import annotations

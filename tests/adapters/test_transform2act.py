@@ -1,4 +1,4 @@
-"""The Transform2Act-like adapter and the design-only PPO example (issue 4)."""
+"""The Transform2Act-like adapter and the design-only PPO example."""
 
 from __future__ import annotations
 
@@ -116,7 +116,7 @@ def test_adapter_errors():
 
 def test_design_only_ppo_learns():
     """The wrapped learner improves on a design-only reward within seconds, every design symmetric."""
-    sys.path.insert(0, str(Path(__file__).parents[1] / "examples"))
+    sys.path.insert(0, str(Path(__file__).parents[2] / "examples"))
     import design_only_ppo
 
     hist = design_only_ppo.train(design_only_ppo.Config(iterations=25))

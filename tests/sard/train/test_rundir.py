@@ -1,4 +1,4 @@
-"""The run directory (issue 16, findings 1-3): one writer, checked checkpoints, a tolerant metrics log, a full disk.
+"""The run directory: one writer, checked checkpoints, a tolerant metrics log, a full disk.
 
 The two-runs race, the bit flip, the torn line and the full disk run for real: ``python -m sard.train`` in
 subprocesses (the full disk on a small tmpfs where user namespaces allow mounting one, and with ``ENOSPC`` injected
@@ -33,7 +33,7 @@ from sard.rundir import (
 )
 from sard.train import _TIMING_KEYS, train
 
-EXAMPLES = str(Path(__file__).resolve().parents[2] / "examples")
+EXAMPLES = str(Path(__file__).resolve().parents[3] / "examples")
 #: Two iterations of tiny networks: small checkpoints, quick subprocesses.
 SMALL = dict(num_envs=2, batch_size=120, minibatch_size=60, max_episode_steps=30, epochs=1, timesteps=240, gnn=(8,),
              jsmlp=(8,))

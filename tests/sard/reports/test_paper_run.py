@@ -13,7 +13,7 @@ from grid_files import write_grid
 from sard.page import to_markdown
 from sard.report import budget_blocks, load_runs
 
-RUN = Path(__file__).resolve().parents[2] / "benchmarks" / "paper" / "run.py"
+RUN = Path(__file__).resolve().parents[3] / "benchmarks" / "paper" / "run.py"
 
 
 def _load():

@@ -1,4 +1,4 @@
-"""The symmetry search (issue 4, part 1): epsilon-greedy over Neighbor(current), estimators, checkpoints, ablations."""
+"""The symmetry search: epsilon-greedy over Neighbor(current), estimators, checkpoints, ablations."""
 
 from __future__ import annotations
 

@@ -139,7 +139,7 @@ def test_more_seeds(tmp_path):
 
 def test_the_grid_file_in_the_docs_loads(tmp_path):
     """docs/training.md's example grid file is a valid grid, and its [[more_seeds]] adds four runs."""
-    text = (Path(__file__).resolve().parents[2] / "docs" / "training.md").read_text()
+    text = (Path(__file__).resolve().parents[3] / "docs" / "training.md").read_text()
     block = text.split("```toml\n# grid.toml\n", 1)[1].split("```", 1)[0]
     (tmp_path / "grid.toml").write_text(block)
     grid = load_grid(tmp_path / "grid.toml")

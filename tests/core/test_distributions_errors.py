@@ -1,4 +1,4 @@
-"""Issue 16 (reliability), finding 14: SymmetricNormal in float32 at tiny scales stays finite, as torch's Normal."""
+"""SymmetricNormal in float32 at tiny scales stays finite, as torch's Normal."""
 
 from __future__ import annotations
 

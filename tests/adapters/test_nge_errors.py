@@ -1,4 +1,4 @@
-"""Issue 16 (reliability), the NGE adapter's findings: strict atomic checkpoints (4), evaluations that cannot stall a
+"""The NGE adapter's bad inputs and faults: strict atomic checkpoints (4), evaluations that cannot stall a
 run (8, hung and dying workers tested for real, in subprocesses), validated settings (15), and a hypothesis suite
 over ``Evolution.load_state_dict``."""
 

@@ -1,4 +1,4 @@
-"""TrainConfig's validation (issue 16, findings 9 and 11): every field checked up front, with errors naming it."""
+"""TrainConfig's validation: every field checked up front, with errors naming it."""
 
 from __future__ import annotations
 

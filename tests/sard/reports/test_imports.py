@@ -6,7 +6,7 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 PACKAGE = EXAMPLES / "sard"
 SCRIPTS = {p.stem for p in EXAMPLES.glob("*.py")}
 

@@ -21,7 +21,7 @@ from sard.report import (
     table_markdown,
 )
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 RESULTS = ROOT / "benchmarks" / "paper" / "comparison"
 #: The comparison's stages so far (docs/results.md, "By budget"): the last is the committed runs' own budget.
 STAGES = (262_144, 524_288, 1_048_576, 1_179_648)

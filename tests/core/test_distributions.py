@@ -1,4 +1,4 @@
-"""Symmetric action distributions: symmetric samples, exact log-probabilities, PPO ratios (issue 4)."""
+"""Symmetric action distributions: symmetric samples, exact log-probabilities, PPO ratios."""
 
 from __future__ import annotations
 

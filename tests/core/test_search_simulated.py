@@ -1,4 +1,4 @@
-"""The symmetry search under a simulated training curve (issue 13): which estimators find the best point while
+"""The symmetry search under a simulated training curve: which estimators find the best point while
 returns rise.
 
 The simulated mean return of a batch at iteration ``t`` under the point ``p`` is ``growth(t) + quality(p) + noise``:
