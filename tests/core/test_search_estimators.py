@@ -12,8 +12,11 @@ from symdesign.group import Dihedral
 from symdesign.lattice import SymmetrySpace
 from symdesign.search import (
     CANDIDATES,
+    ESTIMATOR_REGISTRY,
     ESTIMATORS,
+    Estimator,
     SymmetrySearch,
+    canonical_choice,
     summarize,
     trend_slope,
     trend_value,
@@ -179,3 +182,32 @@ def test_load_state_dict_validates_every_field():
         with pytest.raises(ValueError, match=message):
             a.load_state_dict(state)
     assert a.state_dict() == good  # failed loads leave the search unchanged
+
+
+@pytest.mark.parametrize("spelling", ["neighbours", "neighbors"])
+def test_both_spellings_of_neighbours_name_one_rule(spelling):
+    s = SymmetrySearch(S1, estimator=spelling, candidates=spelling, start=G4.subgroup("K_0"))
+    assert (s.estimator, s.candidate_rule) == ("neighbours", "neighbours")
+    assert s.candidates() == SymmetrySearch(S1, start=G4.subgroup("K_0")).candidates()
+    assert s.evaluation_due() == s.candidates()
+    state = json.loads(json.dumps(s.state_dict()))
+    assert (state["settings"]["estimator"], state["settings"]["candidates"]) == ("neighbours", "neighbours")
+    other = {**state, "settings": {**state["settings"], "estimator": spelling, "candidates": spelling}}
+    loaded = SymmetrySearch.from_state_dict(other)  # a state written with either spelling loads, normalised
+    assert loaded.state_dict() == state
+    assert canonical_choice(spelling, "estimator", ESTIMATORS) == "neighbours"
+    with pytest.raises(ValueError, match="candidates must be one of"):
+        SymmetrySearch(S1, candidates="Neighbours")
+
+
+def test_a_new_estimator_is_one_registry_entry(monkeypatch):
+    """The search looks its estimator up by name: an entry in the registry is enough, SymmetrySearch is not edited."""
+    monkeypatch.setitem(ESTIMATOR_REGISTRY, "worst", Estimator(lambda stats, context: -stats[1]))
+    s = SymmetrySearch(S1, epsilon=0.0, estimator="worst", start=G4.subgroup("K_0"))
+    for name, r in [("H_4", 1.0), ("K_0", 2.0), ("H_{2,0}", 0.5)]:
+        s.report(G4.subgroup(name), r)
+    assert s.value(G4.subgroup("K_0")) == -2.0
+    assert s.step() == G4.subgroup("H_{2,0}")  # the lowest return is now the best value
+    assert s.state_dict()["settings"]["estimator"] == "worst"
+    with pytest.raises(ValueError, match="report_evaluation needs estimator='neighbours', not 'worst'"):
+        s.report_evaluation(s.current, 1.0)

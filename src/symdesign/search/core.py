@@ -1,56 +1,16 @@
-"""The symmetry search of SARD (paper section 4.2, Algorithm 2; docs/search.md and docs/concepts.md).
+""":class:`SymmetrySearch`: the epsilon-greedy walk over a symmetry space (paper section 4.2, Algorithm 2).
 
-:class:`SymmetrySearch` walks a :class:`~symdesign.lattice.SymmetrySpace`: it starts at the trivial group (no prior
-on the symmetry), the learner trains on the current point for one iteration and :meth:`~SymmetrySearch.report` s
-the mean return of the complete episodes of that batch, and :meth:`~SymmetrySearch.step` picks the next point
-epsilon-greedily among the candidates (``Neighbor(current)``, the current point included) on the values ``V``.
-
-Rules (documented, seedable, explicit):
-
-* **Values** (``estimator``; the cost is in env steps beyond the training batches):
-
-  - ``"latest"`` (cost 0): the paper's ``V(G)``, the latest mean return reported for ``G``. It goes stale while
-    training raises every return.
-  - ``"ema"`` (cost 0): an exponential moving average of the reports of ``G`` with bias correction, like Adam:
-    ``m <- d m + (1 - d) r`` from ``m = 0`` and ``V = m / (1 - d ** count)``, so the first value is the first return.
-  - ``"trend"`` (cost 0): the returns of ``G`` carried forward along the common training trend. The trend's slope
-    ``b`` is the within-point least-squares slope of the last ``trend_window`` reports (how fast the return of one
-    point rises with the iteration, pooled over points, :func:`trend_slope`); ``V(G)`` is the EMA of ``G``'s returns
-    plus ``b`` times the iterations elapsed since them (:func:`trend_value`), so a value measured when the policy was
-    worse is compared with a fresh one on the same footing.
-  - ``"neighbours"`` (cost: ``evaluation_episodes`` complete episodes per candidate every ``evaluate_every``
-    iterations): the published code's rule. :meth:`~SymmetrySearch.evaluation_due` names the candidates to evaluate
-    with the current policy, the learner counts those steps and :meth:`~SymmetrySearch.report_evaluation` s each
-    mean return; ``V`` is the bias-corrected EMA of a point's evaluations and the search moves only on an
-    evaluation iteration, once every due evaluation is in. Any fresh estimate of a point's return under the current
-    policy may be reported there (e.g. the critic's value at the initial state, which costs no env steps).
-
-* **Unvisited candidates** (never valued) are *optimistic*: in the greedy branch an unvisited candidate counts as
-  better than any visited one, so every neighbour is tried once before the search exploits. There is no
-  accidental zero: a value is ``None`` until a return is reported.
-* **Choice.** With probability ``epsilon`` the step explores: a candidate uniformly at random. Otherwise it is
-  greedy: uniformly at random among the unvisited candidates if there are any, else among those of maximal value.
-  Every random draw comes from one seeded ``numpy.random.Generator``; ``epsilon = 0`` is pure greedy and
-  ``epsilon = 1`` uniform.
-* **Ablations** (paper section 5), each one argument: ``candidates="subgroups"`` (the paper's unstructured
-  ablation: every subgroup is a candidate, 10 for Dih_4; ``unstructured=True`` means the same),
-  ``candidates="points"`` (every point of the K-midpoint space), ``K = 1, 3, 5`` (via
-  :class:`~symdesign.lattice.SymmetrySpace`), ``fixed=True`` (no search: the start point is kept).
+The search keeps each point's statistics and its history, and looks its rules up by name in
+:mod:`symdesign.search.estimators` (values, candidates, the choice); the ``state_dict`` loaders are in
+:mod:`symdesign.search.state`, the records in :mod:`symdesign.search.records`. See :mod:`symdesign.search` for the
+rules.
 
 Examples
 --------
 >>> from symdesign.group import Dihedral
 >>> from symdesign.lattice import SymmetrySpace
->>> G = Dihedral(4)
->>> search = SymmetrySearch(SymmetrySpace(G, K=1), epsilon=0.0, seed=0)
->>> reward = {"H_4": 0.0, "H_2": 1.0, "K_0": 2.0, "K_1": 0.5, "K_2": 0.5, "K_3": 0.5, "H_{2,0}": 3.0}
->>> for _ in range(12):
-...     search.report(search.current, reward.get(search.current.name, -1.0))
-...     _ = search.step()
->>> search.current
-H_{2,0}
->>> search.summary().final, search.summary().points
-(H_{2,0}, 9)
+>>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), candidates="neighbors"); s.candidate_rule
+'neighbours'
 """
 
 from __future__ import annotations
@@ -58,111 +18,29 @@ from __future__ import annotations
 import math
 import numbers
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from .lattice import Point, SymmetrySpace
-from .multispace import space_from_key
-from .validation import check_flag, check_int, check_real, check_seed, rng_from_state, rng_state
+from ..lattice import Point, SymmetrySpace
+from ..multispace import space_from_key
+from ..validation import check_flag, check_int, check_real, check_seed, rng_from_state, rng_state
+from .estimators import (
+    CANDIDATE_RULES,
+    ESTIMATOR_REGISTRY,
+    NEIGHBOURS,
+    EvaluationStats,
+    ReportStats,
+    ValueContext,
+    canonical_choice,
+    ema_update,
+    epsilon_greedy,
+    trend_slope,
+)
+from .records import SearchRecord, SearchSummary, summarize
+from .state import FORMAT, _field, _load_evaluation, _load_history, _load_stats, _load_window
 
-__all__ = [
-    "CANDIDATES",
-    "ESTIMATORS",
-    "SearchRecord",
-    "SearchSummary",
-    "SymmetrySearch",
-    "ema_update",
-    "ema_value",
-    "epsilon_greedy",
-    "greedy_pool",
-    "summarize",
-    "trend_slope",
-    "trend_value",
-]
-
-#: The value estimators accepted by :class:`SymmetrySearch` (see the module docstring for their rules and costs).
-ESTIMATORS = ("latest", "ema", "trend", "neighbours")
-
-#: The candidate rules accepted by :class:`SymmetrySearch`: ``Neighbor(current)``, every subgroup, every point.
-CANDIDATES = ("neighbours", "subgroups", "points")
-
-_FORMAT = "symdesign.SymmetrySearch/2"
-
-
-@dataclass(frozen=True)
-class SearchRecord:
-    """One entry of :attr:`SymmetrySearch.history`: the point chosen at a step and its value when chosen.
-
-    Parameters
-    ----------
-    iteration : int
-        The step that chose the point; ``0`` is the start point.
-    point : Subgroup or Midpoint
-        The point chosen.
-    value : float or None
-        Its value at the moment it was chosen (``None`` if it had never been valued).
-
-    Examples
-    --------
-    >>> from symdesign.group import Dihedral
-    >>> SearchRecord(0, Dihedral(4).trivial, None)
-    SearchRecord(iteration=0, point=H_4, value=None)
-    """
-
-    iteration: int
-    point: Point
-    value: float | None
-
-
-@dataclass(frozen=True)
-class SearchSummary:
-    """What a run's search did, for a report: see :func:`summarize`.
-
-    Parameters
-    ----------
-    points : int
-        How many distinct points were held.
-    held : tuple of (point, int)
-        Each point held and for how many iterations, in the order of first visit.
-    switches : int
-        How many steps changed the point.
-    settled_at : int
-        The first iteration of the final stretch on :attr:`final`.
-    final : Subgroup or Midpoint
-        The point held last.
-
-    Examples
-    --------
-    >>> from symdesign.group import Dihedral
-    >>> H = Dihedral(4).trivial
-    >>> SearchSummary(1, ((H, 3),), 0, 0, H).held
-    ((H_4, 3),)
-    """
-
-    points: int
-    held: tuple[tuple[Point, int], ...]
-    switches: int
-    settled_at: int
-    final: Point
-
-
-# ----------------------------------------------------------------------------------------------------------------
-# small pure helpers
-
-
-def _check_choice(value: object, name: str, choices: tuple[str, ...]) -> str:
-    """Validate a name among ``choices``.
-
-    Examples
-    --------
-    >>> _check_choice("ema", "estimator", ESTIMATORS)
-    'ema'
-    """
-    if not isinstance(value, str) or value not in choices:
-        raise ValueError(f"{name} must be one of {choices}, got {value!r}")
-    return value
+__all__ = ["SymmetrySearch"]
 
 
 def _check_reward(mean_reward: object, name: str = "mean_reward") -> float:
@@ -199,168 +77,6 @@ def _sorted_points(points: Sequence[Point] | frozenset[Point]) -> tuple[Point, .
     return tuple(sorted(points, key=lambda p: p.name))
 
 
-def ema_update(m: float, reward: float, decay: float) -> float:
-    """One step of the exponential moving average from a zero start: ``decay * m + (1 - decay) * reward``.
-
-    Parameters
-    ----------
-    m : float
-        The uncorrected average so far (``0.0`` before any reward).
-    reward : float
-        The new reward.
-    decay : float
-        ``d`` in ``(0, 1)``.
-
-    Returns
-    -------
-    float
-
-    Examples
-    --------
-    >>> ema_update(0.0, 2.0, 0.9)
-    0.2
-    """
-    return decay * m + (1.0 - decay) * reward
-
-
-def ema_value(m: float, count: int, decay: float) -> float:
-    """The bias-corrected average ``m / (1 - decay ** count)`` (like Adam); ``count >= 1`` rewards seen.
-
-    Examples
-    --------
-    >>> ema_value(ema_update(0.0, 2.0, 0.9), 1, 0.9)
-    2.0
-    """
-    return m / (1.0 - decay**count)
-
-
-def trend_slope(window: Sequence[tuple[int, Point, float]]) -> float:
-    """The common training trend: the least-squares slope of the return against the iteration, within points.
-
-    Each point's returns are centred on their own means (the point's quality drops out), and one slope is fitted to
-    all points together: ``b = sum (t - mean_p t)(r - mean_p r) / sum (t - mean_p t) ** 2``. If no point has two
-    reports at different iterations, the slope of all the returns together is used; ``0.0`` if that is undefined too.
-
-    Parameters
-    ----------
-    window : sequence of (iteration, point, return)
-        The recent reports.
-
-    Returns
-    -------
-    float
-
-    Examples
-    --------
-    >>> from symdesign.group import Dihedral
-    >>> G = Dihedral(4); a, b = G.trivial, G.subgroup("K_0")
-    >>> trend_slope([(0, a, 0.0), (1, a, 1.0), (2, b, 10.0), (3, b, 11.0)])  # each point rises 1 per iteration
-    1.0
-    >>> trend_slope([(0, a, 0.0), (1, b, 2.0)]), trend_slope([(0, a, 5.0)])  # pooled, then undefined
-    (2.0, 0.0)
-    """
-    if len(window) < 2:
-        return 0.0
-    groups: dict[Point, list[tuple[float, float]]] = {}
-    for t, p, r in window:
-        groups.setdefault(p, []).append((float(t), r))
-    within = [np.asarray(rows) for rows in groups.values()]
-    slope = _centred_slope([rows[:, 0] - rows[:, 0].mean() for rows in within],
-                           [rows[:, 1] - rows[:, 1].mean() for rows in within])
-    if slope is not None:
-        return slope
-    pooled = np.asarray([(float(t), r) for t, _, r in window])
-    slope = _centred_slope([pooled[:, 0] - pooled[:, 0].mean()], [pooled[:, 1] - pooled[:, 1].mean()])
-    return 0.0 if slope is None else slope
-
-
-def _centred_slope(ts: Sequence[np.ndarray], rs: Sequence[np.ndarray]) -> float | None:
-    """``sum t r / sum t ** 2`` over centred iterations ``ts`` and returns ``rs``; ``None`` if ``sum t ** 2 == 0``.
-
-    Examples
-    --------
-    >>> _centred_slope([np.array([-1.0, 1.0])], [np.array([-2.0, 2.0])])
-    2.0
-    """
-    den = sum(float(t @ t) for t in ts)
-    return None if den == 0.0 else sum(float(t @ r) for t, r in zip(ts, rs)) / den
-
-
-def trend_value(mean_return: float, mean_iteration: float, slope: float, iteration: int) -> float:
-    """A point's return carried forward to ``iteration`` along the trend: ``mean_return + slope (iteration -
-    mean_iteration)``.
-
-    Examples
-    --------
-    >>> trend_value(10.0, 4.0, 0.5, 10)  # measured around iteration 4, the trend has risen 3 since
-    13.0
-    """
-    return mean_return + slope * (iteration - mean_iteration)
-
-
-def greedy_pool(values: Sequence[float | None]) -> tuple[int, ...]:
-    """The indices the greedy branch picks from: the unvisited (``None``) ones if any, else those of maximal value.
-
-    This is the explicit unvisited rule: an unvisited candidate counts as better than any visited one.
-
-    Examples
-    --------
-    >>> greedy_pool([1.0, None, 3.0, None])
-    (1, 3)
-    >>> greedy_pool([1.0, 3.0, 3.0])
-    (1, 2)
-    """
-    unvisited = tuple(i for i, v in enumerate(values) if v is None)
-    if unvisited:
-        return unvisited
-    best = max(values)  # type: ignore[type-var]
-    return tuple(i for i, v in enumerate(values) if v == best)
-
-
-def epsilon_greedy(rng: np.random.Generator, values: Sequence[float | None], epsilon: float) -> int:
-    """The index of the chosen candidate: uniform with probability ``epsilon``, else uniform over :func:`greedy_pool`.
-
-    It always draws one uniform for the branch and one integer for the pick, so the generator advances the same way
-    whatever the values.
-
-    Examples
-    --------
-    >>> epsilon_greedy(np.random.default_rng(0), [1.0, 5.0, 2.0], epsilon=0.0)
-    1
-    """
-    if not values:
-        raise ValueError("values must be non-empty")
-    explore = rng.random() < epsilon
-    pool = tuple(range(len(values))) if explore else greedy_pool(values)
-    return pool[int(rng.integers(len(pool)))]
-
-
-def summarize(history: Sequence[SearchRecord]) -> SearchSummary:
-    """Search statistics of a :attr:`SymmetrySearch.history`: distinct points, iterations held per point, switches.
-
-    Every record counts as one iteration held (the last one is the point being trained on now).
-
-    Examples
-    --------
-    >>> from symdesign.group import Dihedral
-    >>> G = Dihedral(4); a, b = G.trivial, G.subgroup("K_0")
-    >>> s = summarize([SearchRecord(i, p, None) for i, p in enumerate([a, b, a, b, b, b])])
-    >>> s.points, s.held, s.switches, s.settled_at, s.final
-    (2, ((H_4, 2), (K_0, 4)), 3, 3, K_0)
-    """
-    if not history:
-        raise ValueError("history must be non-empty")
-    held: dict[Point, int] = {}
-    for rec in history:
-        held[rec.point] = held.get(rec.point, 0) + 1
-    points = [rec.point for rec in history]
-    changes = [i for i in range(1, len(points)) if points[i] != points[i - 1]]
-    settled = history[changes[-1]].iteration if changes else history[0].iteration
-    return SearchSummary(len(held), tuple(held.items()), len(changes), settled, points[-1])
-
-
-# ----------------------------------------------------------------------------------------------------------------
-
 
 class SymmetrySearch:
     """Epsilon-greedy local search over a K-midpoint symmetry space (the paper's Algorithm 2, section 4.2).
@@ -376,12 +92,14 @@ class SymmetrySearch:
     start : Subgroup or Midpoint, optional
         The start point; ``None`` means the trivial group ``space.group.trivial`` (the paper's ``{e}``).
     estimator : {"latest", "ema", "trend", "neighbours"}
-        How a point is valued (see the module docstring): the paper's latest return, a bias-corrected EMA, the
-        trend-carried EMA (no extra env steps), or fresh evaluations of every candidate (the published code's rule).
+        How a point is valued, any name in :data:`~symdesign.search.estimators.ESTIMATORS` (``"neighbors"`` means
+        ``"neighbours"``): the paper's latest return, a bias-corrected EMA, the trend-carried EMA (no extra env
+        steps), or fresh evaluations of every candidate (the published code's rule).
     ema_decay : float
         ``d`` of the EMAs of ``"ema"``, ``"trend"`` and ``"neighbours"``, strictly between 0 and 1.
     candidates : {"neighbours", "subgroups", "points"}
-        What :meth:`step` chooses from: ``Neighbor(current)``, every subgroup of the group (the paper's unstructured
+        What :meth:`step` chooses from, any name in :data:`~symdesign.search.estimators.CANDIDATES` (``"neighbors"``
+        means ``"neighbours"``): ``Neighbor(current)``, every subgroup of the group (the paper's unstructured
         ablation) or every point of the space.
     unstructured : bool
         Compatibility switch for ``candidates="subgroups"``.
@@ -430,7 +148,7 @@ class SymmetrySearch:
         start: Point | None = None,
         estimator: str = "latest",
         ema_decay: float = 0.9,
-        candidates: str = "neighbours",
+        candidates: str = NEIGHBOURS,
         unstructured: bool = False,
         fixed: bool = False,
         trend_window: int = 100,
@@ -440,9 +158,9 @@ class SymmetrySearch:
         if not isinstance(space, SymmetrySpace):
             raise TypeError(f"space must be a SymmetrySpace, got {type(space).__name__}")
         self.space = space
-        candidates = _check_choice(candidates, "candidates", CANDIDATES)
+        candidates = canonical_choice(candidates, "candidates", tuple(CANDIDATE_RULES))
         if check_flag(unstructured, "unstructured"):
-            if candidates not in ("neighbours", "subgroups"):
+            if candidates not in (NEIGHBOURS, "subgroups"):
                 raise ValueError(f"unstructured=True means candidates='subgroups'; got candidates={candidates!r}")
             candidates = "subgroups"
         self._configure({"epsilon": epsilon, "estimator": estimator, "ema_decay": ema_decay, "candidates": candidates,
@@ -454,9 +172,9 @@ class SymmetrySearch:
         self._current: Point = start
         self._iteration = 0
         # training reports per point: (count, latest, uncorrected EMA of the return, uncorrected EMA of the iteration)
-        self._stats: dict[Point, tuple[int, float, float, float]] = {}
-        # evaluations per point ("neighbours"): (count, latest, uncorrected EMA, iteration of the latest)
-        self._evaluations: dict[Point, tuple[int, float, float, int]] = {}
+        self._stats: dict[Point, ReportStats] = {}
+        # evaluations per point (an estimator that evaluates): (count, latest, uncorrected EMA, iteration of the latest)
+        self._evaluations: dict[Point, EvaluationStats] = {}
         # the last trend_window training reports (iteration, point, return) and their trend slope
         self._window: list[tuple[int, Point, float]] = []
         self._slope = 0.0
@@ -464,17 +182,18 @@ class SymmetrySearch:
 
     def _configure(self, settings: Mapping[str, object]) -> None:
         epsilon = check_real(settings["epsilon"], "epsilon", low=0, high=1)
-        estimator = _check_choice(settings["estimator"], "estimator", ESTIMATORS)
+        estimator = canonical_choice(settings["estimator"], "estimator", tuple(ESTIMATOR_REGISTRY))
         ema_decay = check_real(settings["ema_decay"], "ema_decay", low=0, high=1, low_open=True, high_open=True)
-        candidates = _check_choice(settings["candidates"], "candidates", CANDIDATES)
+        candidates = canonical_choice(settings["candidates"], "candidates", tuple(CANDIDATE_RULES))
         fixed = check_flag(settings["fixed"], "fixed")
         trend_window = check_int(settings["trend_window"], "trend_window", low=2)
         evaluate_every = check_int(settings["evaluate_every"], "evaluate_every", low=1)
         evaluation_episodes = check_int(settings["evaluation_episodes"], "evaluation_episodes", low=1)
-        if candidates != "neighbours" and fixed:
+        if candidates != NEIGHBOURS and fixed:
             raise ValueError(f"candidates={candidates!r} (unstructured) and fixed are exclusive ablations; "
                              "set at most one of them")
         self.epsilon, self.estimator, self.ema_decay = epsilon, estimator, ema_decay
+        self._rule = ESTIMATOR_REGISTRY[estimator]
         self.candidate_rule, self.fixed, self.trend_window = candidates, fixed, trend_window
         self.evaluate_every, self.evaluation_episodes = evaluate_every, evaluation_episodes
 
@@ -507,7 +226,7 @@ class SymmetrySearch:
         >>> SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), unstructured=True).candidate_rule
         'subgroups'
         """
-        return self.candidate_rule != "neighbours"
+        return self.candidate_rule != NEIGHBOURS
 
     @property
     def current(self) -> Point:
@@ -593,11 +312,7 @@ class SymmetrySearch:
         """
         if self.fixed:
             return (self._current,)
-        if self.candidate_rule == "subgroups":
-            return _sorted_points(self.space.group.subgroups())
-        if self.candidate_rule == "points":
-            return _sorted_points(self.space.points)
-        return _sorted_points(self.space.neighbors(self._current))
+        return _sorted_points(CANDIDATE_RULES[self.candidate_rule](self.space, self._current))
 
     def report(self, point: Point, mean_reward: float) -> None:
         """Record the mean return of the complete episodes of a training batch collected under ``point``.
@@ -626,7 +341,8 @@ class SymmetrySearch:
         self._slope = trend_slope(self._window)
 
     def evaluation_due(self) -> tuple[Point, ...]:
-        """The candidates the learner must evaluate now (``"neighbours"`` only), before :meth:`step`.
+        """The candidates the learner must evaluate now (``"neighbours"``, an estimator that evaluates), before
+        :meth:`step`.
 
         On an evaluation iteration (``iteration % evaluate_every == 0``) these are the candidates not yet evaluated
         in it; otherwise, and for the other estimators or ``fixed``, none. The learner runs
@@ -644,7 +360,7 @@ class SymmetrySearch:
         >>> s.report_evaluation(G.trivial, 1.0); s.evaluation_due()
         (H_{2,0}, K_0)
         """
-        if self.estimator != "neighbours" or self.fixed or self._iteration % self.evaluate_every:
+        if not self._rule.evaluates or self.fixed or self._iteration % self.evaluate_every:
             return ()
         return tuple(p for p in self.candidates() if self._evaluations.get(p, (0, 0.0, 0.0, -1))[3] != self._iteration)
 
@@ -666,8 +382,9 @@ class SymmetrySearch:
         >>> s.report_evaluation(s.current, 3.0); s.value(s.current)
         3.0
         """
-        if self.estimator != "neighbours":
-            raise ValueError(f"report_evaluation needs estimator='neighbours', not {self.estimator!r}")
+        if not self._rule.evaluates:
+            evaluating = " or ".join(f"estimator={name!r}" for name, r in ESTIMATOR_REGISTRY.items() if r.evaluates)
+            raise ValueError(f"report_evaluation needs {evaluating}, not {self.estimator!r}")
         point = self.space.check_point(point, "point")
         r = _check_reward(mean_reward)
         count, _, m, _ = self._evaluations.get(point, (0, 0.0, 0.0, 0))
@@ -689,19 +406,10 @@ class SymmetrySearch:
         2.0
         """
         point = self.space.check_point(point, "point")
-        if self.estimator == "neighbours":
-            evaluation = self._evaluations.get(point)
-            return None if evaluation is None else ema_value(evaluation[2], evaluation[0], self.ema_decay)
-        stats = self._stats.get(point)
+        stats = (self._evaluations if self._rule.evaluates else self._stats).get(point)
         if stats is None:
             return None
-        count, latest, m, mt = stats
-        if self.estimator == "latest":
-            return latest
-        mean = ema_value(m, count, self.ema_decay)
-        if self.estimator == "ema":
-            return mean
-        return trend_value(mean, ema_value(mt, count, self.ema_decay), self._slope, self._iteration)
+        return self._rule.value(stats, ValueContext(self.ema_decay, self._slope, self._iteration))
 
     def visit_count(self, point: Point) -> int:
         """How many training returns were reported for ``point``.
@@ -727,7 +435,7 @@ class SymmetrySearch:
         >>> s.report(G.trivial, 1.0); s.report(G.subgroup("K_0"), 3.0); s.best()
         K_0
         """
-        valued = self._evaluations if self.estimator == "neighbours" else self._stats
+        valued = self._evaluations if self._rule.evaluates else self._stats
         visited = _sorted_points(list(valued))
         if not visited:
             return None
@@ -753,7 +461,7 @@ class SymmetrySearch:
         due = self.evaluation_due()
         if due:
             raise RuntimeError(f"evaluations are due for {[p.name for p in due]}: report_evaluation them before step()")
-        if self.estimator == "neighbours" and self._iteration % self.evaluate_every:
+        if self._rule.evaluates and self._iteration % self.evaluate_every:
             candidates: tuple[Point, ...] = (self._current,)
             values = [self.value(self._current)]
             index = 0
@@ -797,7 +505,7 @@ class SymmetrySearch:
             return sorted(stats.items(), key=lambda kv: kv[0].name)
 
         return {
-            "format": _FORMAT,
+            "format": FORMAT,
             "space": {"group": self.space.group.key, "K": self.space.K},
             "settings": self._settings(),
             "start": self._start.name,
@@ -854,8 +562,8 @@ class SymmetrySearch:
         if not isinstance(state, dict):
             raise TypeError(f"state must be a dict from state_dict(), got {type(state).__name__}")
         try:
-            if state["format"] != _FORMAT:
-                raise ValueError(f"state_dict format {state['format']!r} is not {_FORMAT!r}")
+            if state["format"] != FORMAT:
+                raise ValueError(f"state_dict format {state['format']!r} is not {FORMAT!r}")
             for key, kind in (("space", dict), ("settings", dict), ("stats", dict), ("evaluations", dict),
                               ("history", list), ("window", list)):
                 if not isinstance(state[key], kind):
@@ -888,108 +596,3 @@ class SymmetrySearch:
         self._start, self._current, self._iteration = start, current, iteration
         self._stats, self._evaluations, self._history = stats, evaluations, history
         self._window, self._slope = window, trend_slope(window)
-
-
-# ----------------------------------------------------------------------------------------------------------------
-# loading a state_dict: each helper validates one field and names it
-
-
-def _field(key: str, load: Any, *args: Any) -> Any:
-    """``load(*args)`` for the field ``state_dict[key]``: any malformed value is a ``ValueError`` or ``TypeError``
-    naming the field (a missing key inside it too).
-
-    Examples
-    --------
-    >>> _field("iteration", int, "x")
-    Traceback (most recent call last):
-    ...
-    ValueError: state_dict['iteration'] is malformed: invalid literal for int() with base 10: 'x'
-    """
-    try:
-        return load(*args)
-    except (ValueError, TypeError) as err:
-        if key in str(err):
-            raise
-        raise type(err)(f"state_dict[{key!r}] is malformed: {err}") from None
-    except (KeyError, IndexError, AttributeError) as err:
-        raise ValueError(f"state_dict[{key!r}] is malformed: {type(err).__name__}: {err}") from None
-
-
-def _load_stats(s: Mapping[str, Any], name: str, iteration: int) -> tuple[int, float, float, float]:
-    """One point's training statistics from a state dict.
-
-    Examples
-    --------
-    >>> _load_stats({"count": 1, "latest": 2.0, "ema": 0.2, "ema_iteration": 0.0}, "s", 0)
-    (1, 2.0, 0.2, 0.0)
-    """
-    return (check_int(s["count"], f"{name}['count']", low=1), check_real(s["latest"], f"{name}['latest']"),
-            check_real(s["ema"], f"{name}['ema']"),
-            check_real(s["ema_iteration"], f"{name}['ema_iteration']", low=0, high=iteration))
-
-
-def _load_evaluation(s: Mapping[str, Any], name: str, iteration: int) -> tuple[int, float, float, int]:
-    """One point's evaluation statistics from a state dict.
-
-    Examples
-    --------
-    >>> _load_evaluation({"count": 1, "latest": 2.0, "ema": 0.2, "iteration": 0}, "e", 0)
-    (1, 2.0, 0.2, 0)
-    """
-    return (check_int(s["count"], f"{name}['count']", low=1), check_real(s["latest"], f"{name}['latest']"),
-            check_real(s["ema"], f"{name}['ema']"), check_int(s["iteration"], f"{name}['iteration']", low=0,
-                                                              high=iteration))
-
-
-def _load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, current: Point,
-                  iteration: int) -> list[SearchRecord]:
-    """The history from its state-dict rows: iterations ``0, 1, ..., iteration``, from ``start`` to ``current``.
-
-    Examples
-    --------
-    >>> from symdesign.group import Dihedral
-    >>> from symdesign.lattice import SymmetrySpace
-    >>> S = SymmetrySpace(Dihedral(4), K=1); H = S.group.trivial
-    >>> _load_history([[0, "H_4", None]], S.point, H, H, 0)
-    [SearchRecord(iteration=0, point=H_4, value=None)]
-    """
-    if not isinstance(rows, (list, tuple)) or not rows:
-        raise ValueError("state_dict['history'] must be a non-empty list of [iteration, name, value] rows")
-    history = []
-    for i, row in enumerate(rows):
-        if not isinstance(row, (list, tuple)) or len(row) != 3:
-            raise ValueError(f"state_dict['history'][{i}] must be an [iteration, name, value] row, got {row!r}")
-        it, name, value = row
-        if check_int(it, f"state_dict['history'][{i}] iteration") != i:
-            raise ValueError(f"state_dict['history'][{i}] has iteration {it}; the history's iterations must be "
-                             f"0, 1, 2, ...")
-        value = None if value is None else check_real(value, f"state_dict['history'][{i}] value")
-        history.append(SearchRecord(i, parse(name), value))
-    if len(history) != iteration + 1:
-        raise ValueError(f"state_dict['history'] has {len(history)} rows; iteration = {iteration} needs "
-                         f"{iteration + 1}")
-    if history[0].point != start or history[-1].point != current:
-        raise ValueError("state_dict['history'] must run from state_dict['start'] to state_dict['current']")
-    return history
-
-
-def _load_window(rows: Sequence[Sequence[Any]], parse: Any, iteration: int) -> list[tuple[int, Point, float]]:
-    """The trend window from its state-dict rows: iterations non-decreasing, none after ``iteration``.
-
-    Examples
-    --------
-    >>> from symdesign.group import Dihedral
-    >>> from symdesign.lattice import SymmetrySpace
-    >>> _load_window([[0, "H_4", 1.5]], SymmetrySpace(Dihedral(4), K=1).point, 0)
-    [(0, H_4, 1.5)]
-    """
-    if not isinstance(rows, (list, tuple)):
-        raise ValueError("state_dict['window'] must be a list of [iteration, name, return] rows")
-    window = []
-    for i, row in enumerate(rows):
-        if not isinstance(row, (list, tuple)) or len(row) != 3:
-            raise ValueError(f"state_dict['window'][{i}] must be an [iteration, name, return] row, got {row!r}")
-        low = window[-1][0] if window else 0
-        t = check_int(row[0], f"state_dict['window'][{i}] iteration", low=low, high=iteration)
-        window.append((t, parse(row[1]), check_real(row[2], f"state_dict['window'][{i}] return")))
-    return window
