@@ -12,7 +12,7 @@ True
 
 from __future__ import annotations
 
-from .design import DesignGraph, DesignNode, SkeletonAction, apply_skeleton_actions, skeleton_action_mask
+from .design import DesignGraph, DesignNode
 from .detect import is_symmetric, stabilizer, symmetric_elements, symmetrize
 from .features import point_feature_dim, point_features
 from .group import (
@@ -50,6 +50,7 @@ from .maps import (
 )
 from .multispace import MultiPoint, MultiSymmetrySpace, multi_point_features
 from .search import SearchRecord, SymmetrySearch
+from .skeleton import SkeletonAction, apply_skeleton_actions, skeleton_action_mask
 
 __version__ = "0.1.0"
 

@@ -1,5 +1,5 @@
 """Design graphs: a torso, ``n`` root slots and trees of any depth and branching below them (``docs/concepts.md``,
-"Design graphs and node order").
+"Design graphs and node order"). The skeleton actions that grow and prune them are in :mod:`symdesign.skeleton`.
 
 A node's address is ``(j, c1, ..., cm)``: root slot ``j``, then the child index at each level. The library's one
 node order (used by every per-node array) is breadth-first: by depth, then by address; so the root slots come
@@ -11,7 +11,6 @@ from __future__ import annotations
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
-from enum import IntEnum
 from typing import Any
 
 import numpy as np
@@ -25,16 +24,14 @@ __all__ = [
     "Address",
     "DesignGraph",
     "DesignNode",
-    "SkeletonAction",
-    "apply_skeleton_actions",
-    "skeleton_action_mask",
 ]
 
 Address = tuple[int, ...]
 
 #: The deepest node a design may hold (root slots have depth 1): checked on load (:meth:`DesignGraph.from_dict`,
 #: :meth:`DesignGraph.from_json`) and on growth (:meth:`DesignGraph.add_child`, :meth:`DesignGraph.set_subtree`,
-#: :func:`apply_skeleton_actions`); every walk over a tree iterates, so any design within it works everywhere.
+#: :func:`~symdesign.skeleton.apply_skeleton_actions`); every walk over a tree iterates, so any design within it works
+#: everywhere.
 MAX_DEPTH = 1024
 
 #: The widest ``scalar_dim`` a design may have.
@@ -42,14 +39,6 @@ MAX_ATTRIBUTE_DIM = 4096
 
 _KEYS = ("n", "scalar_dim", "vector_dim", "nodes")
 _NODE_KEYS = ("address", "scalars", "vectors")
-
-
-class SkeletonAction(IntEnum):
-    """The skeleton design actions of the paper (Transform2Act's coding)."""
-
-    NO_CHANGE = 0
-    ADD_JOINT = 1
-    DEL_JOINT = 2
 
 
 class _Node:
@@ -768,90 +757,3 @@ def _node_entries(nodes: object) -> list[tuple[Address, dict[str, Any]]]:
 
 def _detach(node: _Node) -> DesignNode:
     return _rebuild(node, lambda x, kids: DesignNode(x.scalars.copy(), x.vectors.copy(), tuple(kids)))
-
-
-def _check_actions(design: DesignGraph, actions: object) -> np.ndarray:
-    a = np.asarray(actions.detach().cpu().numpy() if hasattr(actions, "detach") else actions)  # type: ignore
-    if a.dtype.kind not in "iuf":
-        raise TypeError(f"actions must be integers 0 (NoChange), 1 (AddJoint) or 2 (DelJoint), got dtype {a.dtype}")
-    if a.shape != (len(design),):
-        raise ValueError(f"actions must have shape ({len(design)},) (one per node), got {a.shape}")
-    if not np.issubdtype(a.dtype, np.integer):
-        if not np.all(np.isfinite(a)) or not np.all(a == np.round(a)):
-            raise TypeError(f"actions must be integers 0 (NoChange), 1 (AddJoint) or 2 (DelJoint), got {a}")
-        a = a.astype(np.int64)
-    bad = (a < 0) | (a > 2)
-    if bad.any():
-        raise ValueError(f"actions must be 0, 1 or 2; got {a[bad][:5]} at nodes {np.flatnonzero(bad)[:5]}")
-    return a
-
-
-def skeleton_action_mask(
-    design: DesignGraph, max_depth: int | None = None, max_children: int | None = None, delete_root_slots: bool = False
-) -> np.ndarray:
-    """Which actions are legal at each node: a bool array ``(len(nodes), 3)`` (NoChange, AddJoint, DelJoint).
-
-    AddJoint needs depth < ``max_depth`` (and < :data:`MAX_DEPTH`) and fewer than ``max_children`` children;
-    DelJoint needs a leaf (and,
-    unless ``delete_root_slots``, not a root slot). NoChange is always legal.
-
-    Examples
-    --------
-    >>> D = DesignGraph(2); skeleton_action_mask(D, max_depth=1).astype(int)
-    array([[1, 0, 0],
-           [1, 0, 0]])
-    """
-    walk = design._walk()
-    mask = np.ones((len(walk), 3), dtype=bool)
-    for i, (a, node) in enumerate(walk):
-        mask[i, 1] = len(a) < min(MAX_DEPTH, MAX_DEPTH if max_depth is None else max_depth) and (
-            max_children is None or len(node.children) < max_children
-        )
-        mask[i, 2] = not node.children and (delete_root_slots or len(a) > 1)
-    return mask
-
-
-def apply_skeleton_actions(
-    design: DesignGraph,
-    actions: object,
-    max_depth: int | None = None,
-    max_children: int | None = None,
-    delete_root_slots: bool = False,
-) -> DesignGraph:
-    """Apply one skeleton step: every node acts at once on the current design; returns a new design.
-
-    AddJoint appends a child with zero attributes; DelJoint removes a leaf; illegal actions (see
-    :func:`skeleton_action_mask`) leave the node unchanged, which is the MDP's rule, so a policy should mask them.
-    Nodes in one orbit acting alike keep a G-symmetric design G-symmetric (children are appended and compacted the
-    same way everywhere).
-
-    Examples
-    --------
-    >>> D = DesignGraph(2)
-    >>> E = apply_skeleton_actions(D, [SkeletonAction.ADD_JOINT, SkeletonAction.NO_CHANGE])
-    >>> E.nodes
-    ((0,), (1,), (0, 0))
-    >>> apply_skeleton_actions(E, [0, 0, 2]).nodes
-    ((0,), (1,))
-    """
-    if not isinstance(design, DesignGraph):
-        raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
-    a = _check_actions(design, actions)
-    mask = skeleton_action_mask(design, max_depth, max_children, delete_root_slots)
-    out = design.copy()
-    walk = out._walk()
-    parents = {id(ch): node for _, node in walk for ch in node.children}
-    for i, (addr, node) in enumerate(walk):
-        if not mask[i, a[i]]:
-            continue
-        if a[i] == SkeletonAction.ADD_JOINT:
-            node.children.append(out._new_node())
-        elif a[i] == SkeletonAction.DEL_JOINT:
-            if len(addr) == 1:
-                out._slots[addr[0]] = None
-            else:
-                parent = parents[id(node)]
-                parent.children = [c for c in parent.children if c is not node]
-    out._touch()
-    return out
-
