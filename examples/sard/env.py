@@ -128,6 +128,9 @@ class SardEnv(gymnasium.Env):
     design : symdesign.DesignGraph
         The robot (see :mod:`sard.robots` for the attribute conventions); ``reset(options={"design": D})`` swaps
         it (same ``n``; the spaces then follow the new design).
+    params : the task's :attr:`params_class`, optional
+        The task's own parameters (its arena, reward weights, goals; each params class tables its fields); ``None``:
+        ``params_class()``, the published values. Stored as ``self.params``.
     config : TaskConfig, optional
         Common settings; ``max_episode_steps`` overrides ``config.max_episode_steps``.
     render_mode : {"rgb_array", None}
@@ -151,15 +154,24 @@ class SardEnv(gymnasium.Env):
     #: The terminations this task applies (of ``"fall"``, ``"torso_contact"``, ``"rotation"``, ``"edge"``), each
     #: switched off globally by its :class:`TaskConfig` field.
     terminations: ClassVar[frozenset[str]] = frozenset({"fall", "torso_contact", "rotation"})
+    #: The task's parameters dataclass: ``params=None`` builds its defaults, any other ``params`` must be one.
+    params_class: ClassVar[type]
 
     def __init__(
         self,
         design: sd.DesignGraph,
+        params: Any = None,
         config: TaskConfig | None = None,
         max_episode_steps: int | None = None,
         render_mode: str | None = None,
         cache: robots.ModelCache | None = None,
     ) -> None:
+        if params is None:
+            params = self.params_class()
+        elif not isinstance(params, self.params_class):
+            raise TypeError(f"params of {type(self).__name__} must be a {self.params_class.__name__}, got "
+                            f"{type(params).__name__}")
+        self.params = params
         config = TaskConfig() if config is None else config
         if not isinstance(config, TaskConfig):
             raise TypeError(f"config must be a TaskConfig, got {type(config).__name__}")

@@ -157,15 +157,12 @@ class PlanarEnv(SardEnv):
     """
 
     terminations: ClassVar[frozenset[str]] = frozenset()
-    #: The task's parameters dataclass (``params=None`` builds its defaults).
-    params_class: ClassVar[type]
 
     def __init__(self, design: sd.DesignGraph, params: Any = None, config: TaskConfig | None = None,
                  **kwargs: Any) -> None:
-        self.params = self.params_class() if params is None else params
         if config is None:
             config = self.default_config(design.n if isinstance(design, sd.DesignGraph) else 1)
-        super().__init__(design, config=config, **kwargs)
+        super().__init__(design, params, config=config, **kwargs)
 
     @classmethod
     def default_config(cls, n: int) -> TaskConfig:
@@ -209,7 +206,13 @@ class PlanarEnv(SardEnv):
 
 @dataclass(frozen=True)
 class SwimmerParams:
-    """``forward_weight``: the weight of the forward velocity (published 1).
+    """Swimmer's parameters (published ``swimmer.py``).
+
+    ==================  =======  =======================================================================================
+    field               default  meaning
+    ==================  =======  =======================================================================================
+    ``forward_weight``  ``1.0``  the weight of the forward-velocity term (published 1)
+    ==================  =======  =======================================================================================
 
     Examples
     --------
@@ -273,8 +276,18 @@ class SwimmerEnv(PlanarEnv):
 
 @dataclass(frozen=True)
 class Locomotion2DParams:
-    """The published ``done_condition`` (``hopper.py``: the root height must stay in ``(min_height, max_height)``,
-    ``hopper.yml``: ``|pitch| < max_angle_deg``) and the forward weight; ``floor``: the world.
+    """2D Locomotion's parameters: the published ``done_condition`` (``hopper.py``: the root height in
+    ``(min_height, max_height)``; ``hopper.yml``: ``|pitch| < max_angle_deg``), the forward weight and the world.
+
+    ==================  ===============  ===============================================================================
+    field               default          meaning
+    ==================  ===============  ===============================================================================
+    ``min_height``      ``0.7``          the episode ends when the root height falls to this (m)
+    ``max_height``      ``2.0``          the episode ends when the root height rises to this (m)
+    ``max_angle_deg``   ``20.0``         the episode ends when ``|pitch|`` reaches this (degrees)
+    ``forward_weight``  ``1.0``          the weight of the forward-velocity term
+    ``floor``           ``FlatFloor()``  the world (:class:`FlatFloor`)
+    ==================  ===============  ===============================================================================
 
     Examples
     --------
@@ -342,8 +355,22 @@ class Locomotion2DEnv(PlanarEnv):
 
 @dataclass(frozen=True)
 class GapCrosserParams(Locomotion2DParams):
-    """``gap.yml``: ``min_height = 1.0`` (the platforms' top is at 0.5 m), the gap period of the phase observation
-    (3.2 m), the lift step of the published reset (0.05 m) and the world (:class:`GapTerrain`).
+    """Gap Crosser's parameters (``gap.yml``, ``gap.py``): Locomotion2D's, with the platforms' height, the phase
+    observation's period, the published reset's lift and the gap terrain.
+
+    ==================  ================  ==============================================================================
+    field               default           meaning
+    ==================  ================  ==============================================================================
+    ``min_height``      ``1.0``           the episode ends when the root height falls to this (m; the platforms' top is
+                                          at 0.5 m)
+    ``max_height``      ``2.0``           the episode ends when the root height rises to this (m)
+    ``max_angle_deg``   ``20.0``          the episode ends when ``|pitch|`` reaches this (degrees)
+    ``forward_weight``  ``1.0``           the weight of the forward-velocity term
+    ``floor``           ``GapTerrain()``  the world (:class:`GapTerrain`)
+    ``period``          ``3.2``           the gap period of the phase observation ``x / period - trunc(x / period)`` (m)
+    ``lift``            ``0.05``          the published reset raises the robot by this step (m) until no geom touches
+                                          the terrain
+    ==================  ================  ==============================================================================
 
     Examples
     --------

@@ -62,8 +62,23 @@ def _corridor(x_range: tuple[float, float], half_width: float, **kwargs: Any) ->
 
 @dataclass(frozen=True)
 class LocomotionParams:
-    """The walled corridor ``x_range`` x ``[-half_width, half_width]`` (published ``locomotion_ft.yml``: terrain
-    size (75, 75), ``START_FLAT 3``); ``forward_weight``: ``w_x``."""
+    """Locomotion on Flat Terrain's parameters (published ``locomotion_ft.yml``: terrain size (75, 75),
+    ``START_FLAT 3``).
+
+    ==================  =================  =============================================================================
+    field               default            meaning
+    ==================  =================  =============================================================================
+    ``x_range``         ``(-3.0, 147.0)``  the walled corridor's x extent (m); the robot starts at the origin
+    ``half_width``      ``75.0``           the corridor spans ``[-half_width, half_width]`` in y (m)
+    ``walls``           ``True``           walls 0.5 m outside the floor's edges
+    ``forward_weight``  ``1.0``            ``w_x``, the weight of the forward-velocity term
+    ==================  =================  =============================================================================
+
+    Examples
+    --------
+    >>> LocomotionParams().x_range
+    (-3.0, 147.0)
+    """
 
     x_range: tuple[float, float] = (-3.0, 147.0)
     half_width: float = 75.0
@@ -84,9 +99,7 @@ class LocomotionFlatEnv(SardEnv):
 
     terminations: ClassVar[frozenset[str]] = frozenset({"fall", "torso_contact", "edge"})
 
-    def __init__(self, design: sd.DesignGraph, params: LocomotionParams | None = None, **kwargs: Any) -> None:
-        self.params = LocomotionParams() if params is None else params
-        super().__init__(design, **kwargs)
+    params_class = LocomotionParams
 
     def make_arena(self) -> TaskArena:
         p = self.params
@@ -99,8 +112,27 @@ class LocomotionFlatEnv(SardEnv):
 
 @dataclass(frozen=True)
 class LocomotionVariableParams:
-    """The walled corridor (published ``locomotion_vt.yml``: terrain size (50, 50), ``START_FLAT 3``), its
-    heightfield ``resolution`` and the terrain generator's settings; ``forward_weight``: ``w_x``."""
+    """Locomotion on Variable Terrain's parameters (published ``locomotion_vt.yml``: terrain size (50, 50),
+    ``START_FLAT 3``).
+
+    ==================  ===========================  ===================================================================
+    field               default                      meaning
+    ==================  ===========================  ===================================================================
+    ``x_range``         ``(-3.0, 97.0)``             the walled corridor's x extent (m); the robot starts at the origin
+    ``half_width``      ``50.0``                     the corridor spans ``[-half_width, half_width]`` in y (m)
+    ``walls``           ``True``                     walls 0.5 m outside the floor's edges
+    ``resolution``      ``0.1``                      the heightfield's cell size (m)
+    ``forward_weight``  ``1.0``                      ``w_x``, the weight of the forward-velocity term
+    ``terrain``         ``VariableTerrainParams()``  the terrain generator's settings
+                                                     (:class:`sard.arenas.VariableTerrainParams`); a new terrain every
+                                                     episode
+    ==================  ===========================  ===================================================================
+
+    Examples
+    --------
+    >>> LocomotionVariableParams().terrain.step_height
+    0.2
+    """
 
     x_range: tuple[float, float] = (-3.0, 97.0)
     half_width: float = 50.0
@@ -125,10 +157,7 @@ class LocomotionVariableEnv(LocomotionFlatEnv):
 
     uses_crop = True
 
-    def __init__(self, design: sd.DesignGraph, params: LocomotionVariableParams | None = None,
-                 **kwargs: Any) -> None:
-        self.params = LocomotionVariableParams() if params is None else params
-        SardEnv.__init__(self, design, **kwargs)
+    params_class = LocomotionVariableParams
 
     def make_arena(self) -> TaskArena:
         p = self.params
@@ -140,9 +169,27 @@ class LocomotionVariableEnv(LocomotionFlatEnv):
 
 @dataclass(frozen=True)
 class EscapeBowlParams:
-    """The bowl (published ``escape.yml``, DERL ``modules/bowl.py``): ``size`` m square at ``resolution``,
-    ``max_z``, bump range and grid (:func:`sard.arenas.bowl_terrain`); escaping is ``escape_distance`` from the
-    centre, paid ``escape_bonus``; ``distance_weight``: ``w_d``."""
+    """Escape Bowl's parameters (published ``escape.yml``, DERL ``modules/bowl.py``).
+
+    ===================  ===============  ==============================================================================
+    field                default          meaning
+    ===================  ===============  ==============================================================================
+    ``size``             ``100.0``        the square heightfield's side (m), centred on the origin
+    ``resolution``       ``0.1``          the heightfield's cell size (m)
+    ``max_z``            ``1.3``          the bowl's height scale (m) (:func:`sard.arenas.bowl_terrain`)
+    ``bumps``            ``(0.15, 1.0)``  the range of the uniform bump factors that multiply ``max_z``
+    ``bump_grid``        ``50``           bumps per side of the square (a 2 m grid at the defaults)
+    ``escape_distance``  ``42.0``         the horizontal distance from the centre (m) that counts as escaped; it ends
+                                          the episode
+    ``escape_bonus``     ``100.0``        the reward paid on the step of the escape
+    ``distance_weight``  ``1.0``          ``w_d``, the weight of the distance-gained term
+    ===================  ===============  ==============================================================================
+
+    Examples
+    --------
+    >>> EscapeBowlParams().escape_distance
+    42.0
+    """
 
     size: float = 100.0
     resolution: float = 0.1
@@ -170,9 +217,7 @@ class EscapeBowlEnv(SardEnv):
     uses_crop = True
     terminations: ClassVar[frozenset[str]] = frozenset({"torso_contact", "rotation"})
 
-    def __init__(self, design: sd.DesignGraph, params: EscapeBowlParams | None = None, **kwargs: Any) -> None:
-        self.params = EscapeBowlParams() if params is None else params
-        super().__init__(design, **kwargs)
+    params_class = EscapeBowlParams
 
     def make_arena(self) -> TaskArena:
         p = self.params
@@ -213,9 +258,28 @@ class _GoalEnv(SardEnv):
 
 @dataclass(frozen=True)
 class PointNavParams:
-    """The walled square (published ``point_nav.yml``: terrain size (50, 50), ``CENTER_FLAT 50``), the start (its
-    centre), goals on a ``grid`` m lattice at least ``goal_margin`` (x, y) from the floor's edges, the reward
-    weight ``w_ag``, the ``bonus`` within ``radius``."""
+    """Point Navigation's parameters (published ``point_nav.yml``: terrain size (50, 50), ``CENTER_FLAT 50``).
+
+    ===============  ================  =================================================================================
+    field            default           meaning
+    ===============  ================  =================================================================================
+    ``x_range``      ``(0.0, 100.0)``  the walled square's x extent (m)
+    ``half_width``   ``50.0``          the square spans ``[-half_width, half_width]`` in y (m)
+    ``walls``        ``True``          walls 0.5 m outside the floor's edges
+    ``start``        ``(50.0, 0.0)``   where the torso starts, ``(x, y)`` (m): the floor's centre
+    ``goal_margin``  ``(6.5, 10.5)``   the goals' least distance ``(x, y)`` from the floor's edges (m)
+    ``grid``         ``0.1``           the goals' lattice spacing (m)
+    ``goal_height``  ``0.11``          the goal's height above the ground (m)
+    ``goal_weight``  ``100.0``         ``w_ag``, the weight of the distance-to-goal term
+    ``bonus``        ``10.0``          the reward on every step within ``radius`` of the goal
+    ``radius``       ``0.5``           the success radius (m)
+    ===============  ================  =================================================================================
+
+    Examples
+    --------
+    >>> PointNavParams().start
+    (50.0, 0.0)
+    """
 
     x_range: tuple[float, float] = (0.0, 100.0)
     half_width: float = 50.0
@@ -242,9 +306,7 @@ class PointNavEnv(_GoalEnv):
     ==================  ================================================================================
     """
 
-    def __init__(self, design: sd.DesignGraph, params: PointNavParams | None = None, **kwargs: Any) -> None:
-        self.params = PointNavParams() if params is None else params
-        super().__init__(design, **kwargs)
+    params_class = PointNavParams
 
     def make_arena(self) -> TaskArena:
         p = self.params
@@ -267,8 +329,25 @@ class PointNavEnv(_GoalEnv):
 
 @dataclass(frozen=True)
 class PatrolParams:
-    """The floor (published ``patrol.yml``: a 60 x 60 m box, no walls), the start, targets at
-    ``(+-half_distance, 0)``; PointNav's reward weight and bonus."""
+    """Patrol's parameters (published ``patrol.yml``: a 60 x 60 m box, no walls).
+
+    =================  ===============  ================================================================================
+    field              default          meaning
+    =================  ===============  ================================================================================
+    ``size``           ``60.0``         the square floor's side (m), centred on the origin
+    ``start``          ``(-5.0, 0.0)``  where the torso starts, ``(x, y)`` (m)
+    ``half_distance``  ``5.0``          the two targets are ``(+-half_distance, 0)`` (m)
+    ``goal_height``    ``0.11``         the goal's height above the ground (m)
+    ``goal_weight``    ``100.0``        ``w_ag``, the weight of the distance-to-goal term (as PointNav)
+    ``bonus``          ``10.0``         the reward on the step that reaches the goal (as PointNav)
+    ``radius``         ``0.5``          within this distance (m) the goal is reached and switches to the other target
+    =================  ===============  ================================================================================
+
+    Examples
+    --------
+    >>> PatrolParams().half_distance
+    5.0
+    """
 
     size: float = 60.0
     start: tuple[float, float] = (-5.0, 0.0)
@@ -292,9 +371,7 @@ class PatrolEnv(_GoalEnv):
     ==================  ================================================================================
     """
 
-    def __init__(self, design: sd.DesignGraph, params: PatrolParams | None = None, **kwargs: Any) -> None:
-        self.params = PatrolParams() if params is None else params
-        super().__init__(design, **kwargs)
+    params_class = PatrolParams
 
     def make_arena(self) -> TaskArena:
         return TaskArena((self.params.size, self.params.size), goal=True)
@@ -315,11 +392,34 @@ class PatrolEnv(_GoalEnv):
 
 @dataclass(frozen=True)
 class ManipulateBoxParams:
-    """The walled corridor (published ``manipulation_box.yml``: terrain size (15, 15), ``START_FLAT 2``, flat), the
-    box (side, mass; published ``BOX_SIDE 0.2`` is the half-size), its placement (``x = min(k, box_x_max)``,
-    ``k`` an integer in ``box_x``'s half-open range; ``y`` on the 0.1 m lattice in ``[-box_y, box_y)``), the
-    goal's (``x = goal_x``; ``y`` in ``[-goal_y, goal_y)``), the weights of the reach and push terms, the bonus
-    and the success radius."""
+    """Manipulate Box's parameters (published ``manipulation_box.yml``: terrain size (15, 15), ``START_FLAT 2``, flat).
+
+    ================  ================  ================================================================================
+    field             default           meaning
+    ================  ================  ================================================================================
+    ``x_range``       ``(-2.0, 28.0)``  the walled corridor's x extent (m)
+    ``half_width``    ``15.0``          the corridor spans ``[-half_width, half_width]`` in y (m)
+    ``walls``         ``True``          walls 0.5 m outside the floor's edges
+    ``box_size``      ``0.4``           the cube's side (m; the published ``BOX_SIDE 0.2`` is the half-size)
+    ``box_mass``      ``1.0``           the cube's mass (kg)
+    ``box_x``         ``(15, 25)``      the box's x is ``min(k, box_x_max)``, ``k`` an integer in this half-open range
+    ``box_x_max``     ``21.8``          the cap on the box's x (m)
+    ``box_y``         ``4.8``           the box's y lies on the 0.1 m lattice in ``[-box_y, box_y)``
+    ``goal_x``        ``21.5``          the goal's x (m)
+    ``goal_y``        ``4.5``           the goal's y lies on the 0.1 m lattice in ``[-goal_y, goal_y)``
+    ``goal_height``   ``0.11``          the goal's height above the ground (m)
+    ``reach_weight``  ``100.0``         ``w_ao``, the weight of the robot-box distance term
+    ``push_weight``   ``100.0``         ``w_og``, the weight of the box-goal distance term
+    ``bonus``         ``10.0``          ``reach_bonus`` (once, on reaching the box) and ``push_bonus`` (every step the
+                                        box is within ``radius`` of the goal)
+    ``radius``        ``0.5``           the success radius (m) of both: robot to box and box to goal
+    ================  ================  ================================================================================
+
+    Examples
+    --------
+    >>> ManipulateBoxParams().box_size
+    0.4
+    """
 
     x_range: tuple[float, float] = (-2.0, 28.0)
     half_width: float = 15.0
@@ -359,9 +459,7 @@ class ManipulateBoxEnv(SardEnv):
 
     task_dim = 12
 
-    def __init__(self, design: sd.DesignGraph, params: ManipulateBoxParams | None = None, **kwargs: Any) -> None:
-        self.params = ManipulateBoxParams() if params is None else params
-        super().__init__(design, **kwargs)
+    params_class = ManipulateBoxParams
 
     def make_arena(self) -> TaskArena:
         p = self.params

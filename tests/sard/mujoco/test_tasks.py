@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
+import inspect
+import re
+
 import numpy as np
 import pytest
 
@@ -23,6 +27,39 @@ def test_check_env(name, quad_design):
     env = gymnasium.make(f"symdesign/{name}-v0", design=quad_design, max_episode_steps=10)
     check_env(env.unwrapped, skip_render_check=not render.gl_status()[0])
     env.close()
+
+
+def _default_shown(field: dataclasses.Field) -> str:
+    """A field's default as its params docstring's table shows it: the repr, or ``Cls()`` for a default instance."""
+    value = field.default if field.default is not dataclasses.MISSING else field.default_factory()
+    if dataclasses.is_dataclass(value) and value == type(value)():
+        return f"{type(value).__name__}()"
+    return repr(value)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_every_task_builds_its_params_from_its_params_class(name, quad_design):
+    """One idiom for the task defaults: the task names its ``params_class``, the base class builds ``self.params``
+    (no task writes it by hand), a params object of another class is refused, and the class's docstring tables
+    every field with its default."""
+    cls = tasks.TASKS[name]
+    params_class = cls.params_class
+    assert dataclasses.is_dataclass(params_class)
+    assert "self.params =" not in inspect.getsource(cls)
+    env = cls(quad_design, max_episode_steps=2)
+    assert type(env.params) is params_class and env.params == params_class()
+    chosen = params_class()
+    assert cls(quad_design, params=chosen, max_episode_steps=2).params is chosen
+    with pytest.raises(TypeError, match=f"params of {cls.__name__} must be a {params_class.__name__}, got dict"):
+        cls(quad_design, params={}, max_episode_steps=2)
+    rows = {}
+    for line in params_class.__doc__.splitlines():
+        cells = re.split(r"\s{2,}", line.strip())
+        if cells[0].startswith("``") and len(cells) >= 3:
+            rows[cells[0]] = cells[1]
+    assert list(rows) == [f"``{f.name}``" for f in dataclasses.fields(params_class)], params_class.__name__
+    for field in dataclasses.fields(params_class):
+        assert rows[f"``{field.name}``"] == f"``{_default_shown(field)}``", (params_class.__name__, field.name)
 
 
 @pytest.mark.parametrize("name", NAMES)
