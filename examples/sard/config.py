@@ -61,6 +61,7 @@ _POSITIVE_INTS = ("K", "max_depth", "max_children", "skeleton_steps", "max_episo
 _INT_HIGH = {"n": 64, "K": 100, "max_depth": 64, "max_children": 64}
 _MAX_NODES = 1024
 _MAX_WIDTH = 4096
+_MAX_WORKER_TIMEOUT = 1e6  # seconds (11.6 days); a timer cannot wait arbitrarily long
 _POSITIVE_FLOATS = ("lr_policy", "lr_value", "max_grad_norm")
 _UNIT_FLOATS = ("gamma", "gae_lambda", "epsilon")
 _REAL_FLOATS = ("control_log_std", "attribute_log_std")
@@ -127,6 +128,11 @@ class TrainConfig:
         cluster started by ``ray.init()``). Each worker steps a slice of the ``num_envs`` environments
         (``workers <= num_envs``). A run is reproducible for a given seed and worker count; the local and the Ray
         backend give the same run.
+    worker_timeout : float
+        Seconds a rollout worker (a local process or a Ray actor) may take to answer one request, its share of a
+        batch above all; one that takes longer is taken as hung, killed and replaced, and its share is collected
+        again (:mod:`sard.workers`, "Worker failure"). The default, 600, is many times a share of the paper
+        preset's batch on one slow core; raise it for larger batches on slower machines (at most 1e6).
     design : str
         ``""`` (default): the design policy designs every episode's robot. Otherwise control only on one given
         design (:meth:`fixed_robot`): ``"ant"`` for gymnasium's Ant (:func:`sard.import_ant`, built in its
@@ -172,6 +178,7 @@ class TrainConfig:
     backend: str = "local"
     workers: int = 2
     ray_address: str = ""
+    worker_timeout: float = 600.0
 
     def __post_init__(self) -> None:
         for name, value in _checked_fields(self).items():
@@ -349,7 +356,7 @@ class TrainConfig:
 
 
 #: The fields a resumed run may change: the budget, and where and how it runs (not what it computes).
-RESUME_MAY_CHANGE = ("timesteps", "backend", "workers", "ray_address", "threads")
+RESUME_MAY_CHANGE = ("timesteps", "backend", "workers", "ray_address", "threads", "worker_timeout")
 
 def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Sequence[str] = RESUME_MAY_CHANGE,
                        ) -> list[str]:
@@ -392,6 +399,8 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
         out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}", low=0.0, high=1.0)
     for name in _REAL_FLOATS:
         out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}")
+    out["worker_timeout"] = check_real(cfg.worker_timeout, "TrainConfig.worker_timeout (seconds)", low=0.0,
+                                       high=_MAX_WORKER_TIMEOUT, low_open=True)
     out["clip"] = check_real(cfg.clip, "TrainConfig.clip", low=0.0, high=1.0, low_open=True, high_open=True)
     for name in ("gnn", "jsmlp"):
         widths = getattr(cfg, name)

@@ -21,14 +21,28 @@ Backends (:func:`make_sampler`, from :attr:`~sard.config.TrainConfig.backend` an
 
 Every sampler has ``collect(point, seed)``, ``close()`` and ``replaced`` (the workers replaced during the last
 ``collect``, for the metrics).
+
+**Worker failure** (local processes, as Ray actors, :mod:`sard.ray_backend`). Every request to a worker process
+carries a request id and every reply names the request it answers, so a reply left over from an earlier request (of a
+worker whose answer was never read) is dropped, never taken for another. A worker that dies (``kill -9``, a crash,
+the kernel's OOM killer: its pipe reports ``EOFError`` or ``ConnectionResetError``) or sends no reply within
+:attr:`~sard.config.TrainConfig.worker_timeout` seconds (hung or stopped: it is then killed) is replaced by a new
+process with the same index, which collects the lost share again with the same weights and seed; the batch is the one
+the lost worker would have returned. The run goes on; the replacement is logged (logger ``sard.workers``, warning)
+and listed in the iteration's ``workers_replaced`` metric. A worker lost :attr:`ProcessSampler.MAX_REPLACEMENTS` + 1
+times in one batch is an error (a failure that persists is raised, not retried forever). An error raised *inside* a
+worker (a bug, a bad configuration) is raised in the learner, naming the worker. :meth:`ProcessSampler.close` hands
+back to the pool only the workers that acknowledged it; a dead or silent one is killed.
 """
 
 from __future__ import annotations
 
 import atexit
+import logging
 import multiprocessing
 import os
 import pickle
+import threading
 from multiprocessing.connection import Connection
 from typing import Any, Protocol
 
@@ -42,6 +56,12 @@ from .policies import Agent
 from .sampler import RolloutBatch, RolloutWorker
 
 __all__ = ["BatchSampler", "LocalSampler", "ProcessSampler", "learner_threads", "make_sampler"]
+
+log = logging.getLogger(__name__)
+
+#: The longest wait, in seconds, for a worker to acknowledge ``close`` (closing environments is quick), whatever
+#: :attr:`~sard.config.TrainConfig.worker_timeout` is.
+_CLOSE_TIMEOUT = 30.0
 
 
 def learner_threads(cfg: TrainConfig) -> int:
@@ -95,50 +115,112 @@ class LocalSampler:
 
 
 def _serve(conn: Connection) -> None:
-    """A worker process's loop: ``("init", cfg, agent, index, workers)``, ``("collect", weights, point, seed)``
-    (pickled bytes), ``("close",)`` and ``("exit",)``; answers ``("ok", result)`` or ``("error", text)``."""
+    """A worker process's loop. A request is ``(request id, body)``, ``body`` the pickled message:
+    ``("init", cfg, agent, index, workers)``, ``("collect", weights, point, seed)``, ``("close",)`` or ``("exit",)``;
+    the reply is ``(request id, "ok", result)`` or ``(request id, "error", text)``. Ends when the learner's end of the
+    pipe closes."""
     torch.set_num_threads(1)
     worker: RolloutWorker | None = None
     while True:
-        message = pickle.loads(conn.recv_bytes())
         try:
+            request_id, body = pickle.loads(conn.recv_bytes())
+        except (EOFError, OSError):  # the learner is gone
+            return
+        try:
+            message = pickle.loads(body)
             if message[0] == "init":
                 cfg, agent, index, workers = message[1:]
                 worker = RolloutWorker(TrainConfig.from_dict(cfg), agent, index, workers)
                 result: Any = None
             elif message[0] == "collect":
+                if worker is None:
+                    raise RuntimeError("collect before init")
                 result = worker.collect(*message[1:])
             else:
                 if worker is not None:
                     worker.close()
                     worker = None
                 result = None
-            conn.send_bytes(pickle.dumps(("ok", result)))
+            reply = pickle.dumps((request_id, "ok", result))
         except Exception as exc:  # reported to the learner, which raises it
-            conn.send_bytes(pickle.dumps(("error", f"{type(exc).__name__}: {exc}")))
-        if message[0] == "exit":
+            reply = pickle.dumps((request_id, "error", f"{type(exc).__name__}: {exc}"))
+        conn.send_bytes(reply)
+        if body == _EXIT:
             return
 
 
+_EXIT = pickle.dumps(("exit",))
+_CLOSE = pickle.dumps(("close",))
+
+
+class _Lost(Exception):
+    """A worker process that died or did not answer in time (the text says which); it is replaced."""
+
+
 class _Process:
+    """One worker process and the learner's end of its pipe. Every transfer runs under a deadline: a worker that
+    has not taken a request or sent its reply when it expires is killed, which ends the blocked transfer."""
+
     def __init__(self) -> None:
         ctx = multiprocessing.get_context("spawn")  # torch and MuJoCo are not fork-safe once initialised
         self.conn, child = ctx.Pipe()
         self.process = ctx.Process(target=_serve, args=(child,), daemon=True, name="sard-rollout-worker")
         self.process.start()
         child.close()
+        self.last_id = 0
 
-    def send(self, payload: bytes) -> None:
-        self.conn.send_bytes(payload)
+    def _guarded(self, timeout: float, what: str, transfer: Any) -> Any:
+        """``transfer()`` with the process killed if it is still blocked after ``timeout`` seconds; a broken pipe
+        or a kill is :class:`_Lost`."""
+        expired = threading.Event()
 
-    def receive(self, index: int) -> Any:
+        def expire() -> None:
+            expired.set()
+            self.process.kill()
+
+        timer = threading.Timer(timeout, expire)
+        timer.daemon = True
+        timer.start()
         try:
-            status, result = pickle.loads(self.conn.recv_bytes())
-        except EOFError:
-            raise RuntimeError(f"rollout worker {index} (process {self.process.pid}) died") from None
+            return transfer()
+        except (EOFError, OSError) as exc:  # ConnectionResetError and BrokenPipeError are OSErrors
+            if expired.is_set():
+                raise _Lost(f"{what} within {timeout:g} s (TrainConfig.worker_timeout): hung or stopped, so it was "
+                            f"killed") from None
+            self.process.join(timeout=1.0)
+            raise _Lost(f"died ({type(exc).__name__}, exit code {self.process.exitcode})") from None
+        finally:
+            timer.cancel()
+
+    def send(self, body: bytes, timeout: float) -> int:
+        """Send the pickled message ``body`` as a new request; its request id."""
+        self.last_id += 1
+        payload = pickle.dumps((self.last_id, body))
+        self._guarded(timeout, "took no request", lambda: self.conn.send_bytes(payload))
+        return self.last_id
+
+    def receive(self, request_id: int, timeout: float, index: int) -> Any:
+        """The result of request ``request_id``; replies to earlier requests are dropped."""
+        def read() -> Any:
+            while True:
+                reply_id, status, result = pickle.loads(self.conn.recv_bytes())
+                if reply_id == request_id:
+                    return status, result
+                if reply_id > request_id:  # the worker answers in order: a later reply means a broken protocol
+                    raise _Lost(f"answered request {reply_id} while request {request_id} was awaited")
+                # a reply to an earlier request nobody read (a stale batch): never taken for this one
+
+        status, result = self._guarded(timeout, "sent no reply", read)
         if status != "ok":
-            raise RuntimeError(f"rollout worker {index} failed: {result}")
+            raise RuntimeError(f"rollout worker {index} (process {self.process.pid}) failed: {result}")
         return result
+
+    def kill(self) -> None:
+        """End the process (a stopped one too) and close the pipe."""
+        if self.process.is_alive():
+            self.process.kill()
+        self.process.join(timeout=5.0)
+        self.conn.close()
 
 
 _IDLE: list[_Process] = []  # started worker processes not held by a sampler, reused by the next
@@ -146,6 +228,9 @@ _IDLE: list[_Process] = []  # started worker processes not held by a sampler, re
 
 def _acquire(n: int) -> list[_Process]:
     alive = [p for p in _IDLE if p.process.is_alive()]
+    for p in _IDLE:
+        if p not in alive:
+            p.kill()
     _IDLE.clear()
     held, rest = alive[:n], alive[n:]
     _IDLE.extend(rest)
@@ -156,16 +241,25 @@ def _acquire(n: int) -> list[_Process]:
 def _shutdown() -> None:
     for p in _IDLE:
         try:
-            p.send(pickle.dumps(("exit",)))
-            p.receive(-1)
-        except (OSError, RuntimeError):
+            p.receive(p.send(_EXIT, 5.0), 5.0, -1)
+        except (_Lost, RuntimeError):
             pass
-        p.process.join(timeout=5)
+        p.kill()
     _IDLE.clear()
 
 
 class ProcessSampler:
-    """``workers`` local worker processes, each a :class:`RolloutWorker` with its own agent copy (module docstring).
+    """``workers`` local worker processes, each a :class:`RolloutWorker` with its own agent copy; a worker that dies
+    or hangs is replaced and its share collected again (module docstring, "Worker failure").
+
+    Attributes
+    ----------
+    processes : list
+        The worker processes, by worker index (``processes[i].process`` is its ``multiprocessing.Process``).
+    timeout : float
+        :attr:`~sard.config.TrainConfig.worker_timeout`: the seconds a worker may take to answer a request.
+    replaced : list of int
+        The workers replaced during the last :meth:`collect` (or :meth:`gather`).
 
     Examples
     --------
@@ -173,35 +267,98 @@ class ProcessSampler:
     >>> cfg = TrainConfig(num_envs=2, batch_size=40, minibatch_size=40, max_episode_steps=10)
     >>> s = ProcessSampler(cfg, make_agent(cfg), workers=2)
     >>> batch = s.collect(sd.Dihedral(4).trivial, seed=0); s.close()
-    >>> len(batch) >= 40, len(batch.episodes) >= 2
-    (True, True)
+    >>> len(batch) >= 40, len(batch.episodes) >= 2, s.replaced
+    (True, True, [])
     """
+
+    #: Losses of one worker within one batch before the batch gives up (a failure that persists, e.g. a machine out
+    #: of memory, is raised rather than retried forever).
+    MAX_REPLACEMENTS = 3
 
     def __init__(self, cfg: TrainConfig, agent: Agent, workers: int) -> None:
         self.workers = check_int(workers, "workers", low=1, high=cfg.num_envs)
-        self.agent = agent
+        self.cfg, self.agent, self.timeout = cfg, agent, cfg.worker_timeout
         self.replaced: list[int] = []
         self.processes = _acquire(self.workers)
-        for i, p in enumerate(self.processes):
-            p.send(pickle.dumps(("init", cfg.to_dict(), agent, i, self.workers)))
-        for i, p in enumerate(self.processes):
-            p.receive(i)
+        self._init = [pickle.dumps(("init", cfg.to_dict(), agent, i, self.workers)) for i in range(self.workers)]
+        try:
+            pending = [self._send(i, self._init[i]) for i in range(self.workers)]
+            for i in range(self.workers):
+                self._wait(i, None, pending[i])
+        except BaseException:
+            self._kill_all()
+            raise
+        self.replaced = []
+
+    def _send(self, i: int, body: bytes) -> int | _Lost:
+        """Send ``body`` to worker ``i``: the request id, or the :class:`_Lost` that prevented it."""
+        try:
+            return self.processes[i].send(body, self.timeout)
+        except _Lost as lost:
+            return lost
+
+    def _wait(self, i: int, body: bytes | None, pending: int | _Lost) -> Any:
+        """Worker ``i``'s answer to its pending request (``body``; ``None``: its init); a lost worker is replaced (a
+        new process, initialised) and the request sent again, at most :attr:`MAX_REPLACEMENTS` times."""
+        while True:
+            try:
+                if isinstance(pending, _Lost):
+                    raise pending
+                return self.processes[i].receive(pending, self.timeout, i)
+            except _Lost as lost:
+                old = self.processes[i]
+                if self.replaced.count(i) == self.MAX_REPLACEMENTS:
+                    old.kill()
+                    raise RuntimeError(f"rollout worker {i} was lost {self.MAX_REPLACEMENTS + 1} times in one batch "
+                                       f"(last: process {old.process.pid} {lost}); giving up") from None
+                log.warning("rollout worker %d (process %s) %s; replaced it and resampled its share", i,
+                            old.process.pid, lost)
+                self.replaced.append(i)
+                old.kill()
+                self.processes[i] = _Process()
+                pending = self._send(i, self._init[i])
+                if body is not None and not isinstance(pending, _Lost):
+                    try:
+                        self.processes[i].receive(pending, self.timeout, i)
+                    except _Lost as again:
+                        pending = again
+                        continue
+                    pending = self._send(i, body)
+
+    def dispatch(self, point: sd.Point, seed: int) -> tuple[bytes, list[int | _Lost]]:
+        """Pickle the weights once and send every worker its request; returns what :meth:`gather` needs."""
+        body = pickle.dumps(("collect", self.agent.state_dict(), sd.point_to_dict(point), seed))
+        return body, [self._send(i, body) for i in range(self.workers)]
+
+    def gather(self, body: bytes, pending: list[int | _Lost]) -> RolloutBatch:
+        """The shares in worker order; a lost worker is replaced and its share collected again (module docstring)."""
+        self.replaced = []
+        return RolloutBatch.cat([self._wait(i, body, p) for i, p in enumerate(pending)])
 
     def collect(self, point: sd.Point, seed: int) -> RolloutBatch:
-        """The iteration's batch: the weights pickled once and sent to every worker, the shares concatenated."""
-        payload = pickle.dumps(("collect", self.agent.state_dict(), sd.point_to_dict(point), seed))
-        for p in self.processes:
-            p.send(payload)
-        return RolloutBatch.cat([p.receive(i) for i, p in enumerate(self.processes)])
+        """The iteration's batch (:meth:`dispatch` then :meth:`gather`)."""
+        return self.gather(*self.dispatch(point, seed))
 
     def close(self) -> None:
-        """Close the workers' environments and hand the processes back for reuse."""
-        close = pickle.dumps(("close",))
-        for i, p in enumerate(self.processes):
-            if p.process.is_alive():
-                p.send(close)
-                p.receive(i)
-                _IDLE.append(p)
+        """Close the workers' environments and hand the processes that acknowledged it back for reuse; a worker that
+        is dead, fails or does not answer within ``min(worker_timeout, 30 s)`` is killed instead."""
+        timeout = min(self.timeout, _CLOSE_TIMEOUT)
+        pending = [self._send(i, _CLOSE) if self.processes[i].process.is_alive() else None
+                   for i in range(len(self.processes))]
+        for i, (p, request) in enumerate(zip(self.processes, pending)):
+            try:
+                if not isinstance(request, int):
+                    raise _Lost("is gone")
+                p.receive(request, timeout, i)
+            except (_Lost, RuntimeError):
+                p.kill()
+                continue
+            _IDLE.append(p)
+        self.processes = []
+
+    def _kill_all(self) -> None:
+        for p in self.processes:
+            p.kill()
         self.processes = []
 
 

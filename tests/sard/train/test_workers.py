@@ -1,9 +1,12 @@
 """Rollout workers (sard.workers): worker processes give the in-process workers' batch, runs are reproducible for a
-seed and a worker count, and the experiment grid runs on any Executor (a Dask LocalCluster here)."""
+seed and a worker count, a killed (SIGKILL) or stopped (SIGSTOP) worker process is replaced and its share resampled,
+and the experiment grid runs on any Executor (a Dask LocalCluster here)."""
 
 from __future__ import annotations
 
 import json
+import os
+import signal
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +18,7 @@ from sard.config import TrainConfig
 from sard.experiments import Grid, run_grid
 from sard.sampler import RolloutBatch, RolloutWorker, split, worker_seeds
 from sard.train import _TIMING_KEYS, load_checkpoint, make_agent, train
-from sard.workers import ProcessSampler
+from sard.workers import _IDLE, ProcessSampler
 
 TINY = dict(num_envs=4, batch_size=240, minibatch_size=80, max_episode_steps=30, epochs=2, timesteps=480,
             gnn=(16,), jsmlp=(16,))
@@ -61,14 +64,114 @@ def test_worker_processes_give_the_batch_of_in_process_workers() -> None:
     agent = make_agent(cfg)
     point = sd.Dihedral(4).subgroup("K_0")
     remote = process_batch(cfg, agent, point, 3)
+    parts = [RolloutWorker(cfg, agent, i, 2) for i in range(2)]
+    batches = [w.collect(None, sd.point_to_dict(point), seed=3) for w in parts]
+    for w in parts:
+        w.close()
+    assert_same_batch(remote, RolloutBatch.cat(batches))
+    assert remote.point == point and len(remote) >= cfg.batch_size
+    assert all(len(p) >= 120 for p in batches) and len(remote.built) == len(remote.episodes)
+
+
+def in_process_batch(cfg: TrainConfig, agent: object, point: sd.Point, seed: int) -> RolloutBatch:
+    """The batch of two workers run in this process, one after the other."""
     parts = []
     for i in range(2):
         worker = RolloutWorker(cfg, agent, i, 2)
-        parts.append(worker.collect(None, sd.point_to_dict(point), seed=3))
+        parts.append(worker.collect(None, sd.point_to_dict(point), seed=seed))
         worker.close()
-    assert_same_batch(remote, RolloutBatch.cat(parts))
-    assert remote.point == point and len(remote) >= cfg.batch_size
-    assert all(len(p) >= 120 for p in parts) and len(remote.built) == len(remote.episodes)
+    return RolloutBatch.cat(parts)
+
+
+def test_a_killed_worker_process_is_replaced_and_its_share_resampled(caplog) -> None:
+    cfg = TrainConfig(**TINY)
+    agent = make_agent(cfg)
+    point = sd.Dihedral(4).subgroup("K_0")
+    expected = in_process_batch(cfg, agent, point, 3)
+    sampler = ProcessSampler(cfg, agent, workers=2)
+    try:
+        body, pending = sampler.dispatch(point, seed=3)
+        dead = sampler.processes[0].process
+        os.kill(dead.pid, signal.SIGKILL)  # mid-iteration: its share is in flight
+        with caplog.at_level("WARNING", logger="sard.workers"):
+            assert_same_batch(sampler.gather(body, pending), expected)  # resampled: the batch is complete
+        assert sampler.replaced == [0] and sampler.processes[0].process.pid != dead.pid
+        assert f"rollout worker 0 (process {dead.pid}) died" in caplog.text
+        assert_same_batch(sampler.collect(point, seed=3), expected)  # the replacement goes on serving
+        assert sampler.replaced == []
+    finally:
+        sampler.close()
+
+
+def test_a_stopped_worker_process_is_killed_after_worker_timeout_and_replaced(caplog) -> None:
+    cfg = TrainConfig(**TINY, worker_timeout=10.0)
+    agent = make_agent(cfg)
+    point = sd.Dihedral(4).subgroup("K_0")
+    expected = in_process_batch(cfg, agent, point, 5)
+    sampler = ProcessSampler(cfg, agent, workers=2)
+    try:
+        hung = sampler.processes[1].process
+        os.kill(hung.pid, signal.SIGSTOP)  # it takes the request but never answers
+        with caplog.at_level("WARNING", logger="sard.workers"):
+            assert_same_batch(sampler.collect(point, seed=5), expected)
+        assert sampler.replaced == [1]
+        hung.join(timeout=5)
+        assert hung.exitcode == -signal.SIGKILL  # killed, not left stopped
+        assert "rollout worker 1" in caplog.text and "sent no reply within 10 s (TrainConfig.worker_timeout)" in \
+            caplog.text
+    finally:
+        sampler.close()
+
+
+def test_close_after_a_death_leaves_no_stale_reply_for_the_next_sampler() -> None:
+    cfg = TrainConfig(**TINY)
+    agent = make_agent(cfg)
+    point = sd.Dihedral(4).subgroup("K_0")
+    first = ProcessSampler(cfg, agent, workers=2)
+    dead, survivor = (p.process for p in first.processes)
+    first.dispatch(point, seed=3)  # both workers take a request whose reply nobody reads
+    os.kill(dead.pid, signal.SIGKILL)
+    first.close()  # the survivor's pending batch must not be taken for its close acknowledgement
+    assert first.processes == [] and dead not in [p.process for p in _IDLE]
+    second = ProcessSampler(cfg, agent, workers=2)
+    try:
+        assert survivor in [p.process for p in second.processes]  # reused from the pool
+        assert_same_batch(second.collect(point, seed=3), in_process_batch(cfg, agent, point, 3))
+        with torch.no_grad():
+            for w in agent.parameters():
+                w.add_(0.01)  # new weights: a stale batch would be the old policy's
+        assert_same_batch(second.collect(point, seed=4), in_process_batch(cfg, agent, point, 4))
+        assert second.replaced == []
+    finally:
+        second.close()
+
+
+def test_a_worker_lost_again_and_again_is_an_error_not_a_retry_loop() -> None:
+    cfg = TrainConfig(**TINY, worker_timeout=0.001)  # no worker can answer in a millisecond
+    with pytest.raises(RuntimeError, match=r"rollout worker 0 was lost 4 times in one batch .*"
+                                           r"TrainConfig.worker_timeout.*giving up"):
+        ProcessSampler(cfg, make_agent(cfg), workers=2)
+    with pytest.raises(ValueError, match=r"TrainConfig.worker_timeout \(seconds\) must lie in \(0.0, 1000000.0\]"):
+        TrainConfig(worker_timeout=0)
+
+
+def test_a_run_survives_a_killed_worker_process_and_logs_it(tmp_path: Path, monkeypatch, caplog) -> None:
+    local = train(TrainConfig(**TINY, workers=2), tmp_path / "plain", progress=False)
+    dispatch, calls = ProcessSampler.dispatch, []
+
+    def kill_in_the_second_iteration(self, point, seed):
+        out = dispatch(self, point, seed)
+        calls.append(seed)
+        if len(calls) == 2:
+            os.kill(self.processes[1].process.pid, signal.SIGKILL)
+        return out
+
+    monkeypatch.setattr(ProcessSampler, "dispatch", kill_in_the_second_iteration)
+    with caplog.at_level("WARNING", logger="sard.workers"):
+        killed = train(TrainConfig(**TINY, workers=2), tmp_path / "killed", progress=False)
+    assert [r["workers_replaced"] for r in killed] == [[], [1]]
+    assert "rollout worker 1" in caplog.text and "replaced it and resampled its share" in caplog.text
+    assert strip([{**r, "workers_replaced": []} for r in killed]) == strip(local)  # the same run
 
 
 def test_a_run_is_reproducible_for_a_seed_and_a_worker_count(tmp_path: Path) -> None:
