@@ -10,13 +10,13 @@ import time
 import networkx as nx
 
 import symdesign as sd
-from symdesign import group as group_module
 from symdesign import testing
+from symdesign.groups import dihedral as dihedral_module
 
 
 def build(n: int, K: int = 3) -> tuple[float, int, int, int]:
     """Seconds to enumerate the subgroups, build the lattice graph and the K-space (points and graph) from scratch."""
-    group_module._GROUPS.pop((n, "plus"), None)  # forget the memoised group
+    dihedral_module._GROUPS.pop((n, "plus"), None)  # forget the memoised group
     t0 = time.process_time()
     G = sd.Dihedral(n)
     subs = G.subgroups()

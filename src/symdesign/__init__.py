@@ -15,7 +15,8 @@ from __future__ import annotations
 from .design import DesignGraph, DesignNode
 from .detect import is_symmetric, stabilizer, symmetric_elements, symmetrize
 from .features import point_feature_dim, point_features
-from .group import (
+from .groups import (
+    Cyclic,
     Dihedral,
     FiniteGroup,
     FiniteSubgroup,
@@ -58,6 +59,7 @@ __all__ = [
     "BatchEntry",
     "DesignBatch",
     "DesignGraph",
+    "Cyclic",
     "DesignNode",
     "Dihedral",
     "FiniteGroup",

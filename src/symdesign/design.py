@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from .group import check_n
+from .groups import check_n
 from .validation import check_int, check_real_array
 
 __all__ = [

@@ -6,7 +6,7 @@
 * :func:`symmetrize`: make a design symmetric at a point: the skeleton by the representatives (each root-slot
   orbit takes its representative slot's subtree), then the attributes by the maps.
 
-Everything here uses the group only through the :class:`~symdesign.group.FiniteGroup` interface; the functions
+Everything here uses the group only through the :class:`~symdesign.groups.FiniteGroup` interface; the functions
 that take a design alone act with ``Dihedral(design.n, layout)`` unless given ``group``.
 """
 
@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from .design import DesignGraph, DesignNode
-from .group import Dihedral, FiniteGroup, FiniteSubgroup
+from .groups import Dihedral, FiniteGroup, FiniteSubgroup
 from .lattice import Point, point_endpoints
 from .maps import project_vectors, symmetrize_scalars
 from .validation import check_real, check_real_array

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .group import FiniteGroup
+from .groups import FiniteGroup
 from .lattice import Point, point_endpoints
 
 __all__ = ["point_feature_dim", "point_features"]

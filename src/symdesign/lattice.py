@@ -1,10 +1,10 @@
 """The subgroup lattice and the K-midpoint symmetry space (paper section 4.2; ``docs/concepts.md``, "The lattice
 and Neighbor" and "The K-midpoint symmetry space").
 
-A *point* of the symmetry space is a subgroup (:class:`~symdesign.group.Subgroup`, or any
-:class:`~symdesign.group.FiniteSubgroup`) or a :class:`Midpoint` ``(G, G', t)`` on a covering pair ``G < G'``,
+A *point* of the symmetry space is a subgroup (:class:`~symdesign.groups.Subgroup`, or any
+:class:`~symdesign.groups.FiniteSubgroup`) or a :class:`Midpoint` ``(G, G', t)`` on a covering pair ``G < G'``,
 ``t`` in ``{1/K, ..., (K-1)/K}``. Its mixing weight is ``beta = 1 - t (1 - |G| / |G'|)``. Everything here uses
-the group only through the :class:`~symdesign.group.FiniteGroup` interface.
+the group only through the :class:`~symdesign.groups.FiniteGroup` interface.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from functools import cache, cached_property
 
 import networkx as nx
 
-from .group import Dihedral, FiniteGroup, FiniteSubgroup, group_from_key, is_subgroup
+from .groups import Dihedral, FiniteGroup, FiniteSubgroup, group_from_key, is_subgroup
 from .validation import check_int
 
 __all__ = [
@@ -32,7 +32,7 @@ __all__ = [
 
 
 class Lattice:
-    """The Hasse diagram of subgroup inclusion (covering pairs only) of a :class:`~symdesign.group.FiniteGroup`.
+    """The Hasse diagram of subgroup inclusion (covering pairs only) of a :class:`~symdesign.groups.FiniteGroup`.
 
     The covering pairs are the group's own (:meth:`Dihedral.covering_pairs`: closed form). Use
     :meth:`Lattice.of` (or :meth:`Dihedral.lattice`) to get the memoised instance.
@@ -360,7 +360,7 @@ class SymmetrySpace:
     Parameters
     ----------
     group : FiniteGroup
-        The group (``Dih_n``, or another :class:`~symdesign.group.FiniteGroup`).
+        The group (``Dih_n``, or another :class:`~symdesign.groups.FiniteGroup`).
     K : int
         Steps per covering pair, ``K >= 1``; ``K = 1`` is the plain lattice.
 

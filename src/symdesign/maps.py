@@ -27,7 +27,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .design import Address, DesignGraph
-from .group import FiniteSubgroup, is_subgroup
+from .groups import FiniteSubgroup, is_subgroup
 from .lattice import Midpoint, Point, point_endpoints
 
 __all__ = [

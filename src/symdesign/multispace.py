@@ -36,7 +36,7 @@ from typing import Any
 import networkx as nx
 import numpy as np
 
-from .group import Dihedral, Layout, Subgroup, group_from_key, is_subgroup
+from .groups import Dihedral, Layout, Subgroup, group_from_key, is_subgroup
 from .lattice import Midpoint, Point, SymmetrySpace, point_endpoints
 from .validation import check_int
 

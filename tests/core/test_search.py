@@ -13,7 +13,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from symdesign.group import Dihedral
+from symdesign.groups import Dihedral
 from symdesign.lattice import Midpoint, SymmetrySpace, point_endpoints
 from symdesign.search import SearchRecord, SymmetrySearch, ema_update, ema_value, epsilon_greedy, greedy_pool
 from symdesign.testing import strategies as sst

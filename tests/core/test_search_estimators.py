@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from symdesign.group import Dihedral
+from symdesign.groups import Dihedral
 from symdesign.lattice import SymmetrySpace
 from symdesign.search import (
     CANDIDATES,

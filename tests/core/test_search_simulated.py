@@ -16,7 +16,7 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from symdesign.group import Dihedral
+from symdesign.groups import Dihedral
 from symdesign.lattice import Point, SymmetrySpace
 from symdesign.search import SymmetrySearch
 

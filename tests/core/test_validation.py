@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 import symdesign as sd
 from symdesign.design import MAX_ATTRIBUTE_DIM, MAX_DEPTH
-from symdesign.group import MAX_N
+from symdesign.groups import MAX_N
 
 
 def _chain(depth: int, n: int = 2, vector_dim: int = 2) -> sd.DesignGraph:

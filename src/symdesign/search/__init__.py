@@ -37,7 +37,7 @@ Rules (documented, seedable, explicit):
 
 Examples
 --------
->>> from symdesign.group import Dihedral
+>>> from symdesign.groups import Dihedral
 >>> from symdesign.lattice import SymmetrySpace
 >>> G = Dihedral(4)
 >>> search = SymmetrySearch(SymmetrySpace(G, K=1), epsilon=0.0, seed=0)

@@ -7,7 +7,7 @@ rules.
 
 Examples
 --------
->>> from symdesign.group import Dihedral
+>>> from symdesign.groups import Dihedral
 >>> from symdesign.lattice import SymmetrySpace
 >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), candidates="neighbors"); s.candidate_rule
 'neighbours'
@@ -69,7 +69,7 @@ def _sorted_points(points: Sequence[Point] | frozenset[Point]) -> tuple[Point, .
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> G = Dihedral(2)
     >>> _sorted_points([G.whole, G.trivial])
     (H_2, H_{1,0})
@@ -127,7 +127,7 @@ class SymmetrySearch:
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> G = Dihedral(4)
     >>> search = SymmetrySearch(SymmetrySpace(G, K=3), epsilon=0.01, seed=0)
@@ -221,7 +221,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), unstructured=True).candidate_rule
         'subgroups'
@@ -234,7 +234,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> SymmetrySearch(SymmetrySpace(Dihedral(4), K=1)).current
         H_4
@@ -247,7 +247,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> G = Dihedral(4); SymmetrySearch(SymmetrySpace(G, K=1), start=G.subgroup("K_0")).start
         K_0
@@ -260,7 +260,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1)); _ = s.step(); s.iteration
         1
@@ -273,7 +273,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1)); s.history
         [SearchRecord(iteration=0, point=H_4, value=None)]
@@ -285,7 +285,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), fixed=True); _ = s.step(); s.summary().held
         ((H_4, 2),)
@@ -300,7 +300,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> G = Dihedral(4)
         >>> SymmetrySearch(SymmetrySpace(G, K=1), start=G.subgroup("K_0")).candidates()
@@ -326,7 +326,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1))
         >>> s.report(s.current, 2.5); s.report(s.current, 1.0); s.value(s.current)
@@ -351,7 +351,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> G = Dihedral(4)
         >>> s = SymmetrySearch(SymmetrySpace(G, K=1), estimator="neighbours", start=G.subgroup("K_0"))
@@ -376,7 +376,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), estimator="neighbours")
         >>> s.report_evaluation(s.current, 3.0); s.value(s.current)
@@ -395,7 +395,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), estimator="ema", ema_decay=0.5)
         >>> print(s.value(s.current))
@@ -416,7 +416,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=1)); s.report(s.current, 0.0); s.visit_count(s.current)
         1
@@ -429,7 +429,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> G = Dihedral(4); s = SymmetrySearch(SymmetrySpace(G, K=1))
         >>> s.report(G.trivial, 1.0); s.report(G.subgroup("K_0"), 3.0); s.best()
@@ -449,7 +449,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> G = Dihedral(4)
         >>> s = SymmetrySearch(SymmetrySpace(G, K=1), epsilon=0.0, start=G.subgroup("K_0"))
@@ -492,7 +492,7 @@ class SymmetrySearch:
         Examples
         --------
         >>> import json
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> s = SymmetrySearch(SymmetrySpace(Dihedral(4), K=3)); s.report(s.current, 1.0); _ = s.step()
         >>> d = json.loads(json.dumps(s.state_dict()))
@@ -526,7 +526,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> a = SymmetrySearch(SymmetrySpace(Dihedral(4, "cross"), K=3), epsilon=0.5, seed=1); _ = a.step()
         >>> b = SymmetrySearch.from_state_dict(a.state_dict())
@@ -551,7 +551,7 @@ class SymmetrySearch:
 
         Examples
         --------
-        >>> from symdesign.group import Dihedral
+        >>> from symdesign.groups import Dihedral
         >>> from symdesign.lattice import SymmetrySpace
         >>> S = SymmetrySpace(Dihedral(4), K=3)
         >>> a = SymmetrySearch(S, epsilon=0.5, seed=1); _ = a.step()

@@ -146,7 +146,7 @@ def trend_slope(window: Sequence[tuple[int, Point, float]]) -> float:
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> G = Dihedral(4); a, b = G.trivial, G.subgroup("K_0")
     >>> trend_slope([(0, a, 0.0), (1, a, 1.0), (2, b, 10.0), (3, b, 11.0)])  # each point rises 1 per iteration
     1.0
@@ -311,7 +311,7 @@ def _neighbours(space: SymmetrySpace, current: Point) -> Iterable[Point]:
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> G = Dihedral(4); sorted(p.name for p in _neighbours(SymmetrySpace(G, K=1), G.subgroup("K_0")))
     ['H_4', 'H_{2,0}', 'K_0']
@@ -324,7 +324,7 @@ def _subgroups(space: SymmetrySpace, current: Point) -> Iterable[Point]:
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> S = SymmetrySpace(Dihedral(4), K=3); len(tuple(_subgroups(S, S.group.trivial)))
     10
@@ -337,7 +337,7 @@ def _points(space: SymmetrySpace, current: Point) -> Iterable[Point]:
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> S = SymmetrySpace(Dihedral(4), K=3); len(tuple(_points(S, S.group.trivial)))
     40

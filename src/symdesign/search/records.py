@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from symdesign.group import Dihedral
+>>> from symdesign.groups import Dihedral
 >>> H = Dihedral(4).trivial
 >>> summarize([SearchRecord(0, H, None), SearchRecord(1, H, 2.0)]).held
 ((H_4, 2),)
@@ -35,7 +35,7 @@ class SearchRecord:
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> SearchRecord(0, Dihedral(4).trivial, None)
     SearchRecord(iteration=0, point=H_4, value=None)
     """
@@ -64,7 +64,7 @@ class SearchSummary:
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> H = Dihedral(4).trivial
     >>> SearchSummary(1, ((H, 3),), 0, 0, H).held
     ((H_4, 3),)
@@ -84,7 +84,7 @@ def summarize(history: Sequence[SearchRecord]) -> SearchSummary:
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> G = Dihedral(4); a, b = G.trivial, G.subgroup("K_0")
     >>> s = summarize([SearchRecord(i, p, None) for i, p in enumerate([a, b, a, b, b, b])])
     >>> s.points, s.held, s.switches, s.settled_at, s.final

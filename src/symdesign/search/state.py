@@ -80,7 +80,7 @@ def _load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, curre
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> S = SymmetrySpace(Dihedral(4), K=1); H = S.group.trivial
     >>> _load_history([[0, "H_4", None]], S.point, H, H, 0)
@@ -111,7 +111,7 @@ def _load_window(rows: Sequence[Sequence[Any]], parse: Any, iteration: int) -> l
 
     Examples
     --------
-    >>> from symdesign.group import Dihedral
+    >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> _load_window([[0, "H_4", 1.5]], SymmetrySpace(Dihedral(4), K=1).point, 0)
     [(0, H_4, 1.5)]

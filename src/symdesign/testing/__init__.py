@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from ..design import DesignGraph
-from ..group import Dihedral, GroupElement, Subgroup
+from ..groups import Dihedral, GroupElement, Subgroup
 from ..lattice import Point, point_endpoints
 from ..maps import image_table
 

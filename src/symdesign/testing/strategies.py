@@ -20,7 +20,7 @@ import numpy as np
 from hypothesis import strategies as st
 
 from ..design import DesignGraph, DesignNode
-from ..group import Dihedral, GroupElement, Subgroup
+from ..groups import Dihedral, GroupElement, Subgroup
 from ..lattice import Midpoint, Point, SymmetrySpace
 
 __all__ = [

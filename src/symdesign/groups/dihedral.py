@@ -1,10 +1,6 @@
-"""Finite groups acting on root slots: the interface the library needs, and the dihedral family Dih_n.
+"""The dihedral family ``Dih_n`` of the paper: :class:`Dihedral`, its elements and its subgroups in closed form.
 
-:class:`FiniteGroup` and :class:`FiniteSubgroup` are the interface (``typing.Protocol``) that the lattice, the
-maps and detection use; :class:`Dihedral` is the family of the paper. Adding another family means one file with
-a class satisfying the protocol (``docs/concepts.md``, "Adding a group family").
-
-Conventions of the dihedral family (``docs/concepts.md``, "The group Dih_n" and "Slot layouts"):
+Conventions (``docs/concepts.md``, "The group Dih_n" and "Slot layouts"):
 
 * an element is ``(k, s)`` meaning ``rho^k pi^s``; the paper's ``pi_k`` is ``(k, 1)``;
 * ``(k1, s1)(k2, s2) = (k1 + (-1)^s1 k2 mod n, s1 xor s2)``;
@@ -14,272 +10,41 @@ Conventions of the dihedral family (``docs/concepts.md``, "The group Dih_n" and 
   ``M(g) u_j = u_{sigma_g(j)}``.
 
 Subgroups are enumerated in closed form: ``C(d) = <rho^d>`` for every divisor ``d`` of ``n`` and
-``D(d, i) = <rho^d, rho^i pi>`` for ``0 <= i < d``.
+``D(d, i) = <rho^d, rho^i pi>`` for ``0 <= i < d``. The family satisfies :class:`~symdesign.groups.FiniteGroup` and
+is registered as ``"dihedral"``.
+
+Examples
+--------
+>>> G = Dihedral(4)
+>>> G.name, len(G.subgroups()), G.subgroup("K_0").order
+('Dih_4', 10, 2)
 """
 
 from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable, Hashable, Iterator, Sequence
+from collections.abc import Iterator
 from functools import cached_property
-from typing import TYPE_CHECKING, Any, Literal, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
-from .validation import check_int
+from ..validation import check_int
+from .number_theory import _is_prime, check_n, divisors, prime_factors
+from .protocols import register_group_family, register_subgroup_type
 
 if TYPE_CHECKING:
-    from .lattice import Lattice
+    from ..lattice import Lattice
 
-__all__ = [
-    "MAX_N",
-    "MAX_PERMUTATION_TABLE",
-    "Dihedral",
-    "FiniteGroup",
-    "FiniteSubgroup",
-    "GroupElement",
-    "Subgroup",
-    "divisors",
-    "group_from_key",
-    "is_subgroup",
-    "prime_factors",
-    "register_group_family",
-]
+__all__ = ["MAX_PERMUTATION_TABLE", "Dihedral", "GroupElement", "Layout", "Subgroup"]
 
 Layout = Literal["plus", "cross"]
 _LAYOUTS = ("plus", "cross")
 
-#: The largest supported number of root slots ``n`` (of groups, designs, and of :func:`divisors` and
-#: :func:`prime_factors`): every object of the library stays linear in ``n`` (``Dih_n`` has ``sum_{d | n} (1 + d)``
-#: subgroups, at most about ``4.5 n`` here) and each call is answered in well under a second. A larger ``n`` is refused
-#: up front with a ``ValueError`` naming ``n`` and this bound.
-MAX_N = 2**16
-
 #: The most entries (``len(G) x n``) :meth:`Dihedral.permutations` builds as one table; beyond it, ask for the rows of
 #: the elements needed (``permutations(indices)``), which is what the library does.
 MAX_PERMUTATION_TABLE = 2**27
-
-
-def check_n(n: object, name: str = "n") -> int:
-    """``n`` as an int in ``[1, MAX_N]`` (a number of root slots).
-
-    Examples
-    --------
-    >>> check_n(4)
-    4
-    >>> check_n(2**61)
-    Traceback (most recent call last):
-    ...
-    ValueError: n must be an int <= 65536 (symdesign.group.MAX_N), got 2305843009213693952
-    """
-    n = check_int(n, name, low=1)
-    if n > MAX_N:
-        raise ValueError(f"{name} must be an int <= {MAX_N} (symdesign.group.MAX_N), got {n}")
-    return n
-
-
-# ----------------------------------------------------------------------------------------- the interface
-@runtime_checkable
-class FiniteSubgroup(Protocol):
-    """A subgroup of a :class:`FiniteGroup`, as the lattice, the maps and detection use it.
-
-    Members must be hashable, compare equal exactly when they are the same subgroup of the same group, and order
-    by inclusion (``<=``, ``<``).
-
-    Attributes
-    ----------
-    group : FiniteGroup
-        The group it is a subgroup of.
-    name : str
-        A name unique within the group, that ``group.subgroup(name)`` parses back; it must not contain ``->``
-        or ``@`` (a midpoint's name joins two subgroup names with them).
-    order : int
-        The number of elements.
-    elements : sequence of hashable
-        Its elements (the identity first).
-    element_indices : ndarray
-        Their positions in ``group.elements``: the rows of ``group.matrices`` and ``group.permutations`` that
-        belong to it.
-
-    Examples
-    --------
-    >>> isinstance(Dihedral(4).subgroup("K_0"), FiniteSubgroup)
-    True
-    """
-
-    group: Any
-    name: str
-    order: int
-    elements: Sequence[Hashable]
-    element_indices: np.ndarray
-
-    def covers(self, other: Any) -> bool:
-        """Whether ``other < self`` with no subgroup strictly between."""
-
-    def __le__(self, other: Any) -> bool: ...
-
-    def __lt__(self, other: Any) -> bool: ...
-
-    def __hash__(self) -> int: ...
-
-
-@runtime_checkable
-class FiniteGroup(Protocol):
-    """A finite group acting on ``n`` root slots (by permutations) and on vectors (by orthogonal matrices).
-
-    This is all the lattice (:class:`~symdesign.Lattice`, :class:`~symdesign.SymmetrySpace`), the maps
-    (:func:`~symdesign.project_vectors` and its siblings, :class:`~symdesign.DesignBatch`) and detection
-    (:func:`~symdesign.is_symmetric`, :func:`~symdesign.stabilizer`, :func:`~symdesign.symmetrize`) need of a
-    group. :class:`Dihedral` satisfies it; ``docs/concepts.md`` ("Adding a group family") says what each member
-    must satisfy.
-
-    Attributes
-    ----------
-    n : int
-        The number of root slots the group permutes (a design for it has ``n`` root slots).
-    name : str
-        A short display name for messages (``"Dih_4"``).
-    key : dict
-        A JSON-able dict with a ``"family"`` entry that :func:`group_from_key` turns back into an equal group.
-    elements : sequence of hashable
-        All elements, the identity first; their positions index :meth:`matrices` and :meth:`permutations`.
-    identity : hashable
-        ``elements[0]``.
-    trivial, whole : FiniteSubgroup
-        The subgroups ``{e}`` and the whole group.
-
-    Examples
-    --------
-    >>> isinstance(Dihedral(4), FiniteGroup)
-    True
-    """
-
-    n: int
-    name: str
-    key: dict[str, Any]
-    elements: Sequence[Hashable]
-    identity: Hashable
-    trivial: Any
-    whole: Any
-
-    def __len__(self) -> int: ...
-
-    def matrices(self, dim: int = 2) -> np.ndarray:
-        """``M(g)`` for every element, shape ``(len(G), dim, dim)``, dim 2 or 3 (``blockdiag(M, 1)``)."""
-
-    def permutations(self, indices: Any = None) -> np.ndarray:
-        """``sigma_g`` for the elements at ``indices`` (default: every element), shape ``(len(indices), n)``: row
-        ``g`` maps slot ``j`` to ``sigma_g(j)``."""
-
-    def subgroups(self) -> Sequence[Any]:
-        """All subgroups, by increasing order (the trivial first, the whole group last)."""
-
-    def subgroup(self, name: str) -> Any:
-        """The subgroup called ``name``; a ``ValueError`` naming ``name`` for anything else."""
-
-    def covering_pairs(self) -> Sequence[tuple[Any, Any]]:
-        """Every covering pair ``(lower, upper)`` of the subgroup lattice, each once."""
-
-
-_FAMILIES: dict[str, Callable[..., FiniteGroup]] = {}
-
-
-def register_group_family(family: str, factory: Callable[..., FiniteGroup]) -> None:
-    """Let :func:`group_from_key` rebuild groups whose ``key["family"]`` is ``family``: ``factory(**rest)``
-    gets the key's other entries.
-
-    Examples
-    --------
-    >>> register_group_family("dihedral", Dihedral)   # the dihedral family is registered already
-    >>> group_from_key({"family": "dihedral", "n": 3, "layout": "plus"})
-    Dihedral(3)
-    """
-    if not isinstance(family, str) or not family:
-        raise TypeError(f"family must be a non-empty str, got {family!r}")
-    if not callable(factory):
-        raise TypeError(f"factory must be callable, got {type(factory).__name__}")
-    _FAMILIES[family] = factory
-
-
-def group_from_key(key: object, name: str = "key") -> FiniteGroup:
-    """The group whose :attr:`FiniteGroup.key` is ``key`` (its family registered by
-    :func:`register_group_family`).
-
-    Examples
-    --------
-    >>> group_from_key(Dihedral(4, "cross").key) is Dihedral(4, "cross")
-    True
-    >>> group_from_key({"n": 4})
-    Traceback (most recent call last):
-    ...
-    ValueError: key must be a dict with a 'family' entry, got {'n': 4}
-    """
-    if not isinstance(key, dict) or "family" not in key:
-        raise ValueError(f"{name} must be a dict with a 'family' entry, got {key!r}")
-    rest = dict(key)
-    family = rest.pop("family")
-    if not isinstance(family, str) or family not in _FAMILIES:
-        raise ValueError(f"{name}['family'] must be one of {sorted(_FAMILIES)}, got {family!r}")
-    if not all(isinstance(k, str) for k in rest):
-        raise TypeError(f"{name} must have str keys, got {sorted(map(repr, rest))}")
-    try:
-        return _FAMILIES[family](**rest)
-    except (TypeError, ValueError) as err:
-        raise type(err)(f"{name} does not name a {family} group: {err}") from None
-
-
-def is_subgroup(obj: object) -> bool:
-    """Whether ``obj`` is a subgroup (a :class:`Subgroup` of ``Dih_n`` or any :class:`FiniteSubgroup`).
-
-    Examples
-    --------
-    >>> is_subgroup(Dihedral(4).trivial), is_subgroup("H_4")
-    (True, False)
-    """
-    return isinstance(obj, Subgroup) or isinstance(obj, FiniteSubgroup)
-
-
-# -------------------------------------------------------------------------------------------- helpers
-def divisors(n: int) -> tuple[int, ...]:
-    """The positive divisors of ``n`` in increasing order.
-
-    Examples
-    --------
-    >>> divisors(12)
-    (1, 2, 3, 4, 6, 12)
-    """
-    n = check_n(n)
-    small, large = [], []
-    for d in range(1, math.isqrt(n) + 1):
-        if n % d == 0:
-            small.append(d)
-            if d != n // d:
-                large.append(n // d)
-    return tuple(small + large[::-1])
-
-
-def prime_factors(n: int) -> tuple[int, ...]:
-    """The distinct primes dividing ``n``, increasing.
-
-    Examples
-    --------
-    >>> prime_factors(360)
-    (2, 3, 5)
-    >>> prime_factors(1)
-    ()
-    """
-    n = check_n(n)
-    out, p = [], 2
-    while p * p <= n:
-        if n % p == 0:
-            out.append(p)
-            while n % p == 0:
-                n //= p
-        p += 1
-    if n > 1:
-        out.append(n)
-    return tuple(out)
 
 
 class GroupElement:
@@ -825,7 +590,7 @@ class Dihedral:
         >>> Dihedral(4).lattice().graph.number_of_edges()
         15
         """
-        from .lattice import Lattice
+        from ..lattice import Lattice
 
         return Lattice.of(self)
 
@@ -1017,6 +782,7 @@ class Subgroup:
 
 
 register_group_family("dihedral", Dihedral)
+register_subgroup_type(Subgroup)
 
 
 def _parse_name(key: str, n: int) -> tuple[str, int, int] | None:
@@ -1036,8 +802,3 @@ def _parse_name(key: str, n: int) -> tuple[str, int, int] | None:
 
 def _subgroup_from_key(group: Dihedral, kind: str, d: int, i: int) -> Subgroup:
     return group._lookup(kind, d, i)
-
-
-def _is_prime(p: int) -> bool:
-    return p >= 2 and all(p % q for q in range(2, math.isqrt(p) + 1))
-
