@@ -20,7 +20,7 @@ def build(n: int, K: int = 3) -> tuple[float, int, int, int]:
     t0 = time.process_time()
     G = sd.Dihedral(n)
     subs = G.subgroups()
-    L = G.lattice()
+    L = sd.Lattice.of(G)
     L.graph  # noqa: B018  (build the networkx graph)
     S = sd.SymmetrySpace(G, K)
     S.points  # noqa: B018

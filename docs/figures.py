@@ -37,7 +37,7 @@ def draw_lattice(path: Path) -> None:
     S = sd.SymmetrySpace(G, K=3)
     pos = lattice_positions(G)
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for lo, hi in G.lattice().edges:
+    for lo, hi in sd.Lattice.of(G).edges:
         (x0, y0), (x1, y1) = pos[lo], pos[hi]
         ax.plot([x0, x1], [y0, y1], color="0.6", zorder=1)
         for k in range(1, S.K):
@@ -45,7 +45,7 @@ def draw_lattice(path: Path) -> None:
             ax.scatter([x0 + t * (x1 - x0)], [y0 + t * (y1 - y0)], s=10, color="tab:orange", zorder=2)
     K0 = G.subgroup("K_0")
     for H, (x, y) in pos.items():
-        color = "tab:blue" if H in G.lattice().neighbors(K0) else "white"
+        color = "tab:blue" if H in sd.Lattice.of(G).neighbors(K0) else "white"
         ax.text(x, y, f"${H.name}$", ha="center", va="center", fontsize=11, zorder=3,
                 bbox={"boxstyle": "round", "facecolor": color, "alpha": 0.35 if color != "white" else 1.0})
     ax.set_title("Dih_4 lattice, K = 3 midpoints (dots), Neighbor(K_0) shaded", fontsize=10)

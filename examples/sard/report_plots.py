@@ -94,7 +94,7 @@ def _lattice_layout(cfg: TrainConfig) -> dict[Any, tuple[float, float]]:
     centre, width = 0.0, None
     for G in _groups(cfg):
         levels: dict[int, list[Any]] = {}
-        for H in G.lattice().graph.nodes:
+        for H in sd.Lattice.of(G).graph.nodes:
             levels.setdefault(H.order, []).append(H)
         own = max(len(hs) for hs in levels.values())
         centre += 0.0 if width is None else (width + own) / 2 + 1
@@ -125,7 +125,7 @@ def _draw_lattice(ax: Any, group: Sequence[Run]) -> None:
     cfg = group[0].config
     pos = _lattice_layout(cfg)
     groups = _groups(cfg)
-    for lo, hi in (edge for G in groups for edge in G.lattice().edges):
+    for lo, hi in (edge for G in groups for edge in sd.Lattice.of(G).edges):
         ax.plot([pos[lo][0], pos[hi][0]], [pos[lo][1], pos[hi][1]], color="0.8", zorder=0)
     space = cfg.space()
     pairs = [(a, b) for c in space.joins for a, b in zip(c, c[1:])] if isinstance(space, sd.MultiSymmetrySpace) else []

@@ -6,7 +6,7 @@ Examples
 --------
 >>> import symdesign as sd
 >>> G = sd.Dihedral(4)
->>> [H.name for H in G.lattice().neighbors(G.subgroup("K_0"))] != []
+>>> [H.name for H in sd.Lattice.of(G).neighbors(G.subgroup("K_0"))] != []
 True
 """
 

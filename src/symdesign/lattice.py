@@ -34,8 +34,9 @@ __all__ = [
 class Lattice:
     """The Hasse diagram of subgroup inclusion (covering pairs only) of a :class:`~symdesign.groups.FiniteGroup`.
 
-    The covering pairs are the group's own (:meth:`Dihedral.covering_pairs`: closed form). Use
-    :meth:`Lattice.of` (or :meth:`Dihedral.lattice`) to get the memoised instance.
+    The covering pairs are the group's own (:meth:`~symdesign.groups.FiniteGroup.covering_pairs`; closed form for
+    ``Dih_n``). Use :meth:`Lattice.of` to get the memoised instance: the lattice is built from a group here, and no
+    group module imports this one.
 
     Attributes
     ----------
@@ -46,7 +47,7 @@ class Lattice:
     Examples
     --------
     >>> G = Dihedral(4)
-    >>> L = G.lattice()
+    >>> L = Lattice.of(G)
     >>> sorted(H.name for H in L.neighbors(G.subgroup("K_0")))
     ['H_4', 'H_{2,0}', 'K_0']
     >>> L.graph.edges[G.subgroup("K_0"), G.subgroup("H_{2,0}")]["index"]
@@ -70,7 +71,7 @@ class Lattice:
 
         Examples
         --------
-        >>> Lattice.of(Dihedral(4)) is Dihedral(4).lattice()
+        >>> Lattice.of(Dihedral(4)) is Lattice.of(Dihedral(4))
         True
         """
         return _lattice(_check_group(group))
@@ -81,7 +82,7 @@ class Lattice:
 
         Examples
         --------
-        >>> Dihedral(2).lattice().graph.number_of_nodes()
+        >>> Lattice.of(Dihedral(2)).graph.number_of_nodes()
         5
         """
         g = nx.DiGraph()
@@ -97,7 +98,7 @@ class Lattice:
 
         Examples
         --------
-        >>> len(Dihedral(4).lattice().edges)
+        >>> len(Lattice.of(Dihedral(4)).edges)
         15
         """
         return [(lo, hi) for lo, ups in self._up.items() for hi in ups]
@@ -114,7 +115,7 @@ class Lattice:
 
         Examples
         --------
-        >>> G = Dihedral(4); G.lattice().upper_covers(G.trivial)
+        >>> G = Dihedral(4); Lattice.of(G).upper_covers(G.trivial)
         (H_2, K_0, K_1, K_2, K_3)
         """
         return tuple(self._up[self._check(H)])
@@ -124,7 +125,7 @@ class Lattice:
 
         Examples
         --------
-        >>> G = Dihedral(4); G.lattice().lower_covers(G.whole)
+        >>> G = Dihedral(4); Lattice.of(G).lower_covers(G.whole)
         (H_1, H_{2,0}, H_{2,1})
         """
         return tuple(self._down[self._check(H)])
@@ -135,7 +136,7 @@ class Lattice:
         Examples
         --------
         >>> G = Dihedral(4)
-        >>> sorted(x.name for x in G.lattice().neighbors(G.subgroup("H_{2,0}")))
+        >>> sorted(x.name for x in Lattice.of(G).neighbors(G.subgroup("H_{2,0}")))
         ['H_2', 'H_{1,0}', 'H_{2,0}', 'K_0', 'K_2']
         """
         H = self._check(H)

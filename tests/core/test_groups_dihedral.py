@@ -247,7 +247,7 @@ def test_covering_pairs_equal_transitive_reduction(n):
     inclusion.add_nodes_from(sets)
     inclusion.add_edges_from((a, b) for a in sets for b in sets if a < b)
     reduced = {(by_set[a], by_set[b]) for a, b in nx.transitive_reduction(inclusion).edges}
-    L = G.lattice()
+    L = sd.Lattice.of(G)
     assert set(L.graph.edges) == reduced
     for lo, hi in L.graph.edges:
         assert L.graph.edges[lo, hi]["index"] == hi.order // lo.order
@@ -256,7 +256,7 @@ def test_covering_pairs_equal_transitive_reduction(n):
 
 def test_neighbors_paper_example():
     G = sd.Dihedral(4)
-    L = G.lattice()
+    L = sd.Lattice.of(G)
     assert L.neighbors(G.subgroup("K_0")) == {G.subgroup("H_4"), G.subgroup("K_0"), G.subgroup("H_{2,0}")}
     assert G.trivial in L.neighbors(G.trivial)
 
@@ -272,14 +272,14 @@ def test_neighbors_definition(G, data):
             expected.add(K)
         if H < K and not any(H < X < K for X in subs):
             expected.add(K)
-    assert G.lattice().neighbors(H) == expected
+    assert sd.Lattice.of(G).neighbors(H) == expected
 
 
 def test_lattice_errors():
     with pytest.raises(TypeError, match="H must be a Subgroup"):
-        sd.Dihedral(4).lattice().neighbors("K_0")
+        sd.Lattice.of(sd.Dihedral(4)).neighbors("K_0")
     with pytest.raises(ValueError, match="not of Dihedral\\(4\\)"):
-        sd.Dihedral(4).lattice().neighbors(sd.Dihedral(3).trivial)
+        sd.Lattice.of(sd.Dihedral(4)).neighbors(sd.Dihedral(3).trivial)
 
 
 def test_pickle_round_trips_keep_identity():

@@ -61,13 +61,13 @@ def test_space_K1_is_the_lattice():
     S = sd.SymmetrySpace(G, K=1)
     assert set(S.points) == set(G.subgroups())
     for H in G.subgroups():
-        assert S.neighbors(H) == G.lattice().neighbors(H)
+        assert S.neighbors(H) == sd.Lattice.of(G).neighbors(H)
 
 
 @given(sst.groups(max_n=24), st.integers(1, 6), st.data())
 def test_space_structure(G, K, data):
     S = sd.SymmetrySpace(G, K)
-    edges = G.lattice().edges
+    edges = sd.Lattice.of(G).edges
     assert len(S.points) == len(G.subgroups()) + (K - 1) * len(edges)
     assert S.graph.number_of_edges() == K * len(edges)
     p = data.draw(st.sampled_from(S.points))

@@ -14,7 +14,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from symdesign.groups import Dihedral
-from symdesign.lattice import Midpoint, SymmetrySpace, point_endpoints
+from symdesign.lattice import Lattice, Midpoint, SymmetrySpace, point_endpoints
 from symdesign.search import SearchRecord, SymmetrySearch, ema_update, ema_value, epsilon_greedy, greedy_pool
 from symdesign.testing import strategies as sst
 
@@ -41,7 +41,7 @@ def reward_table(space: SymmetrySpace, target_name: str) -> dict:
     maximum, so an epsilon-greedy local search must find it."""
     G = space.group
     target = G.subgroup(target_name)
-    dist = nx.single_source_shortest_path_length(G.lattice().graph.to_undirected(), target)
+    dist = nx.single_source_shortest_path_length(Lattice.of(G).graph.to_undirected(), target)
     sub = {H: -dist[H] + 0.01 * H.order for H in G.subgroups()}
 
     def reward(p):

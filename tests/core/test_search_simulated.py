@@ -17,14 +17,14 @@ import numpy as np
 import pytest
 
 from symdesign.groups import Dihedral
-from symdesign.lattice import Point, SymmetrySpace
+from symdesign.lattice import Lattice, Point, SymmetrySpace
 from symdesign.search import SymmetrySearch
 
 G4 = Dihedral(4)
 SPACE = SymmetrySpace(G4, K=1)
 BEST = G4.subgroup("H_{2,0}")
 QUALITY = {H: -float(d) for H, d in
-           nx.single_source_shortest_path_length(G4.lattice().graph.to_undirected(), BEST).items()}
+           nx.single_source_shortest_path_length(Lattice.of(G4).graph.to_undirected(), BEST).items()}
 SEEDS, ITERATIONS, NOISE = 20, 300, 0.2
 
 

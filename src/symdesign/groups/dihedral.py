@@ -26,16 +26,13 @@ import math
 import re
 from collections.abc import Iterator
 from functools import cached_property
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 
 from ..validation import check_int
 from .number_theory import _is_prime, check_n, divisors, prime_factors
 from .protocols import register_group_family, register_subgroup_type
-
-if TYPE_CHECKING:
-    from ..lattice import Lattice
 
 __all__ = ["MAX_PERMUTATION_TABLE", "Dihedral", "GroupElement", "Layout", "Subgroup"]
 
@@ -581,18 +578,6 @@ class Dihedral:
             else:
                 pairs.extend((H, keys[("dihedral", d // p, H.i % (d // p))]) for p in primes[d])
         return pairs
-
-    def lattice(self) -> Lattice:
-        """The subgroup lattice (covering pairs), memoised (:meth:`Lattice.of`).
-
-        Examples
-        --------
-        >>> Dihedral(4).lattice().graph.number_of_edges()
-        15
-        """
-        from ..lattice import Lattice
-
-        return Lattice.of(self)
 
 
 class Subgroup:

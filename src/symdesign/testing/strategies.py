@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 
 from ..design import DesignGraph, DesignNode
 from ..groups import Dihedral, GroupElement, Subgroup
-from ..lattice import Midpoint, Point, SymmetrySpace
+from ..lattice import Lattice, Midpoint, Point, SymmetrySpace
 
 __all__ = [
     "covering_pairs",
@@ -89,7 +89,7 @@ def covering_pairs(group: Dihedral) -> st.SearchStrategy[tuple[Subgroup, Subgrou
     >>> lo, hi = covering_pairs(Dihedral(4)).example(); hi.covers(lo)
     True
     """
-    return st.sampled_from(group.lattice().edges)
+    return st.sampled_from(Lattice.of(group).edges)
 
 
 @st.composite
