@@ -1,22 +1,12 @@
-"""Make a Transform2Act-like design policy symmetry-aware, with PPO code left unchanged.
+"""The general wrapper: a design policy's per-node distributions made symmetric at given symmetry points.
 
 A Transform2Act-like policy takes a batch of design graphs and returns per-node distributions: a ``Categorical``
 over the skeleton actions (NoChange / AddJoint / DelJoint) and a diagonal ``Normal`` over the attribute actions.
 :class:`SymmetricDesignPolicy` wraps it so that it returns the symmetric distributions of
 :mod:`symdesign.distributions` at the current symmetry point: samples are G-symmetric, and ``log_prob`` /
 ``entropy`` are those of what was applied (each copied orbit counted once; projected vectors scored by the exact
-push-forward density, or their pre-projection sample in ``vector_mode="raw"``).
-
-The recipe for an existing code base (see ``docs/adapters.md`` and ``examples/wrap_sampler.py``)::
-
-    import symdesign as sd
-    from symdesign.adapters.transform2act import AttributeLayout, SymmetricDesignPolicy, apply_symmetric_skeleton
-    search = sd.SymmetrySearch(sd.SymmetrySpace(sd.Dihedral(4), K=3), epsilon=0.01, seed=0)
-    policy = SymmetricDesignPolicy(policy, AttributeLayout(scalars=(0,), vector=(1, 2, 3)))
-    dists = policy(obs, designs=designs, points=search.current)        # where the sampler called policy(obs)
-    a = dists.skeleton.sample(); logp = dists.skeleton.log_prob(a)     # unchanged PPO from here on
-    designs = [apply_symmetric_skeleton(D, a_i, search.current) for D, a_i in zip(designs, dists.split(a))]
-    search.report(search.current, mean_episode_reward); search.step()  # once per PPO batch
+push-forward density, or their pre-projection sample in ``vector_mode="raw"``). For Transform2Act's and BodyGen's
+own ``select_action`` / ``get_log_prob`` use :class:`~symdesign.adapters.transform2act.T2APolicy`, built on this.
 
 Examples
 --------
@@ -48,47 +38,10 @@ from torch.distributions import Categorical, Normal
 import symdesign as sd
 from symdesign.distributions import SymmetricCategorical, SymmetricNormal, as_plain
 
-__all__ = ["AsymmetricDesignError", "AttributeLayout", "DesignDistributions", "NodeMap", "Stage",
-           "SymmetricAttributes", "SymmetricDesignPolicy", "apply_symmetric_skeleton", "check_symmetric", "from_t2a"]
+from .bodies import AttributeLayout, NodeMap
 
-
-@dataclass(frozen=True)
-class AttributeLayout:
-    """Which columns of the per-node attribute action are invariant scalars and which form the vector.
-
-    Parameters
-    ----------
-    scalars : tuple of int
-        Columns of scalar attributes (gear, radius, ...).
-    vector : tuple of int
-        The 2 or 3 columns ``(x, y[, z])`` of the vector attribute (the limb offset), or ``()``.
-
-    Examples
-    --------
-    >>> AttributeLayout(scalars=(0, 1), vector=(2, 3, 4)).width
-    5
-    """
-
-    scalars: tuple[int, ...] = ()
-    vector: tuple[int, ...] = ()
-
-    def __post_init__(self) -> None:
-        cols = list(self.scalars) + list(self.vector)
-        if len(self.vector) not in (0, 2, 3):
-            raise ValueError(f"vector must name 0, 2 or 3 columns (x, y[, z]), got {self.vector}")
-        if sorted(cols) != list(range(len(cols))):
-            raise ValueError(f"scalars and vector must cover the columns 0..{len(cols) - 1} once each, got {cols}")
-
-    @property
-    def width(self) -> int:
-        """The number of attribute columns.
-
-        Examples
-        --------
-        >>> AttributeLayout(vector=(0, 1)).width
-        2
-        """
-        return len(self.scalars) + len(self.vector)
+__all__ = ["AsymmetricDesignError", "DesignDistributions", "Stage", "SymmetricAttributes", "SymmetricDesignPolicy",
+           "apply_symmetric_skeleton", "check_symmetric"]
 
 
 class SymmetricAttributes:
@@ -287,221 +240,6 @@ def _default_extract(out: Any) -> tuple[Categorical | None, Normal | None]:
     )
 
 
-# ------------------------------------------------------------------------------------------ node map
-class NodeMap:
-    """Where each design node sits among the policy's rows: ``rows[k]`` is the policy row of packed design node
-    ``k`` (designs concatenated, each in ``DesignGraph.nodes`` order).
-
-    Rows that are no design node (Transform2Act's torso, node 0 of every state) are left out of the symmetric
-    distributions: they get a neutral action from :meth:`scatter` (skeleton: 0, NoChange; attributes: 0, an
-    unchanged design for delta actions) and contribute nothing to log-probabilities and entropies (scatter those
-    with ``fill=0``).
-
-    Parameters
-    ----------
-    rows : sequence of int
-        The policy row of every packed design node.
-    num_rows : int
-        The policy's number of rows (all states of the minibatch, torso rows included).
-
-    Examples
-    --------
-    >>> import torch
-    >>> nm = NodeMap([1, 3, 2], num_rows=4)              # row 0 is a torso; design node 1 sits in row 3
-    >>> nm.gather(torch.tensor([10, 11, 12, 13]))
-    tensor([11, 13, 12])
-    >>> nm.scatter(torch.tensor([7, 8, 9]), fill=0)
-    tensor([0, 7, 9, 8])
-    """
-
-    def __init__(self, rows: Sequence[int] | np.ndarray, num_rows: int) -> None:
-        rows = np.asarray(rows, dtype=np.int64).reshape(-1)
-        self.num_rows = sd.validation.check_int(num_rows, "num_rows", low=0)
-        if len(rows) and (rows.min() < 0 or rows.max() >= num_rows):
-            raise ValueError(f"rows must lie in [0, {num_rows}), got values from {rows.min()} to {rows.max()}")
-        if len(np.unique(rows)) != len(rows):
-            raise ValueError("rows must name each policy row at most once")
-        self.rows = rows
-        self._index: dict[str, torch.Tensor] = {}
-
-    def __len__(self) -> int:
-        return len(self.rows)
-
-    def __repr__(self) -> str:
-        return f"NodeMap({len(self)} design nodes in {self.num_rows} policy rows)"
-
-    def index(self, device: torch.device | str = "cpu") -> torch.Tensor:
-        """:attr:`rows` as a long tensor on ``device`` (cached).
-
-        Examples
-        --------
-        >>> NodeMap([2, 0], 3).index()
-        tensor([2, 0])
-        """
-        key = str(device)
-        if key not in self._index:
-            self._index[key] = torch.as_tensor(self.rows, device=device)
-        return self._index[key]
-
-    def gather(self, per_row: torch.Tensor) -> torch.Tensor:
-        """The design nodes' entries of a per-row tensor (rows on axis 0), in design order.
-
-        Examples
-        --------
-        >>> import torch
-        >>> NodeMap([2, 0], 3).gather(torch.tensor([[0.0], [1.0], [2.0]]))[:, 0]
-        tensor([2., 0.])
-        """
-        if per_row.shape[0] != self.num_rows:
-            raise ValueError(f"per_row has {per_row.shape[0]} rows but the node map has {self.num_rows}")
-        return per_row.index_select(0, self.index(per_row.device))
-
-    def scatter(self, per_node: torch.Tensor, fill: float | int = 0) -> torch.Tensor:
-        """A per-row tensor from a design-order one (nodes on axis 0): non-design rows (a torso) take ``fill``, the
-        neutral action (0: NoChange, or a zero delta), or 0 for log-probabilities and entropies.
-
-        Examples
-        --------
-        >>> import torch
-        >>> NodeMap([2, 0], 3).scatter(torch.tensor([5, 6]), fill=-1)
-        tensor([ 6, -1,  5])
-        """
-        if per_node.shape[0] != len(self):
-            raise ValueError(f"per_node has {per_node.shape[0]} rows but the node map has {len(self)} design nodes")
-        out = per_node.new_full((self.num_rows, *per_node.shape[1:]), fill)
-        return out.index_copy(0, self.index(per_node.device), per_node)
-
-    def base(self, dist: Categorical | Normal) -> Categorical | Normal:
-        """A per-row distribution (any ``Categorical`` / ``Normal`` subclass, see
-        :func:`symdesign.distributions.as_plain`) restricted to the design nodes, in design order.
-
-        Examples
-        --------
-        >>> import torch
-        >>> NodeMap([2, 0], 3).base(torch.distributions.Categorical(logits=torch.eye(3))).probs.argmax(-1)
-        tensor([2, 0])
-        """
-        plain = as_plain(dist)
-        if isinstance(plain, Categorical):
-            return Categorical(logits=self.gather(plain.logits))
-        return Normal(self.gather(plain.loc), self.gather(plain.scale))
-
-
-def _address_from_name(name: str, state: int, body: int) -> tuple[int, ...]:
-    """Transform2Act's body name to a design address: the last digit is the leg (1-based), each digit before it
-    the 1-based child index one level further down (``"21"``: the second child of leg 1, address ``(0, 1)``)."""
-    if not name or not name.isdigit() or "0" in name:
-        raise ValueError(f"states[{state}] body {body} has name {name!r}, not a Transform2Act limb name (digits 1-9)")
-    return tuple(int(c) - 1 for c in reversed(name))
-
-
-def _names_from_index(body_ind: Sequence[int], base: int) -> list[str]:
-    out = []
-    for v in body_ind:
-        digits, v = "", int(v)
-        while v:
-            v, d = divmod(v, base)
-            digits = str(d) + digits
-        out.append(digits or "0")
-    return out
-
-
-def _addresses_from_parents(parents: Sequence[int], state: int) -> list[tuple[int, ...]]:
-    parents = [int(p) for p in parents]
-    if not parents or parents[0] != -1:
-        raise ValueError(f"states[{state}] must start with the torso (parent -1), got parents {parents[:3]}...")
-    addr: list[tuple[int, ...]] = [()]
-    count = [0] * len(parents)
-    for i, p in enumerate(parents[1:], start=1):
-        if not 0 <= p < i:
-            raise ValueError(f"states[{state}] body {i} has parent {p}: parents must come before their children")
-        addr.append(addr[p] + (count[p],))
-        count[p] += 1
-    return addr
-
-
-def from_t2a(states: Sequence[Any], group: sd.Dihedral, *, kind: str = "names", index_base: int = 5,
-             attributes: Sequence[Any] | None = None, layout: AttributeLayout | None = None,
-             check: bool = True) -> tuple[list[sd.DesignGraph], NodeMap]:
-    """Designs and the node map from Transform2Act's per-state body arrays.
-
-    Parameters
-    ----------
-    states : sequence
-        One entry per state of the minibatch, bodies in Transform2Act's order (``robot.bodies``: XML order, then
-        creation order; body 0 the torso): body names (``kind="names"``: ``"0"``, ``"1"``, ``"21"``, ...), the
-        ``body_ind`` array of the observation (``kind="body_ind"``: names read in base ``index_base``), or parent
-        indices (``kind="parents"``: -1 for the torso, the order among siblings their child order).
-    group : Dihedral
-        The group of the designs: ``n`` is the number of legs; Transform2Act's Ant has its legs between the axes,
-        ``sd.Dihedral(4, layout="cross")``.
-    attributes : sequence of arrays, optional
-        Per state, the ``(num_bodies, width)`` attribute rows (the design part of the observation, torso row
-        included), read into the designs through ``layout``: then ``check=True`` in the wrapper catches a wrong
-        layout or node order at the source.
-    layout : AttributeLayout, optional
-        The attribute columns (required with ``attributes``; a vector of width 2 or 3).
-    check : bool
-        Require the torso's children to be the ``n`` legs (Transform2Act renames legs after deleting one, and the
-        slot of each is then lost).
-
-    Returns
-    -------
-    designs : list of DesignGraph
-    node_map : NodeMap
-        Row ``rows[k]`` of the minibatch's stacked bodies holds packed design node ``k``.
-
-    Examples
-    --------
-    >>> import symdesign as sd
-    >>> G = sd.Dihedral(4, layout="cross")
-    >>> designs, nm = from_t2a([["0", "1", "11", "21", "2", "3", "4"]], G)   # XML order: leg 1 and its children
-    >>> designs[0].nodes
-    ((0,), (1,), (2,), (3,), (0, 0), (0, 1))
-    >>> nm.rows.tolist()                  # the policy row of each design node; row 0, the torso, is none
-    [1, 4, 5, 6, 2, 3]
-    >>> from_t2a([[-1, 0, 0, 0, 0, 1]], G, kind="parents")[0][0].nodes[-1]
-    (0, 0)
-    """
-    if kind not in ("names", "body_ind", "parents"):
-        raise ValueError(f"kind must be 'names', 'body_ind' or 'parents', got {kind!r}")
-    if attributes is not None and (layout is None or len(attributes) != len(states)):
-        raise ValueError("attributes needs a layout and one array per state")
-    designs, rows, row0 = [], [], 0
-    for i, state in enumerate(states):
-        if kind == "parents":
-            addrs = _addresses_from_parents(state, i)
-        else:
-            names = _names_from_index(state, index_base) if kind == "body_ind" else [str(x) for x in state]
-            if names[0] != "0":
-                raise ValueError(f"states[{i}] must start with the torso (body '0'), got {names[0]!r}")
-            addrs = [()] + [_address_from_name(nm, i, b) for b, nm in enumerate(names[1:], start=1)]
-        legs = sorted(a[0] for a in addrs if len(a) == 1)
-        if check and legs != list(range(group.n)):
-            raise ValueError(
-                f"states[{i}] has legs {[j + 1 for j in legs]} but the group {group.name} has n = {group.n}: the "
-                f"torso's children must be the n legs (Transform2Act renames legs after deleting one, losing their "
-                f"slots: keep root slots, min_body_depth >= 1)"
-            )
-        D = sd.DesignGraph(group.n, scalar_dim=len(layout.scalars) if layout else 0,
-                           vector_dim=len(layout.vector) if layout and layout.vector else 3)
-        for a in sorted(addrs[1:], key=lambda a: (len(a), a)):  # breadth first: parents before children
-            if len(a) > 1:
-                if a[:-1] not in D or len(D.children(a[:-1])) != a[-1]:
-                    raise ValueError(f"states[{i}]: body at address {a} has no parent or misses a sibling before it")
-                D.add_child(a[:-1])
-        where = {a: b for b, a in enumerate(addrs)}
-        order = np.array([where[a] for a in D.nodes], dtype=np.int64)
-        if attributes is not None:
-            A = np.asarray(attributes[i], dtype=np.float64)[order]
-            D.set_attributes(scalars=A[:, list(layout.scalars)] if layout.scalars else None,
-                             vectors=A[:, list(layout.vector)] if layout.vector else None)
-        designs.append(D)
-        rows.append(order + row0)
-        row0 += len(addrs)
-    return designs, NodeMap(np.concatenate(rows) if rows else np.zeros(0, dtype=np.int64), row0)
-
-
 class AsymmetricDesignError(ValueError):
     """An input design is not symmetric at its point: a wrong layout, node order or delta action upstream."""
 
@@ -625,6 +363,14 @@ class SymmetricDesignPolicy(torch.nn.Module):
         stages = {"skeleton": skeleton or shared, "attributes": attributes or shared}
         made: dict[str, Any] = {}
         batches: dict[int, sd.DesignBatch] = {}
+        if skel is not None and attr is not None and skeleton is None and attributes is None and shared is not None:
+            rows = {name: _rows(dist) for name, dist in (("skeleton", skel), ("attributes", attr))}
+            if rows["skeleton"] != rows["attributes"]:
+                raise ValueError(
+                    f"the skeleton distribution has {rows['skeleton']} rows and the attribute distribution "
+                    f"{rows['attributes']}: they cover different states (a mixed-stage minibatch), so one shared "
+                    f"designs= cannot describe both; pass skeleton=Stage(designs, points, node_map) and "
+                    f"attributes=Stage(designs, points, node_map), one per stage")
         for name, dist in (("skeleton", skel), ("attributes", attr)):
             stage = stages[name]
             if dist is None:
@@ -656,6 +402,12 @@ class SymmetricDesignPolicy(torch.nn.Module):
         if check:
             check_symmetric(designs, stage.points)
         return sd.DesignBatch(designs, stage.points)
+
+
+def _rows(dist: Any) -> int | None:
+    """The number of rows (nodes) of a per-node distribution, or None when it has no batch shape."""
+    shape = getattr(dist, "batch_shape", ())
+    return int(shape[0]) if len(shape) else None
 
 
 def apply_symmetric_skeleton(design: sd.DesignGraph, actions: Any, point: sd.Point, max_depth: int | None = None,
