@@ -5,7 +5,7 @@ row ``i + 1`` the design's node ``i`` (breadth-first order, as in :mod:`sard.obs
 out (:class:`PolicyInput`). A node's input is its row of the task's ``"nodes"`` observation (17 columns; in the
 design stages only the static columns: depth, attributes, is-torso, :func:`sard.observations.static_node_features`),
 its slot direction ``(cos, sin)``, the ``"global"`` observation, the stage (one-hot over :class:`Stage`) and the
-current symmetry point (:func:`point_features`). :func:`design_states` and :func:`control_states` build these
+current symmetry point (:func:`symdesign.point_features`). :func:`design_states` and :func:`control_states` build these
 inputs, the only two places that do.
 
 A :class:`Tower` is a linear embedding, GraphConv layers (``torch_geometric``, parent-child edges both ways) and a
@@ -59,7 +59,7 @@ with warnings.catch_warnings():  # torch_geometric's import triggers torch.jit d
     from torch_geometric.nn import GraphConv
 
 __all__ = ["LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "Agent", "JointMLP", "PolicyInput", "Stage", "Tower", "adjacency",
-           "control_states", "design_states", "point_features", "slot_directions", "squash_attributes"]
+           "control_states", "design_states", "slot_directions", "squash_attributes"]
 
 
 class Stage(IntEnum):
@@ -128,22 +128,6 @@ class PolicyInput:
         rows = self.mask.clone()
         rows[:, 0] = False
         return rows
-
-
-def point_features(point: sd.Point, group: sd.Dihedral) -> torch.Tensor:
-    """A symmetry point as a vector: one-hot of its lower subgroup, one-hot of its upper subgroup, and ``t``.
-
-    >>> import symdesign as sd
-    >>> G = sd.Dihedral(4); point_features(G.subgroup("K_0"), G).shape
-    torch.Size([21])
-    """
-    subgroups = group.subgroups()
-    lower, upper, t = sd.point_endpoints(point)
-    out = torch.zeros(2 * len(subgroups) + 1)
-    out[subgroups.index(lower)] = 1.0
-    out[len(subgroups) + subgroups.index(upper)] = 1.0
-    out[-1] = float(t)
-    return out
 
 
 def slot_directions(design: sd.DesignGraph) -> np.ndarray:
@@ -329,7 +313,7 @@ class Agent(nn.Module):
     Parameters
     ----------
     node_dim, global_dim, point_dim : int
-        Input widths: :data:`NODE_INPUT_DIM`, the task's global observation, :func:`point_features`.
+        Input widths: :data:`NODE_INPUT_DIM`, the task's global observation, :func:`symdesign.point_features`.
     max_nodes : int
         The largest design (``P = max_nodes + 1`` node indices for the joint-specialised MLPs).
     gnn, jsmlp : sequence of int

@@ -59,7 +59,6 @@ from .policies import (
     Stage,
     control_states,
     design_states,
-    point_features,
     slot_directions,
     squash_attributes,
 )
@@ -90,7 +89,7 @@ def local_point(point: sd.Point | sd.MultiPoint) -> sd.Point:
 
 def point_input(point: sd.Point | sd.MultiPoint, space: sd.SymmetrySpace) -> tuple[sd.Point, torch.Tensor]:
     """``(local point, point features)`` of a point of ``space``: the point the maps take (:func:`local_point`) and
-    the policy's point input, :func:`~sard.policies.point_features` over the group, or for a
+    the policy's point input, :func:`symdesign.point_features` (in torch, of torch's default dtype), or for a
     :class:`~symdesign.MultiSymmetrySpace` :func:`symdesign.multi_point_features` (then ``point`` may also be given
     as its local point, as rollout workers get it).
 
@@ -103,7 +102,7 @@ def point_input(point: sd.Point | sd.MultiPoint, space: sd.SymmetrySpace) -> tup
     local = local_point(point)
     if isinstance(space, sd.MultiSymmetrySpace):
         return local, torch.from_numpy(sd.multi_point_features(sd.MultiPoint(local), space))
-    return local, point_features(local, space.group)
+    return local, sd.point_features(local, dtype=torch.get_default_dtype())
 
 
 def keeps_starting(stored: int, batch_size: int) -> bool:

@@ -14,10 +14,9 @@ from sard.policies import (
     Stage,
     adjacency,
     design_states,
-    point_features,
     squash_attributes,
 )
-from sard.sampler import initial_design
+from sard.sampler import initial_design, point_input
 
 G = sd.Dihedral(4)
 SPACE = sd.SymmetrySpace(G, K=3)
@@ -25,7 +24,41 @@ SPACE = sd.SymmetrySpace(G, K=3)
 
 def make_agent(max_nodes: int = 12) -> Agent:
     torch.manual_seed(0)
-    return Agent(NODE_INPUT_DIM, 16, len(point_features(G.trivial, G)), max_nodes)
+    return Agent(NODE_INPUT_DIM, 16, len(sd.point_features(G.trivial, dtype=torch.float32)), max_nodes)
+
+
+def _deleted_pipeline_point_features(point: sd.Point, group: sd.Dihedral) -> torch.Tensor:
+    """The pipeline's own encoding before it used the core's (``sard.policies.point_features``, deleted), verbatim:
+    the reference the committed runs were trained with."""
+    subgroups = group.subgroups()
+    lower, upper, t = sd.point_endpoints(point)
+    out = torch.zeros(2 * len(subgroups) + 1)
+    out[subgroups.index(lower)] = 1.0
+    out[len(subgroups) + subgroups.index(upper)] = 1.0
+    out[-1] = float(t)
+    return out
+
+
+@pytest.mark.parametrize("layout", ["plus", "cross"])
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 6, 12])
+def test_the_point_input_is_bitwise_the_deleted_pipeline_encoding(n: int, layout: str) -> None:
+    """One point encoding (the core's :func:`symdesign.point_features`, built in torch): the policy's point input
+    is bit for bit what the pipeline computed before, so committed runs reproduce."""
+    for K in (1, 3, 4):
+        space = sd.SymmetrySpace(sd.Dihedral(n, layout), K=K)
+        for point in space.points:
+            new, old = point_input(point, space)[1], _deleted_pipeline_point_features(point, space.group)
+            assert new.dtype == old.dtype == torch.float32 and new.shape == old.shape
+            assert torch.equal(new.view(torch.int32), old.view(torch.int32)), (n, K, point)
+            numpy64 = torch.from_numpy(sd.point_features(point)).to(torch.float32)  # t rounded once either way
+            assert torch.equal(numpy64.view(torch.int32), new.view(torch.int32))
+
+
+def test_point_features_refuses_a_non_floating_dtype() -> None:
+    for bad in (torch.int64, torch.bool, "int32", np.complex64):
+        with pytest.raises(TypeError, match="dtype must be a floating numpy or torch dtype"):
+            sd.point_features(G.trivial, dtype=bad)
+    assert sd.point_features(G.trivial, dtype=torch.float64).dtype == torch.float64
 
 
 def test_joint_mlp_is_one_mlp_per_node_index() -> None:
@@ -44,7 +77,7 @@ def test_padding_rows_do_not_change_real_outputs() -> None:
     agent = make_agent()
     D = initial_design(4)
     D = sd.apply_skeleton_actions(D, [1, 0, 0, 0])
-    point = point_features(G.trivial, G)
+    point = sd.point_features(G.trivial, dtype=torch.float32)
     small = design_states([D], Stage.SKELETON, point, max_nodes=12, global_dim=16)
     other = initial_design(4)
     both = design_states([D, sd.apply_skeleton_actions(other, [1, 1, 1, 1])], Stage.SKELETON, point, 12, 16)
@@ -55,7 +88,7 @@ def test_padding_rows_do_not_change_real_outputs() -> None:
 def test_design_heads_build_symmetric_in_range_designs(name: str) -> None:
     agent = make_agent()
     point = SPACE.point(name)
-    vec = point_features(point, G)
+    vec = sd.point_features(point, dtype=torch.float32)
     torch.manual_seed(1)
     designs = [initial_design(4) for _ in range(6)]
     with torch.no_grad():
@@ -80,7 +113,7 @@ def test_design_log_prob_counts_each_orbit_once() -> None:
     agent = make_agent()
     point = G.whole  # one orbit of root slots: one categorical term per design
     designs = [initial_design(4)]
-    st = design_states(designs, Stage.SKELETON, point_features(point, G), 12, 16)
+    st = design_states(designs, Stage.SKELETON, sd.point_features(point, dtype=torch.float32), 12, 16)
     dd = agent.design_distributions(st, designs, point)
     a = dd.skeleton.sample()
     total = dd.batch.sum_per_design(dd.skeleton.log_prob(a))
