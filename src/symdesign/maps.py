@@ -13,22 +13,33 @@ closed under ``G'`` (``docs/concepts.md``, "Maps at a midpoint").
 ``Pi_G`` is computed without dense ``|V| x |V|`` matrices. For each node ``u`` with representative ``r``,
 ``B_u = (1/|G|) sum_{g : g u = r} M(g)``; ``y_r = sum_{u in orbit(r)} B_u z_u`` is one scatter-add over orbits and
 ``Pi_G(z)_v = M(c_v) y_{rep(v)}`` (``c_v r = v``) one gather: ``O(|V|)`` work whatever ``|G|`` is.
+
+The orbits come from :mod:`symdesign.skeleton_orbits` and a batch's layout from :mod:`symdesign.orbit_plan`; their
+public names are re-exported here.
+
+Examples
+--------
+>>> import numpy as np, symdesign as sd
+>>> D = sd.DesignGraph(2)
+>>> project_vectors(D, sd.Dihedral(2).whole, np.array([[1.0, 2.0], [0.0, 0.0]]))
+array([[ 0.5,  0. ],
+       [-0.5,  0. ]])
 """
 
 from __future__ import annotations
 
-import threading
 from collections.abc import Callable, Hashable, Sequence
-from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 
-from .design import Address, DesignGraph
-from .groups import FiniteSubgroup, is_subgroup
+from .design import DesignGraph
+from .groups import is_subgroup
 from .lattice import Midpoint, Point, point_endpoints
+from .orbit_plan import BatchEntry, OrbitPlan, OrbitTable
+from .skeleton_orbits import Orbits, SkeletonClosureError, _check_design, image_table, orbits, orbits_of_skeleton
 
 __all__ = [
     "BatchEntry",
@@ -43,400 +54,6 @@ __all__ = [
     "symmetrize_scalars",
     "symmetrize_skeleton",
 ]
-
-
-class SkeletonClosureError(ValueError):
-    """The skeleton is not closed under the group a map needs (the upper group of a midpoint included)."""
-
-
-# --------------------------------------------------------------------------------------------- orbits
-@dataclass(frozen=True, eq=False)
-class Orbits:
-    """The orbits of one subgroup on one skeleton, with the index arrays the maps use (all read-only).
-
-    Attributes
-    ----------
-    subgroup : FiniteSubgroup
-    images : ndarray, shape (|H|, N)
-        ``images[g, v]`` is the node index of ``alpha_g(v)`` for the ``g``-th element of ``subgroup.elements``.
-    rep : ndarray, shape (N,)
-        Index of each node's orbit representative (the member with the smallest address).
-    orbit_id : ndarray, shape (N,)
-        Orbit number of each node, orbits numbered by their representatives' order.
-    reps : ndarray, shape (n_orbits,)
-        The representatives.
-    sizes : ndarray, shape (n_orbits,)
-        Orbit sizes.
-    B, C : ndarray, shape (N, 2, 2)
-        ``B_u = (1/|H|) sum_{g : g u = rep(u)} M(g)`` and ``C_v = M(c_v)`` with ``c_v rep(v) = v``.
-
-    Examples
-    --------
-    >>> import symdesign as sd
-    >>> G = sd.Dihedral(4); D = sd.DesignGraph(4)
-    >>> O = orbits(D, G.subgroup("K_0"))
-    >>> O.rep, O.sizes
-    (array([0, 1, 2, 1]), array([1, 2, 1]))
-    """
-
-    subgroup: FiniteSubgroup
-    images: np.ndarray
-    rep: np.ndarray
-    orbit_id: np.ndarray
-    reps: np.ndarray
-    sizes: np.ndarray
-    B: np.ndarray
-    C: np.ndarray
-
-    @property
-    def n_orbits(self) -> int:
-        """Number of orbits.
-
-        Examples
-        --------
-        >>> import symdesign as sd
-        >>> orbits(sd.DesignGraph(4), sd.Dihedral(4).subgroup("H_1")).n_orbits
-        1
-        """
-        return len(self.reps)
-
-    def members(self) -> list[np.ndarray]:
-        """The node indices of each orbit, in orbit order.
-
-        Examples
-        --------
-        >>> import symdesign as sd
-        >>> orbits(sd.DesignGraph(4), sd.Dihedral(4).subgroup("K_1")).members()
-        [array([0, 1]), array([2, 3])]
-        """
-        order = np.argsort(self.orbit_id, kind="stable")
-        return np.split(order, np.cumsum(self.sizes)[:-1]) if self.n_orbits else []
-
-
-def _frozen(a: np.ndarray) -> np.ndarray:
-    a = np.ascontiguousarray(a)
-    a.flags.writeable = False
-    return a
-
-
-def image_table(skeleton_key: tuple, perms: np.ndarray) -> np.ndarray:
-    """``images[g, v]``: the node index of ``alpha_g(v)`` for slot permutations ``perms`` (``-1`` where missing).
-
-    Examples
-    --------
-    >>> import symdesign as sd
-    >>> D = sd.DesignGraph(2); D.remove((1,))
-    >>> image_table(D.skeleton_key, sd.Dihedral(2).permutations())
-    array([[ 0],
-           [-1],
-           [ 0],
-           [-1]])
-    """
-    n = skeleton_key[0]
-    nodes: tuple[Address, ...] = skeleton_key[1:]
-    N = len(nodes)
-    paths: dict[Address, int] = {}
-    slot = np.empty(N, dtype=np.intp)
-    pid = np.empty(N, dtype=np.intp)
-    for v, a in enumerate(nodes):
-        slot[v] = a[0]
-        pid[v] = paths.setdefault(a[1:], len(paths))
-    table = np.full((n, max(len(paths), 1)), -1, dtype=np.intp)
-    table[slot, pid] = np.arange(N)
-    return table[perms[:, slot], pid[None, :]]
-
-
-def orbits_of_skeleton(skeleton_key: tuple, subgroup: FiniteSubgroup) -> Orbits:
-    """The orbits of ``subgroup`` on a skeleton given by its key, computed afresh (:func:`orbits` caches).
-
-    Raises :class:`SkeletonClosureError` if the skeleton is not closed under ``subgroup``.
-
-    Examples
-    --------
-    >>> import symdesign as sd
-    >>> orbits_of_skeleton(sd.DesignGraph(4).skeleton_key, sd.Dihedral(4).subgroup("H_1")).sizes
-    array([4])
-    """
-    nodes: tuple[Address, ...] = skeleton_key[1:]
-    N = len(nodes)
-    elem = subgroup.element_indices
-    perms = subgroup.group.permutations(elem)  # (|H|, n): only the subgroup's rows
-    images = image_table(skeleton_key, perms)  # (|H|, N)
-    if N and (images < 0).any():
-        g, v = np.argwhere(images < 0)[0]
-        image = (int(perms[g, nodes[v][0]]),) + nodes[v][1:]
-        raise SkeletonClosureError(
-            f"the skeleton is not closed under {subgroup.name}: {subgroup.elements[g]!r} maps node {nodes[v]} "
-            f"to {image}, which the design lacks; symmetrize the skeleton first (sd.symmetrize)"
-        )
-    rep = images.min(axis=0) if N else np.zeros(0, dtype=np.intp)
-    reps, orbit_id, sizes = np.unique(rep, return_inverse=True, return_counts=True)
-    M = subgroup.group.matrices(2)[elem]  # (|H|, 2, 2)
-    to_rep = images == rep[None, :]  # g with g u = rep(u)
-    B = np.einsum("gn,gab->nab", to_rep.astype(np.float64), M) / len(elem)
-    hit = images[:, rep] == np.arange(N)[None, :]  # g with g rep(v) = v
-    C = M[np.argmax(hit, axis=0)] if N else np.zeros((0, 2, 2))
-    return Orbits(
-        subgroup, _frozen(images), _frozen(rep), _frozen(orbit_id.reshape(-1)), _frozen(reps), _frozen(sizes),
-        _frozen(B), _frozen(C),
-    )
-
-
-_orbits_cached = lru_cache(maxsize=4096)(orbits_of_skeleton)
-
-
-def _check_design(design: object, group: Any, name: str = "design") -> DesignGraph:
-    if not isinstance(design, DesignGraph):
-        raise TypeError(f"{name} must be a DesignGraph, got {type(design).__name__}")
-    if design.n != group.n:
-        raise ValueError(f"{name} has n = {design.n} root slots but the point lives in {group.name}")
-    return design
-
-
-def orbits(design: DesignGraph, subgroup: FiniteSubgroup) -> Orbits:
-    """The orbits of ``subgroup`` on the skeleton of ``design``, cached per (skeleton, subgroup).
-
-    Raises :class:`SkeletonClosureError` if the skeleton is not closed under ``subgroup``.
-
-    Examples
-    --------
-    >>> import symdesign as sd
-    >>> G = sd.Dihedral(4); D = sd.DesignGraph(4); D.add_child((1,))
-    (1, 0)
-    >>> orbits(D, G.trivial).n_orbits
-    5
-    """
-    if not is_subgroup(subgroup):
-        raise TypeError(f"subgroup must be a Subgroup, got {type(subgroup).__name__}")
-    _check_design(design, subgroup.group)
-    return _orbits_cached(design.skeleton_key, subgroup)
-
-
-class BatchEntry(NamedTuple):
-    """One design of a :class:`DesignBatch`, by its skeleton and point: what every map of it depends on.
-
-    Entries are hashable, so per-design data derived from them can be cached (:func:`functools.lru_cache`).
-
-    Examples
-    --------
-    >>> import symdesign as sd
-    >>> G = sd.Dihedral(2)
-    >>> e = DesignBatch([sd.DesignGraph(2)], G.whole).entries[0]
-    >>> e.skeleton_key, e.lower, e.upper, e.t
-    ((2, (0,), (1,)), H_{1,0}, H_{1,0}, Fraction(0, 1))
-    >>> e.upper_orbits().n_orbits
-    1
-    """
-
-    skeleton_key: tuple
-    lower: FiniteSubgroup
-    upper: FiniteSubgroup
-    t: Fraction
-
-    def lower_orbits(self) -> Orbits:
-        """The orbits of the lower group on the skeleton (cached).
-
-        Examples
-        --------
-        >>> import symdesign as sd
-        >>> DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial).entries[0].lower_orbits().n_orbits
-        2
-        """
-        return _orbits_cached(self.skeleton_key, self.lower)
-
-    def upper_orbits(self) -> Orbits:
-        """The orbits of the upper group on the skeleton (cached); the lower group's at a subgroup point.
-
-        Examples
-        --------
-        >>> import symdesign as sd
-        >>> DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial).entries[0].upper_orbits().sizes
-        array([1, 1])
-        """
-        return _orbits_cached(self.skeleton_key, self.upper)
-
-
-class OrbitTable(NamedTuple):
-    """The orbits of a :class:`DesignBatch` (one side: lower or upper groups), in the order of
-    :meth:`DesignBatch.orbit_sums`; numpy arrays of length ``n_orbits``.
-
-    Attributes
-    ----------
-    reps : ndarray
-        Each orbit's representative, as a packed node index.
-    sizes : ndarray
-        Orbit sizes ``m``.
-    fixed_dims : ndarray
-        Dimension (0, 1 or 2) of the plane fixed by the representative's stabilizer: the free coordinates of a
-        symmetric 2-D vector on the orbit.
-    design : ndarray
-        The design (batch position) each orbit belongs to.
-
-    Examples
-    --------
-    >>> import symdesign as sd
-    >>> table = DesignBatch([sd.DesignGraph(4)], sd.Dihedral(4).subgroup("K_0")).orbit_table()
-    >>> sorted(zip(table.reps.tolist(), table.sizes.tolist(), table.fixed_dims.tolist()))
-    [(0, 1, 1), (1, 2, 2), (2, 1, 1)]
-    """
-
-    reps: np.ndarray
-    sizes: np.ndarray
-    fixed_dims: np.ndarray
-    design: np.ndarray
-
-
-# ------------------------------------------------------------------------------------------ the plan
-class _Shape(NamedTuple):
-    """The orbits of one design that share a stabilizer: ``nodes[o, i]`` is member ``i`` of orbit ``o``, members
-    ordered by the first group element that carries the representative there, so that every orbit of the shape has
-    the same per-member matrices ``B`` and ``C``."""
-
-    key: tuple
-    nodes: np.ndarray  # (n_orbits, m) local node indices
-    reps: np.ndarray  # (n_orbits,) each orbit's representative (local index)
-    B: np.ndarray  # (m, 2, 2)
-    C: np.ndarray  # (m, 2, 2)
-    fixed_dim: int  # dimension of the stabilizer's fixed plane (0, 1 or 2)
-
-
-@lru_cache(maxsize=4096)
-def _shapes(skeleton_key: tuple, subgroup: FiniteSubgroup) -> tuple[_Shape, ...]:
-    orb = _orbits_cached(skeleton_key, subgroup)
-    N = len(orb.rep)
-    if not N:
-        return ()
-    first = np.argmax(orb.images[:, orb.rep] == np.arange(N)[None, :], axis=0)  # first g with g rep(v) = v
-    stab = (orb.images[:, orb.reps] == orb.reps[None, :]).T  # (n_orbits, |H|)
-    keys, shape_of_orbit = np.unique(stab, axis=0, return_inverse=True)
-    shape_of_orbit = shape_of_orbit.reshape(-1)
-    order = np.lexsort((first, orb.orbit_id, shape_of_orbit[orb.orbit_id]))
-    M = subgroup.group.matrices(2)[subgroup.element_indices]
-    out, pos = [], 0
-    for s, key in enumerate(keys):
-        n_orb = int((shape_of_orbit == s).sum())
-        m = len(subgroup.element_indices) // int(key.sum())
-        nodes = order[pos: pos + n_orb * m].reshape(n_orb, m)
-        pos += n_orb * m
-        fixed = int(round(float(np.trace(M[key].mean(axis=0)))))
-        reps = orb.rep[nodes[:, 0]]
-        out.append(_Shape((subgroup, key.tobytes()), nodes, reps, orb.B[nodes[0]], orb.C[nodes[0]], fixed))
-    return tuple(out)
-
-
-def _stage_matrices(B: np.ndarray, C: np.ndarray, width: int) -> tuple[np.ndarray, np.ndarray]:
-    """``(m * width, width)`` and ``(width, m * width)`` matrices: the orbit sum ``y = z_flat @ Bm`` and the
-    broadcast ``out_flat = y @ Cm`` for width-2 vectors or width-3 vectors (the third coordinate: the mean)."""
-    m = len(B)
-    Bm = np.zeros((m, width, width))
-    Cm = np.zeros((width, m, width))
-    Bm[:, :2, :2] = B.transpose(0, 2, 1)
-    Cm[:2, :, :2] = C.transpose(2, 0, 1)
-    if width == 3:
-        Bm[:, 2, 2] = 1.0 / m
-        Cm[2, :, 2] = 1.0
-    return Bm.reshape(m * width, width), Cm.reshape(width, m * width)
-
-
-def _square_matrix(B: np.ndarray, width: int) -> np.ndarray:
-    """``(m * width, 3 or 4)``: per-node variances (flattened) to the entries ``(S00, S01, S11[, Szz])`` of the
-    covariance of the orbit sum ``y = sum_u B_u z_u`` of independent coordinates."""
-    m = len(B)
-    Q = np.zeros((m, width, 3 if width == 2 else 4))
-    Q[:, :2, 0] = B[:, 0, :] ** 2
-    Q[:, :2, 1] = B[:, 0, :] * B[:, 1, :]
-    Q[:, :2, 2] = B[:, 1, :] ** 2
-    if width == 3:
-        Q[:, 2, 3] = 1.0 / m**2
-    return Q.reshape(m * width, -1)
-
-
-class _Block(NamedTuple):
-    """Orbits of one shape over the whole batch: rows ``start:stop`` of the plan order, ``m`` members each."""
-
-    start: int
-    stop: int
-    m: int
-    B: np.ndarray
-    C: np.ndarray
-    fixed_dim: int
-
-
-class _Side:
-    """One side (lower or upper group) of a packed batch as a plan: the nodes reordered so that every orbit is
-    contiguous and orbits of one shape form one block; ``Pi`` is then one gather, two small matrix products per
-    block and one gather back, with no loop over orbits or designs."""
-
-    def __init__(self, entries: Sequence[BatchEntry], offsets: np.ndarray, upper: bool) -> None:
-        by_entry: dict[BatchEntry, list[int]] = {}
-        for i, e in enumerate(entries):
-            by_entry.setdefault(e, []).append(i)
-        groups: dict[tuple, list[tuple[np.ndarray, np.ndarray]]] = {}
-        meta: dict[tuple, _Shape] = {}
-        for e, which in by_entry.items():
-            off = offsets[:-1][np.array(which)]
-            for shape in _shapes(e.skeleton_key, e.upper if upper else e.lower):
-                nodes = (shape.nodes[None] + off[:, None, None]).reshape(-1, shape.nodes.shape[1])
-                groups.setdefault(shape.key, []).append((nodes, (shape.reps[None] + off[:, None]).reshape(-1)))
-                meta.setdefault(shape.key, shape)
-        perm, reps, blocks, pos = [], [], [], 0
-        for key, parts in groups.items():
-            nodes = np.concatenate([p[0] for p in parts])
-            perm.append(nodes.reshape(-1))
-            reps.append(np.concatenate([p[1] for p in parts]))
-            sh = meta[key]
-            blocks.append(_Block(pos, pos + nodes.size, nodes.shape[1], sh.B, sh.C, sh.fixed_dim))
-            pos += nodes.size
-        N = int(offsets[-1])
-        self.perm = np.concatenate(perm).astype(np.intp) if perm else np.zeros(0, dtype=np.intp)
-        self.inv = np.empty(N, dtype=np.intp)
-        self.inv[self.perm] = np.arange(N)
-        self.orbit_reps = np.concatenate(reps).astype(np.intp) if reps else np.zeros(0, dtype=np.intp)
-        self.blocks = tuple(blocks)
-        counts = [(b.stop - b.start) // b.m for b in blocks]
-        sizes = np.repeat([b.m for b in blocks], counts).astype(np.intp)
-        self.rep = np.empty(N, dtype=np.intp)
-        self.rep[self.perm] = np.repeat(self.orbit_reps, sizes)
-        self.n_orbits = len(self.orbit_reps)
-        owner = np.repeat(np.arange(len(entries)), np.diff(offsets))
-        fixed = np.repeat([b.fixed_dim for b in blocks], counts).astype(np.intp)
-        self.table = OrbitTable(_frozen(self.orbit_reps), _frozen(sizes), _frozen(fixed),
-                                _frozen(owner[self.orbit_reps]))
-        self._cache: dict[Any, Any] = {}
-        self._local = threading.local()
-
-    def matrices(self, width: int, kind: str, device: Any = None, dtype: Any = None) -> list[tuple[Any, Any]]:
-        """Per block, the two stage matrices for ``width`` (numpy, or torch on ``device``)."""
-        key = (width, kind, str(device), dtype)
-        if key not in self._cache:
-            mats = [(*_stage_matrices(b.B, b.C, width), _square_matrix(b.B, width)) for b in self.blocks]
-            if kind == "torch":
-                import torch
-
-                mats = [tuple(torch.as_tensor(a, dtype=dtype, device=device) for a in ms) for ms in mats]
-            else:
-                mats = [tuple(a.astype(dtype) for a in ms) for ms in mats]
-            self._cache[key] = mats
-        return self._cache[key]
-
-    def scratch(self, shape: tuple[int, ...], dtype: np.dtype) -> np.ndarray:
-        """A work array of this thread, kept between calls: a fresh large temporary costs page faults that
-        dominate the numpy kernels."""
-        key = (tuple(shape), np.dtype(dtype))
-        store = self._local.__dict__.setdefault("arrays", {})
-        if key not in store:
-            store.clear()
-            store[key] = np.empty(shape, dtype=dtype)
-        return store[key]
-
-    def index(self, name: str, device: Any) -> Any:
-        """An index array of the plan (``perm``, ``inv``, ``rep``, ``orbit_reps``) as a torch tensor on device."""
-        import torch
-
-        key = (name, str(device))
-        if key not in self._cache:
-            self._cache[key] = torch.as_tensor(getattr(self, name), device=device)
-        return self._cache[key]
 
 
 class DesignBatch:
@@ -510,10 +127,10 @@ class DesignBatch:
         sizes = [len(e.skeleton_key) - 1 for e in entries]
         self.offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp)
         self.num_nodes = int(self.offsets[-1])
-        self.lower = _Side(entries, self.offsets, upper=False)
+        self.lower = OrbitPlan(entries, self.offsets, upper=False)
         self.has_midpoints = any(e.t != 0 for e in entries)
         if self.has_midpoints:
-            self.upper = _Side(entries, self.offsets, upper=True)
+            self.upper = OrbitPlan(entries, self.offsets, upper=True)
             self.t = np.repeat(np.array([float(e.t) for e in entries]), sizes)
         else:
             self.upper = self.lower
@@ -776,13 +393,13 @@ def _check_actions(a: Any, num_nodes: int, num_actions: int | None) -> Any:
     return a
 
 
-def _take(x: Any, index: np.ndarray, axis: int, side: _Side) -> Any:
+def _take(x: Any, index: np.ndarray, axis: int, side: OrbitPlan) -> Any:
     if _kind(x) == "numpy":
         return np.take(x, index, axis=axis)
     return x.index_select(x.ndim + axis, side.index("rep", x.device))
 
 
-def _project_side(side: _Side, z: Any) -> Any:
+def _project_side(side: OrbitPlan, z: Any) -> Any:
     """``Pi_G`` of one side: per block of orbits of one shape, ``out = (z_orbit @ Bm) @ Cm`` on the orbit's
     members laid side by side (``y = z_orbit @ Bm`` is ``sum_u B_u z_u``)."""
     if _numel(z) == 0:
@@ -809,7 +426,7 @@ def _cat(parts: list[Any], dim: int) -> Any:
     return parts[0] if len(parts) == 1 else torch.cat(parts, dim=dim)
 
 
-def _mean_side(side: _Side, s: Any) -> Any:
+def _mean_side(side: OrbitPlan, s: Any) -> Any:
     """The orbit mean of one side, for every column of ``s``."""
     if _numel(s) == 0:
         return s * 1
