@@ -7,6 +7,9 @@ from __future__ import annotations
 import json
 import os
 import signal
+import socket
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -251,6 +254,47 @@ def test_ray_actors_give_the_local_batch_and_a_killed_actor_is_replaced(ray_clus
         assert sampler.replaced == [0]
     finally:
         sampler.close()
+
+
+def test_a_stopped_ray_actor_is_killed_after_worker_timeout_and_replaced(ray_cluster, caplog) -> None:
+    from sard.ray_backend import RaySampler
+
+    cfg = TrainConfig(**TINY, workers=2, backend="ray", worker_timeout=20.0)
+    agent = make_agent(cfg)
+    point = sd.Dihedral(4).subgroup("K_0")
+    expected = in_process_batch(TrainConfig(**TINY), agent, point, 3)
+    sampler = RaySampler(cfg, agent)
+    pid = ray_cluster.get([a.__ray_call__.remote(lambda self: os.getpid()) for a in sampler.actors])[1]  # both up
+    try:
+        os.kill(pid, signal.SIGSTOP)  # it takes its share but never answers
+        with caplog.at_level("WARNING", logger="sard.ray_backend"):
+            assert_same_batch(sampler.collect(point, seed=3), expected)
+        assert sampler.replaced == [1]
+        assert "rollout worker 1 sent no share within 20 s (TrainConfig.worker_timeout); killed it" in caplog.text
+    finally:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        sampler.close()
+
+
+def test_a_bad_or_absent_ray_address_is_a_clear_error(tmp_path: Path) -> None:
+    from sard.ray_backend import check_address
+
+    for bad in ("head node", "10.0.0.1", "ray://:6379", "host:99999"):
+        with pytest.raises(ValueError, match="TrainConfig.ray_address .*must be 'auto', '<host>:<port>'"):
+            check_address(bad)
+    with socket.socket() as s:  # a port with nothing listening: bound, never listened on
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+        with pytest.raises(ValueError, match=f"ray_address .*'127.0.0.1:{port}': no Ray cluster answers there"):
+            check_address(f"127.0.0.1:{port}")
+        done = subprocess.run([sys.executable, "-m", "sard.train", "--backend", "ray", "--ray-address",
+                               f"127.0.0.1:{port}", "--timesteps", "10", "--out", str(tmp_path / "run"),
+                               "--no-progress"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert f"error: TrainConfig.ray_address (--ray-address) '127.0.0.1:{port}': no Ray cluster answers" in done.stderr
 
 
 def test_a_ray_run_equals_the_local_run_and_survives_a_killed_actor(ray_cluster, tmp_path: Path, monkeypatch,
