@@ -37,3 +37,6 @@ import os
 
 # MuJoCo reads MUJOCO_GL once, at its first import: default to headless EGL unless the caller chose a backend.
 os.environ.setdefault("MUJOCO_GL", "egl")
+# OpenMP (torch's libgomp) reads OMP_WAIT_POLICY once, when torch is first imported: waiting threads sleep instead of
+# spinning, so an update's idle threads do not take cores from its working ones (sard.workers.learner_threads).
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")

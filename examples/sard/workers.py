@@ -65,12 +65,20 @@ _CLOSE_TIMEOUT = 30.0
 
 
 def learner_threads(cfg: TrainConfig) -> int:
-    """The learner's torch threads: ``cfg.threads``, or one per CPU core where it is 0.
+    """The learner's torch threads for the update: ``cfg.threads``, or where it is 0 one per core this process may
+    run on (``os.sched_getaffinity``: a ``taskset`` or a container's CPU set counts, not the machine's total).
 
-    >>> learner_threads(TrainConfig(threads=3)), learner_threads(TrainConfig(threads=0)) == (os.cpu_count() or 1)
+    Sampling and the update take turns: while the workers sample (one torch thread each) the learner waits, and
+    during the update the workers wait, so the update's threads and the workers' each have the cores to
+    themselves. Waiting OpenMP threads sleep rather than spin: ``sard`` sets ``OMP_WAIT_POLICY=PASSIVE`` when it is
+    imported before torch (``python -m sard.train`` and the other commands; a caller's own ``OMP_WAIT_POLICY``
+    wins, and worker processes inherit it). A spinning wait made a two-thread update on a loaded 2-core machine
+    cost four times the CPU time of one thread (issue 31).
+
+    >>> learner_threads(TrainConfig(threads=3)), learner_threads(TrainConfig(threads=0)) == len(os.sched_getaffinity(0))
     (3, True)
     """
-    return cfg.threads or os.cpu_count() or 1
+    return cfg.threads or len(os.sched_getaffinity(0)) or 1
 
 
 class BatchSampler(Protocol):
