@@ -54,6 +54,9 @@ from .robot_cache import ModelCache, RobotModel, compile_design
 __all__ = ["ModelSlot", "SkeletonModels", "skeleton_key", "writable", "write_design"]
 
 _EPS = 1e-14  # the compiler's mjEPS (user_util.h)
+#: The corners of an axis-aligned box in the compiler's order: corner ``v`` takes the maximum along axis ``k`` where
+#: bit ``k`` of ``v`` is set.
+_CORNERS = np.array([[v & 1, v & 2, v & 4] for v in range(8)], dtype=bool)
 
 
 def writable(config: BuildConfig) -> bool:
@@ -128,16 +131,21 @@ def _z2quat(v: np.ndarray) -> np.ndarray:
 
 def _rotate(vec: np.ndarray, quat: np.ndarray) -> np.ndarray:
     """``mjuu_rotVecQuat`` for ``vec`` ``(N, 8, 3)`` and one quaternion per row ``quat`` ``(N, 4)``."""
-    q = quat[:, None, :]
-    tmp = np.stack([q[..., 0] * vec[..., 0] + q[..., 2] * vec[..., 2] - q[..., 3] * vec[..., 1],
-                    q[..., 0] * vec[..., 1] + q[..., 3] * vec[..., 0] - q[..., 1] * vec[..., 2],
-                    q[..., 0] * vec[..., 2] + q[..., 1] * vec[..., 1] - q[..., 2] * vec[..., 0]], axis=-1)
-    res = np.stack([vec[..., 0] + 2 * (q[..., 2] * tmp[..., 2] - q[..., 3] * tmp[..., 1]),
-                    vec[..., 1] + 2 * (q[..., 3] * tmp[..., 0] - q[..., 1] * tmp[..., 2]),
-                    vec[..., 2] + 2 * (q[..., 1] * tmp[..., 1] - q[..., 2] * tmp[..., 0])], axis=-1)
+    w, x, y, z = (quat[:, k, None] for k in range(4))
+    v0, v1, v2 = vec[..., 0], vec[..., 1], vec[..., 2]
+    t0 = w * v0 + y * v2 - z * v1
+    t1 = w * v1 + z * v0 - x * v2
+    t2 = w * v2 + x * v1 - y * v0
+    res = np.empty_like(vec)
+    res[..., 0] = v0 + 2 * (y * t2 - z * t1)
+    res[..., 1] = v1 + 2 * (z * t0 - x * t2)
+    res[..., 2] = v2 + 2 * (x * t1 - y * t0)
     null = (quat[:, 0] == 1) & (quat[:, 1] == 0) & (quat[:, 2] == 0) & (quat[:, 3] == 0)
-    res[null] = vec[null]
-    res[np.all(vec == 0, axis=-1)] = 0.0
+    if null.any():
+        res[null] = vec[null]
+    zero = (v0 == 0) & (v1 == 0) & (v2 == 0)
+    if zero.any():
+        res[zero] = 0.0
     return res
 
 
@@ -153,8 +161,7 @@ def _bounding_boxes(r: np.ndarray, h: np.ndarray, quat: np.ndarray) -> np.ndarra
     """A single-capsule body's bounding volume ``(N, 6)`` (center, half sizes) in its inertial frame, which is the
     capsule's own (``mjCBoundingVolumeHierarchy::MakeBVH`` with one element)."""
     hi = np.stack([r, r, r + h], axis=1)
-    corners = np.array([[(v & 1), (v & 2) >> 1, (v & 4) >> 2] for v in range(8)], dtype=bool)
-    vert = np.where(corners[None], hi[:, None, :], -hi[:, None, :])  # aamm corners, the aabb centred at 0
+    vert = np.where(_CORNERS, hi[:, None, :], -hi[:, None, :])  # aamm corners, the aabb centred at 0
     box = _rotate(vert, quat) + 0.0  # + (geom pos - ipos), which is 0
     inverse = quat * np.array([1.0, -1.0, -1.0, -1.0])
     vert = _rotate(box, inverse)
@@ -178,25 +185,31 @@ def _capsule_inertia(density: float, r: np.ndarray, h: np.ndarray) -> tuple[np.n
     return mass, np.stack([side, side, axial], axis=1)
 
 
-def _dist(a: np.ndarray, b: np.ndarray) -> float:
-    """``mju_dist3``."""
-    d0, d1, d2 = float(a[0]) - float(b[0]), float(a[1]) - float(b[1]), float(a[2]) - float(b[2])
-    return math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+def _dist(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``mju_dist3`` row by row."""
+    d = a - b
+    return np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2])
+
+
+def _sequential_sum(values: np.ndarray) -> float:
+    """A sum in index order (as a C loop adds; ``np.sum`` adds pairwise)."""
+    return float(np.add.accumulate(values)[-1]) if len(values) else 0.0
 
 
 def _statistics(m: mujoco.MjModel, d: mujoco.MjData) -> None:
     """The model statistics the compiler computes after ``mj_setConst`` (``setStat`` of ``engine_setconst.c``:
     centre, extent, mean body size, mass and diagonal inertia at ``qpos0``), from ``d`` in the ``qpos0`` state;
-    ``mj_setConst`` of the Python bindings leaves ``m.stat`` as it was."""
-    rbound = np.zeros(m.ngeom)
-    positive = m.geom_rbound > 0
-    rbound[positive] = m.geom_rbound[positive]
-    for g in np.flatnonzero(~positive):
+    ``mj_setConst`` of the Python bindings leaves ``m.stat`` as it was. Maxima and minima are exact in any order;
+    the sums are taken in the C loops' order."""
+    rbound = m.geom_rbound.copy()
+    for g in np.flatnonzero(~(rbound > 0)):
         if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE:
             sx, sy = float(m.geom_size[g, 0]), float(m.geom_size[g, 1])
             rbound[g] = max(sx, sy) * 0.1 if (sx or sy) else 0.01
         elif m.geom_type[g] == mujoco.mjtGeom.mjGEOM_HFIELD:
             rbound[g] = float(np.max(m.hfield_size[m.geom_dataid[g]])) * 0.1
+        else:
+            rbound[g] = 0.0
     points = np.concatenate([d.xpos[1:], d.xipos[1:], d.xanchor, d.site_xpos])
     lo = np.minimum(np.min(points, axis=0, initial=1e10), np.min(d.geom_xpos - rbound[:, None], axis=0, initial=1e10))
     hi = np.maximum(np.max(points, axis=0, initial=-1e10),
@@ -205,29 +218,21 @@ def _statistics(m: mujoco.MjModel, d: mujoco.MjData) -> None:
     extent = float(m.stat.extent)
     if hi[0] > lo[0]:
         extent = max(1e-5, max(float(hi[0] - lo[0]), max(float(hi[1] - lo[1]), float(hi[2] - lo[2]))))
-    size = [0.0] * m.nbody
-    for j in range(m.njnt):
-        b = int(m.jnt_bodyid[j])
-        size[b] = max(size[b], _dist(d.xipos[b], d.xanchor[j]))
-        p = int(m.body_parentid[b])
-        size[p] = max(size[p], _dist(d.xipos[p], d.xanchor[j]))
+    size = np.zeros(m.nbody)
+    body = m.jnt_bodyid
+    np.maximum.at(size, body, _dist(d.xipos[body], d.xanchor))
+    parent = m.body_parentid[body]
+    np.maximum.at(size, parent, _dist(d.xipos[parent], d.xanchor))
     size[0] = 0.0
-    for b in range(1, m.nbody):
-        for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
-            if m.geom_rbound[g] > 0:
-                size[b] = max(size[b], float(m.geom_rbound[g]) + _dist(d.xipos[b], d.geom_xpos[g]))
+    geoms = np.flatnonzero((m.geom_rbound > 0) & (m.geom_bodyid > 0))
+    owner = m.geom_bodyid[geoms]
+    np.maximum.at(size, owner, m.geom_rbound[geoms] + _dist(d.xipos[owner], d.geom_xpos[geoms]))
     if m.nbody > 1:
-        meansize = mass = 0.0
-        for b in range(1, m.nbody):
-            meansize += max(size[b], 1e-5) / (m.nbody - 1)
-            mass += float(m.body_mass[b])
-        m.stat.meansize, m.stat.meanmass = meansize, mass / (m.nbody - 1)
+        m.stat.meansize = _sequential_sum(np.maximum(size[1:], 1e-5) / (m.nbody - 1))
+        m.stat.meanmass = _sequential_sum(m.body_mass[1:]) / (m.nbody - 1)
     m.stat.extent = max(extent, 2 * float(m.stat.meansize))
     if m.nv:
-        inertia = 0.0
-        for value in d.M[m.M_rowadr + m.M_rownnz - 1]:
-            inertia += float(value)
-        m.stat.meaninertia = inertia / m.nv
+        m.stat.meaninertia = _sequential_sum(d.M[m.M_rowadr + m.M_rownnz - 1]) / m.nv
 
 
 def write_design(model: mujoco.MjModel, data: mujoco.MjData, template: RobotModel, geo: LimbGeometry,
