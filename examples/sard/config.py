@@ -16,7 +16,11 @@ field (``TrainConfig.<field>``). Numbers are never bools (``gamma = true`` is re
 scalars are accepted and stored as Python numbers; ``symmetry = "fixed:<name>"`` is stored under the point's own
 name (``"fixed: K_0"`` becomes ``"fixed:K_0"``). The design space is bounded before anything is allocated: ``n <=
 64``, ``K <= 100``, ``max_depth`` and ``max_children <= 64``, and at most 1,024 nodes per design
-(:attr:`TrainConfig.max_nodes`; observations are padded to it).
+(:attr:`TrainConfig.max_nodes`; observations are padded to it). ``seed`` is at most ``2**63 - 1`` (torch's
+largest), the initial log standard deviations lie in ``[-20, 20]`` (their variances stay finite in float32), and
+``worker_timeout`` in ``(0, 1e6]`` seconds. Files (a ``design`` JSON, a TOML file) are read only if they are regular
+files of at most 16 MiB (a directory, a FIFO or ``/dev/zero`` is refused, naming the file), and every error of a
+TOML file names it.
 
 **Several n** (``docs/multi-n.md``): ``n = [3, 4, 5]`` (a tuple of distinct values; one value is stored as that
 int) makes one search over :class:`symdesign.MultiSymmetrySpace` (:meth:`TrainConfig.space`), each of whose points
@@ -46,11 +50,12 @@ from typing import Any
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
-from symdesign.search import CANDIDATES, ESTIMATORS
+from symdesign.search import CANDIDATES, ESTIMATORS, SPELLINGS
 from symdesign.validation import check_int, check_real
 
 from . import robots, tasks
 from .mjcf_import import ImportedRobot, import_ant
+from .rundir import read_bounded
 
 __all__ = ["RESUME_MAY_CHANGE", "TrainConfig", "config_differences", "load_toml", "save_toml"]
 
@@ -64,7 +69,12 @@ _MAX_WIDTH = 4096
 _MAX_WORKER_TIMEOUT = 1e6  # seconds (11.6 days); a timer cannot wait arbitrarily long
 _POSITIVE_FLOATS = ("lr_policy", "lr_value", "max_grad_norm")
 _UNIT_FLOATS = ("gamma", "gae_lambda", "epsilon")
-_REAL_FLOATS = ("control_log_std", "attribute_log_std")
+_LOG_STDS = ("control_log_std", "attribute_log_std")
+#: Bounds of the initial log standard deviations: exp(20)^2 (a variance) stays finite in float32.
+_LOG_STD_RANGE = (-20.0, 20.0)
+_MAX_SEED = 2**63 - 1  # torch.manual_seed's largest signed seed
+#: The largest design JSON (``design``) or configuration file read, in bytes.
+_MAX_FILE_BYTES = 1 << 24
 
 
 @dataclass(frozen=True)
@@ -95,7 +105,8 @@ class TrainConfig:
     candidates : str
         What the search chooses from (:data:`symdesign.search.CANDIDATES`): ``"neighbours"`` (the lattice
         neighbourhood, SARD), ``"subgroups"`` (every subgroup: the paper's unstructured ablation) or ``"points"``
-        (every point of the K-midpoint space).
+        (every point of the K-midpoint space). For both, ``"neighbors"`` is accepted and stored as
+        ``"neighbours"`` (:data:`symdesign.search.SPELLINGS`), so one method's runs compare alike.
     trend_window : int
         ``"trend"``: how many recent reports the trend's slope is fitted to (``>= 2``).
     evaluate_every, evaluation_episodes : int
@@ -216,12 +227,11 @@ class TrainConfig:
         if self.design == "ant":
             return import_ant()
         try:
-            with open(self.design) as f:
-                data = json.load(f)
+            data = json.loads(read_bounded(self.design, _MAX_FILE_BYTES, "design file"))
         except FileNotFoundError:
             raise ValueError(f"TrainConfig.design must be '', 'ant' or the path of a design JSON file; "
                              f"{self.design!r} does not exist") from None
-        except (OSError, ValueError, RecursionError) as exc:  # JSONDecodeError is a ValueError, so is a NUL byte
+        except (OSError, ValueError, RecursionError) as exc:  # not a regular file, too large, not JSON, a NUL byte
             raise ValueError(f"TrainConfig.design: cannot read {self.design!r} as JSON ({type(exc).__name__}: "
                              f"{str(exc)[:200]})") from None
         if isinstance(data, dict) and isinstance(data.get("design"), dict):
@@ -383,22 +393,26 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
     if cfg.task not in tasks.TASKS:
         raise ValueError(f"TrainConfig.task: unknown task {cfg.task!r}; the tasks are {sorted(tasks.TASKS)}")
     for name, choices in (("estimator", ESTIMATORS), ("candidates", CANDIDATES)):
-        if getattr(cfg, name) not in choices:
-            raise ValueError(f"TrainConfig.{name} must be one of {choices}, got {getattr(cfg, name)!r}")
+        value = SPELLINGS.get(getattr(cfg, name), getattr(cfg, name))  # "neighbors" is "neighbours", stored so
+        if value not in choices:
+            raise ValueError(f"TrainConfig.{name} must be one of {choices} ('neighbors' is accepted for "
+                             f"'neighbours'), got {getattr(cfg, name)!r}")
+        out[name] = value
     out["trend_window"] = check_int(cfg.trend_window, "TrainConfig.trend_window", low=2)
     if cfg.backend not in ("local", "ray"):
         raise ValueError(f"TrainConfig.backend must be 'local' or 'ray', got {cfg.backend!r}")
     out["threads"] = check_int(cfg.threads, "TrainConfig.threads (0: one per CPU core)", low=0)
     for name in _POSITIVE_INTS:
         out[name] = check_int(getattr(cfg, name), f"TrainConfig.{name}", low=1, high=_INT_HIGH.get(name))
-    out["seed"] = check_int(cfg.seed, "TrainConfig.seed", low=0)
+    out["seed"] = check_int(cfg.seed, "TrainConfig.seed", low=0, high=_MAX_SEED)
     out["n"] = _checked_n(cfg.n)
     for name in _POSITIVE_FLOATS:
         out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}", low=0.0, low_open=True)
     for name in _UNIT_FLOATS:
         out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}", low=0.0, high=1.0)
-    for name in _REAL_FLOATS:
-        out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}")
+    for name in _LOG_STDS:
+        out[name] = check_real(getattr(cfg, name), f"TrainConfig.{name}", low=_LOG_STD_RANGE[0],
+                               high=_LOG_STD_RANGE[1])
     out["worker_timeout"] = check_real(cfg.worker_timeout, "TrainConfig.worker_timeout (seconds)", low=0.0,
                                        high=_MAX_WORKER_TIMEOUT, low_open=True)
     out["clip"] = check_real(cfg.clip, "TrainConfig.clip", low=0.0, high=1.0, low_open=True, high_open=True)
@@ -456,17 +470,21 @@ def load_toml(path: str | os.PathLike) -> TrainConfig:
     >>> _ = p.write_text('preset = "paper"\\nepochs = 4\\n'); c = load_toml(p); c.batch_size, c.epochs
     (50000, 4)
     """
+    name = os.fspath(path)
     try:
-        with open(path, "rb") as f:
-            data = tomllib.load(f)
+        data = tomllib.loads(read_bounded(path, _MAX_FILE_BYTES, "config file").decode("utf-8"))
     except FileNotFoundError:
-        raise FileNotFoundError(f"config file {os.fspath(path)!r} does not exist") from None
+        raise FileNotFoundError(f"config file {name!r} does not exist") from None
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"config file {name!r} is not valid TOML: not UTF-8 text (byte {exc.start})") from None
     except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"config file {os.fspath(path)!r} is not valid TOML: {exc}") from None
+        raise ValueError(f"config file {name!r} is not valid TOML: {exc}") from None
     except RecursionError:
-        raise ValueError(f"config file {os.fspath(path)!r} is nested too deeply to read") from None
+        raise ValueError(f"config file {name!r} is nested too deeply to read") from None
+    except OSError as exc:  # read_bounded's ValueErrors (a directory, a FIFO, a device, too large) name the file
+        raise ValueError(f"config file {name!r} cannot be read ({type(exc).__name__}: {exc.strerror})") from None
     preset = data.pop("preset", "cpu")
     try:
         return TrainConfig.from_dict(data, preset=preset)
-    except TypeError as exc:  # a wrong type in a file is a bad value of the file
-        raise ValueError(f"config file {os.fspath(path)!r}: {exc}") from None
+    except (TypeError, ValueError) as exc:  # a wrong type in a file is a bad value of the file; both name it
+        raise ValueError(f"config file {name!r}: {exc}") from None

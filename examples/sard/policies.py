@@ -4,7 +4,7 @@ Every state, design or control, is one graph in a *dense* layout: ``P = max_node
 row ``i + 1`` the design's node ``i`` (breadth-first order, as in :mod:`sard.observations`), padding rows masked
 out (:class:`PolicyInput`). A node's input is its row of the task's ``"nodes"`` observation (17 columns; in the
 design stages only the static columns: depth, attributes, is-torso, :func:`sard.observations.static_node_features`),
-its slot direction ``(cos, sin)``, the ``"global"`` observation, the stage (one-hot over :class:`Stage`) and the
+its slot direction ``(cos, sin)``, the ``"global"`` observation, the stage (one-hot over :class:`EpisodeStage`) and the
 current symmetry point (:func:`symdesign.point_features`). :func:`design_states` and :func:`control_states` build these
 inputs, the only two places that do.
 
@@ -30,7 +30,7 @@ Examples
 --------
 >>> import torch, symdesign as sd
 >>> agent = Agent(node_dim=NODE_INPUT_DIM, global_dim=16, point_dim=3, max_nodes=4)
->>> states = design_states([sd.DesignGraph(2, 3, 3)], Stage.SKELETON, torch.zeros(3), max_nodes=4, global_dim=16)
+>>> states = design_states([sd.DesignGraph(2, 3, 3)], EpisodeStage.SKELETON, torch.zeros(3), max_nodes=4, global_dim=16)
 >>> agent.value(states).shape
 torch.Size([1])
 """
@@ -58,12 +58,17 @@ with warnings.catch_warnings():  # torch_geometric's import triggers torch.jit d
     warnings.simplefilter("ignore")
     from torch_geometric.nn import GraphConv
 
-__all__ = ["LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "Agent", "JointMLP", "PolicyInput", "Stage", "Tower", "adjacency",
-           "control_states", "design_states", "slot_directions", "squash_attributes"]
+__all__ = ["LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "Agent", "EpisodeStage", "JointMLP", "PolicyInput", "Tower",
+           "adjacency", "control_states", "design_states", "slot_directions", "squash_attributes"]
 
 
-class Stage(IntEnum):
-    """The three stages of an episode (the stage one-hot's index; the value of :attr:`PolicyInput.stage`)."""
+class EpisodeStage(IntEnum):
+    """The three stages of an episode (the stage one-hot's index; the value of :attr:`PolicyInput.stage`). Not to be
+    confused with the adapter's ``symdesign.adapters.transform2act`` stage records (designs, points, node map).
+
+    >>> [s.name for s in EpisodeStage]
+    ['SKELETON', 'ATTRIBUTE', 'CONTROL']
+    """
 
     SKELETON = 0
     ATTRIBUTE = 1
@@ -93,12 +98,13 @@ class PolicyInput:
     edges : Tensor int64 ``(B, 2, P - 1)``
         Parent and child rows of every limb, ``-1`` padding.
     stage : Tensor int64 ``(B,)``
-        A :class:`Stage` per graph.
+        A :class:`EpisodeStage` per graph.
     point : Tensor ``(B, point_dim)``
 
     Examples
     --------
-    >>> s = design_states([sd.DesignGraph(2, 3, 3)] * 3, Stage.ATTRIBUTE, torch.zeros(1), max_nodes=2, global_dim=4)
+    >>> s = design_states([sd.DesignGraph(2, 3, 3)] * 3, EpisodeStage.ATTRIBUTE, torch.zeros(1), max_nodes=2,
+    ...                   global_dim=4)
     >>> len(s), len(PolicyInput.cat([s, s[:1]])), s.limb_rows().sum().item()
     (3, 4, 6)
     """
@@ -143,12 +149,12 @@ def slot_directions(design: sd.DesignGraph) -> np.ndarray:
     return out
 
 
-def design_states(designs: Sequence[sd.DesignGraph], stage: Stage, point: torch.Tensor, max_nodes: int,
+def design_states(designs: Sequence[sd.DesignGraph], stage: EpisodeStage, point: torch.Tensor, max_nodes: int,
                   global_dim: int) -> PolicyInput:
     """The design-stage inputs of ``designs``: static node columns only, the global observation zero.
 
     >>> import torch, symdesign as sd
-    >>> s = design_states([sd.DesignGraph(2, 3, 3)], Stage.ATTRIBUTE, torch.zeros(1), max_nodes=3, global_dim=5)
+    >>> s = design_states([sd.DesignGraph(2, 3, 3)], EpisodeStage.ATTRIBUTE, torch.zeros(1), max_nodes=3, global_dim=5)
     >>> s.nodes.shape, s.mask.tolist(), s.edges.tolist()
     (torch.Size([1, 4, 19]), [[True, True, True, False]], [[[0, 0, -1], [1, 2, -1]]])
     """
@@ -185,7 +191,7 @@ def control_states(obs: dict[str, np.ndarray], slots: np.ndarray, point: torch.T
     B = nodes.shape[0]
     return PolicyInput(torch.from_numpy(nodes), torch.from_numpy(obs["global"]),
                        torch.from_numpy(obs["node_mask"].astype(bool)), torch.from_numpy(obs["edge_index"]),
-                       torch.full((B,), Stage.CONTROL, dtype=torch.int64), point.expand(B, -1).clone())
+                       torch.full((B,), EpisodeStage.CONTROL, dtype=torch.int64), point.expand(B, -1).clone())
 
 
 def squash_attributes(applied: torch.Tensor) -> torch.Tensor:
@@ -266,7 +272,7 @@ def adjacency(states: PolicyInput) -> torch.Tensor:
     which GraphConv aggregates fastest (about 1.6x faster than an edge-index list, forward and backward).
 
     >>> import symdesign as sd
-    >>> s = design_states([sd.DesignGraph(1, 3, 3)], Stage.SKELETON, torch.zeros(1), max_nodes=2, global_dim=1)
+    >>> s = design_states([sd.DesignGraph(1, 3, 3)], EpisodeStage.SKELETON, torch.zeros(1), max_nodes=2, global_dim=1)
     >>> adjacency(s).to_dense().tolist()
     [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
     """
@@ -297,7 +303,7 @@ class _DesignHeads:
         a = self.agent
         rows = states.limb_rows()
         stage = int(states.stage[0])
-        if stage == Stage.SKELETON:
+        if stage == EpisodeStage.SKELETON:
             h = a.skeleton_tower(a.inputs(states), adjacency(states))[rows]
             logits = a.skeleton_head(h)
             if skeleton_mask is not None:

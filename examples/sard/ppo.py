@@ -22,7 +22,7 @@ import torch
 import symdesign as sd
 
 from .config import TrainConfig
-from .policies import Agent, PolicyInput, Stage
+from .policies import Agent, EpisodeStage, PolicyInput
 from .sampler import RolloutBatch
 
 __all__ = ["UpdateStats", "gae", "make_optimiser", "minibatch_log_prob", "ppo_update", "rollout_values"]
@@ -108,12 +108,12 @@ def minibatch_log_prob(agent: Agent, rollout: RolloutBatch, index: torch.Tensor,
     """The current log-probability of the stored actions of transitions ``index`` (one forward per stage)."""
     states = rollout.states[index]
     out = torch.zeros(len(index))
-    for stage in (Stage.CONTROL, Stage.SKELETON, Stage.ATTRIBUTE):
+    for stage in (EpisodeStage.CONTROL, EpisodeStage.SKELETON, EpisodeStage.ATTRIBUTE):
         pos = torch.nonzero(states.stage == stage).squeeze(1)
         if len(pos) == 0:
             continue
         st = states[pos]
-        if stage == Stage.CONTROL:
+        if stage == EpisodeStage.CONTROL:
             dist = agent.control(st)
             out[pos] = (dist.log_prob(rollout.actions[index[pos]]) * st.mask[:, 1:]).sum(1)
             continue
@@ -121,7 +121,7 @@ def minibatch_log_prob(agent: Agent, rollout: RolloutBatch, index: torch.Tensor,
         designs = [rollout.designs[i] for i in ids]
         action = torch.cat([rollout.design_actions[i] for i in ids])
         batch = sd.DesignBatch(designs, rollout.point)
-        if stage == Stage.SKELETON:
+        if stage == EpisodeStage.SKELETON:
             mask = torch.from_numpy(np.concatenate(
                 [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))
             out[pos] = batch.sum_per_design(agent.design_distributions(st, batch, None, mask).skeleton.log_prob(action))

@@ -55,8 +55,8 @@ from .config import TrainConfig
 from .env import TaskConfig
 from .policies import (
     Agent,
+    EpisodeStage,
     PolicyInput,
-    Stage,
     control_states,
     design_states,
     slot_directions,
@@ -300,9 +300,9 @@ class Sampler:
         designs = [initial_design(sd.point_endpoints(point)[0].group.n) for _ in range(k)]
         pool = _DesignPool(size=k)
         for t in range(cfg.skeleton_steps + 1):
-            stage = Stage.SKELETON if t < cfg.skeleton_steps else Stage.ATTRIBUTE
+            stage = EpisodeStage.SKELETON if t < cfg.skeleton_steps else EpisodeStage.ATTRIBUTE
             st = design_states(designs, stage, point_vec, cfg.max_nodes, agent.global_dim)
-            if stage == Stage.SKELETON:
+            if stage == EpisodeStage.SKELETON:
                 mask = torch.from_numpy(np.concatenate(
                     [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))
                 dd = agent.design_distributions(st, designs, point, mask)

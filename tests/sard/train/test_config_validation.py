@@ -58,6 +58,17 @@ def test_numpy_scalars_are_accepted_as_python_numbers_and_names_canonical() -> N
     assert TrainConfig(symmetry="fixed:H_2,0") == TrainConfig(symmetry="fixed:H_{2,0}")
 
 
+def test_both_spellings_of_neighbours_name_one_rule() -> None:
+    """``"neighbors"`` (as in ``SymmetrySpace.neighbors``) is accepted for ``"neighbours"`` and stored canonically,
+    so the two spellings give one configuration, one method name and one saved file."""
+    from sard.methods import method_of
+
+    us, uk = TrainConfig(estimator="neighbors", candidates="neighbors"), TrainConfig(estimator="neighbours")
+    assert (us.estimator, us.candidates) == ("neighbours", "neighbours") and us == uk
+    assert method_of(us) == method_of(uk) == "sard"
+    assert TrainConfig.from_dict({"candidates": "neighbors"}).candidates == "neighbours"
+
+
 def test_the_huge_design_space_is_refused_before_anything_is_allocated() -> None:
     t0 = time.perf_counter()
     with pytest.raises(ValueError, match="max_depth = 12, max_children = 4"):

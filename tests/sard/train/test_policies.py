@@ -10,8 +10,8 @@ import symdesign as sd
 from sard.policies import (
     NODE_INPUT_DIM,
     Agent,
+    EpisodeStage,
     JointMLP,
-    Stage,
     adjacency,
     design_states,
     squash_attributes,
@@ -78,9 +78,9 @@ def test_padding_rows_do_not_change_real_outputs() -> None:
     D = initial_design(4)
     D = sd.apply_skeleton_actions(D, [1, 0, 0, 0])
     point = sd.point_features(G.trivial, dtype=torch.float32)
-    small = design_states([D], Stage.SKELETON, point, max_nodes=12, global_dim=16)
+    small = design_states([D], EpisodeStage.SKELETON, point, max_nodes=12, global_dim=16)
     other = initial_design(4)
-    both = design_states([D, sd.apply_skeleton_actions(other, [1, 1, 1, 1])], Stage.SKELETON, point, 12, 16)
+    both = design_states([D, sd.apply_skeleton_actions(other, [1, 1, 1, 1])], EpisodeStage.SKELETON, point, 12, 16)
     torch.testing.assert_close(agent.value(small), agent.value(both)[:1])
 
 
@@ -93,13 +93,13 @@ def test_design_heads_build_symmetric_in_range_designs(name: str) -> None:
     designs = [initial_design(4) for _ in range(6)]
     with torch.no_grad():
         for _ in range(3):
-            st = design_states(designs, Stage.SKELETON, vec, 12, 16)
+            st = design_states(designs, EpisodeStage.SKELETON, vec, 12, 16)
             mask = torch.from_numpy(np.concatenate([sd.skeleton_action_mask(D, 3, 1) for D in designs]))
             dd = agent.design_distributions(st, designs, point, mask)
             a = dd.skeleton.sample()
             assert bool(mask[torch.arange(len(a)), a].all())
             designs = [sd.apply_skeleton_actions(D, x, 3, 1) for D, x in zip(designs, dd.split(a))]
-        st = design_states(designs, Stage.ATTRIBUTE, vec, 12, 16)
+        st = design_states(designs, EpisodeStage.ATTRIBUTE, vec, 12, 16)
         dd = agent.design_distributions(st, designs, point)
         attrs = squash_attributes(dd.attributes.apply(dd.attributes.sample()))
     lower = sd.point_endpoints(point)[0]
@@ -113,7 +113,7 @@ def test_design_log_prob_counts_each_orbit_once() -> None:
     agent = make_agent()
     point = G.whole  # one orbit of root slots: one categorical term per design
     designs = [initial_design(4)]
-    st = design_states(designs, Stage.SKELETON, sd.point_features(point, dtype=torch.float32), 12, 16)
+    st = design_states(designs, EpisodeStage.SKELETON, sd.point_features(point, dtype=torch.float32), 12, 16)
     dd = agent.design_distributions(st, designs, point)
     a = dd.skeleton.sample()
     total = dd.batch.sum_per_design(dd.skeleton.log_prob(a))

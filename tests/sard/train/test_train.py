@@ -152,7 +152,7 @@ def test_a_failed_checkpoint_write_keeps_the_good_one(tmp_path: Path) -> None:
 def test_control_only_on_the_ant_keeps_its_design(tmp_path: Path) -> None:
     from sard import robots
     from sard.mjcf_import import import_ant
-    from sard.policies import Stage
+    from sard.policies import EpisodeStage
     from sard.sampler import Sampler
     from sard.train import make_agent
 
@@ -174,7 +174,7 @@ def test_control_only_on_the_ant_keeps_its_design(tmp_path: Path) -> None:
         rollout = sampler.collect(sd.Dihedral(4).trivial, seed=0)
     finally:
         sampler.close()
-    assert rollout.design_steps == 0 and bool((rollout.states.stage == Stage.CONTROL).all())
+    assert rollout.design_steps == 0 and bool((rollout.states.stage == EpisodeStage.CONTROL).all())
     assert rollout.episodes and all(D.to_dict() == ant.design.to_dict() for D in rollout.built)
     assert all(e.design.to_dict() == ant.design.to_dict() for e in rollout.episodes)
     # a design JSON (here the run's best_design.json) works the same way
