@@ -298,7 +298,8 @@ def write_design(model: mujoco.MjModel, data: mujoco.MjData, template: RobotMode
 
 class SkeletonModels:
     """A process's compiled templates, one per skeleton (and bounds, build config, arena), and its free (model,
-    data) pairs, at most ``max_free`` (the oldest dropped first).
+    data) pairs: at most ``max_free`` of them holding at most ``max_bytes`` of model and data buffers (the MjData
+    arena not counted: its pages are taken as a simulation touches them), the oldest dropped first.
 
     ``compiles`` counts the templates compiled, ``writes`` the designs written into a model; the designs of a
     configuration that is not :func:`writable` are compiled through :attr:`cache`.
@@ -309,14 +310,15 @@ class SkeletonModels:
     8
     """
 
-    def __init__(self, max_free: int = 64, max_templates: int = 4096) -> None:
-        for name, value in (("max_free", max_free), ("max_templates", max_templates)):
+    def __init__(self, max_free: int = 64, max_bytes: int = 256 * 2**20, max_templates: int = 4096) -> None:
+        for name, value in (("max_free", max_free), ("max_bytes", max_bytes), ("max_templates", max_templates)):
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:
                 raise ValueError(f"{name} must be an int >= 0, got {value!r}")
-        self.max_free, self.max_templates = max_free, max_templates
+        self.max_free, self.max_bytes, self.max_templates = max_free, max_bytes, max_templates
         self.compiles = self.writes = 0
         self._templates: OrderedDict[tuple, tuple[RobotModel, _Index]] = OrderedDict()
         self._free: OrderedDict[int, tuple[tuple, mujoco.MjModel, mujoco.MjData]] = OrderedDict()
+        self._free_bytes = 0
         self._fresh = ModelCache(maxsize=1)
         #: The compiled designs of the configurations that are not :func:`writable` (content-keyed).
         self.cache = ModelCache()
@@ -347,17 +349,23 @@ class SkeletonModels:
         for ident, (k, model, data) in reversed(self._free.items()):
             if k == key:
                 del self._free[ident]
+                self._free_bytes -= model.nbuffer + data.nbuffer
                 return model, data
         model = copy.copy(template.model)
         return model, mujoco.MjData(model)
 
     def give(self, key: tuple, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Hand a pair back for reuse (its holder keeps no reference to it)."""
-        if self.max_free == 0:
-            return
         self._free[id(model)] = (key, model, data)
-        while len(self._free) > self.max_free:
-            self._free.popitem(last=False)
+        self._free_bytes += model.nbuffer + data.nbuffer
+        while self._free and (len(self._free) > self.max_free or self._free_bytes > self.max_bytes):
+            _, old, old_data = self._free.popitem(last=False)[1]
+            self._free_bytes -= old.nbuffer + old_data.nbuffer
+
+    @property
+    def free(self) -> int:
+        """How many free pairs are held."""
+        return len(self._free)
 
 
 #: The process's templates and free pairs, shared by its environments.
@@ -382,7 +390,8 @@ class ModelSlot:
     def load(self, design: sd.DesignGraph, bounds: AttributeBounds | None = None, config: BuildConfig | None = None,
              arena: Arena | None = None) -> tuple[RobotModel, mujoco.MjData]:
         """The model of ``design`` in this slot and its ``MjData`` (to be reset by the caller); the previous
-        design's model is overwritten or handed back."""
+        design's model is overwritten or handed back. The same design (skeleton and attributes) as the slot holds
+        returns the slot's robot and data as they are."""
         bounds = AttributeBounds() if bounds is None else bounds
         config = BuildConfig() if config is None else config
         if not writable(config):
@@ -392,8 +401,11 @@ class ModelSlot:
                 model = copy.copy(robot.model)
                 self.robot, self.data = replace(robot, model=model), mujoco.MjData(model)
             return self.robot, self.data
-        geo = limb_geometry(design, bounds, config)
         key = (skeleton_key(design), bounds, config, arena)
+        content = (key, design.scalars.tobytes(), design.vectors.tobytes())
+        if self.robot is not None and content == self.robot.key:
+            return self.robot, self.data  # the same design again
+        geo = limb_geometry(design, bounds, config)
         template, index = self.models.template(key, design, bounds, config, arena)
         if key != self._key:
             self.release()
@@ -403,8 +415,7 @@ class ModelSlot:
             model = self.robot.model
         height = write_design(model, self.data, template, geo, config, index)
         self.models.writes += 1
-        self.robot = replace(template, model=model, geometry=geo, init_height=height,
-                             key=(key, design.scalars.tobytes(), design.vectors.tobytes()))
+        self.robot = replace(template, model=model, geometry=geo, init_height=height, key=content)
         return self.robot, self.data
 
     def release(self) -> None:

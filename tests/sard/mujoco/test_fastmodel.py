@@ -149,17 +149,30 @@ def test_the_ant_is_compiled_once() -> None:
     assert not writable(ant.config)
     slot = ModelSlot(SkeletonModels())
     robot, data = slot.load(ant.design, ant.bounds, ant.config)
-    assert slot.load(ant.design, ant.bounds, ant.config) == (robot, data)
+    again, same = slot.load(ant.design, ant.bounds, ant.config)
+    assert again is robot and same is data
 
 
-def test_free_pairs_are_bounded() -> None:
-    models = SkeletonModels(max_free=1)
+def test_free_pairs_are_bounded_and_reused() -> None:
     rng = np.random.default_rng(7)
-    slots = [ModelSlot(models) for _ in range(3)]
-    for slot in slots:
-        slot.load(random_design(rng, extra=int(rng.integers(5))))
+    designs = [random_design(rng, extra=k) for k in range(3)]
+    models = SkeletonModels(max_free=2)
+    slots = [ModelSlot(models) for _ in designs]
+    pairs = [slot.load(D) for slot, D in zip(slots, designs)]
     for slot in slots:
         slot.release()
-    assert len(models._free) == 1
+    assert models.free == 2  # the oldest dropped
+    robot, data = ModelSlot(models).load(with_attributes(designs[2], rng))
+    assert robot.model is pairs[2][0].model and data is pairs[2][1] and models.free == 1
+    one = pairs[0][0].model.nbuffer + pairs[0][1].nbuffer
+    small = SkeletonModels(max_bytes=one)
+    for D in designs[:2]:
+        slot = ModelSlot(small)
+        slot.load(D)
+        slot.release()
+    assert small.free <= 1
+    same = ModelSlot(models)
+    first, again = same.load(designs[0]), same.load(designs[0].copy())  # the same design: nothing written
+    assert first[0] is again[0] and first[1] is again[1]
     with pytest.raises(ValueError, match="max_free"):
         SkeletonModels(max_free=-1)
