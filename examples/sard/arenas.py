@@ -9,19 +9,30 @@ the ground, 0.5 m outside the floor's edge), a heightfield, a goal marker and a 
 ``(nrow, ncol)`` in metres (rows along y, columns along x) drawn per episode by :func:`variable_terrain` (hills,
 steps, rubble) or :func:`bowl_terrain` (the escape bowl) and written into the model by the env
 (:meth:`sard.env.SardEnv.set_heights`); :meth:`TaskArena.lookup` reads it at world points.
+
+The planar tasks' worlds (:mod:`sard.planar`, Transform2Act's published ones) live here too: :class:`FlatFloor` (the
+hopper's plane), :class:`GapTerrain` (the gap heightfield image, :data:`GAP_TERRAIN`) and :class:`Fluid` (the
+swimmer's medium, no floor); :class:`GeomContact` is a geom's contact parameters, shared by those floors and the
+planar robots' geoms (:class:`sard.robots.PlanarConfig`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
+from pathlib import Path
+from typing import Any, ClassVar, Protocol
 
 import mujoco
 import numpy as np
 
 __all__ = [
+    "GAP_TERRAIN",
     "Arena",
     "FlatArena",
+    "FlatFloor",
+    "Fluid",
+    "GapTerrain",
+    "GeomContact",
     "TaskArena",
     "VariableTerrainParams",
     "add_floor_plane",
@@ -287,3 +298,112 @@ def bowl_terrain(rng: np.random.Generator, arena: TaskArena, max_z: float = 1.3,
     shape = 0.5 - np.cos(2 * np.pi * rho) / 2
     b = cubic_upsample(rng.uniform(*bumps, (bump_grid, bump_grid)), (nrow, ncol))
     return np.clip(b * shape * max_z, 0.0, arena.max_height)
+
+
+@dataclass(frozen=True)
+class GeomContact:
+    """A geom's contact parameters (MuJoCo's ``condim``, ``solref``, ``solimp``, ``margin``); the defaults are
+    Transform2Act's ``<default><geom>`` of ``assets/mujoco_envs/hopper.xml`` and ``gap.xml``, whose floors set
+    ``condim = 3``.
+
+    Examples
+    --------
+    >>> s = mujoco.MjSpec(); g = s.worldbody.add_geom(); GeomContact(condim=3).apply(g); g.condim, g.margin
+    (3, 0.001)
+    """
+
+    condim: int = 1
+    solref: tuple[float, float] = (0.02, 1.0)
+    solimp: tuple[float, float, float] = (0.8, 0.8, 0.01)
+    margin: float = 0.001
+
+    def apply(self, geom: Any) -> None:
+        """Set these parameters on an ``MjsGeom``."""
+        geom.condim = self.condim
+        geom.solref = list(self.solref)
+        geom.solimp = [*self.solimp, 0.5, 2.0]
+        geom.margin = self.margin
+
+
+# ------------------------------------------------------------------ the planar tasks' worlds (:mod:`sard.planar`)
+
+#: Transform2Act's gap heightfield (``assets/mujoco_terrains/gap_terrain.png``, vendored unchanged).
+GAP_TERRAIN = Path(__file__).resolve().parent / "assets" / "gap_terrain.png"
+#: The published floors' contact: the default class's (:class:`GeomContact`) with ``condim = 3``.
+_FLOOR_CONTACT = GeomContact(condim=3)
+
+
+class _PlanarWorld:
+    """What :class:`sard.env.SardEnv` reads of an arena: no regenerated terrain, goal or box."""
+
+    terrain: ClassVar[bool] = False
+    goal: ClassVar[bool] = False
+    box_size: ClassVar[float] = 0.0
+
+
+@dataclass(frozen=True)
+class FlatFloor(_PlanarWorld):
+    """The published hopper's floor (``hopper.xml``): a plane of ``size`` metres at ``z = 0``.
+
+    Examples
+    --------
+    >>> s = mujoco.MjSpec(); FlatFloor().add_to(s); s.geom("floor").condim, float(s.geom("floor").size[0])
+    (3, 200.0)
+    """
+
+    size: float = 400.0
+
+    def add_to(self, spec: mujoco.MjSpec) -> None:
+        add_light_and_floor_material(spec)
+        add_floor_plane(spec, (self.size, self.size))
+        _FLOOR_CONTACT.apply(spec.geom("floor"))
+
+
+@dataclass(frozen=True)
+class GapTerrain(_PlanarWorld):
+    """The published gap terrain (``gap.xml``): the heightfield image ``file`` (``size`` its MuJoCo ``(x, y, z,
+    base)`` half-sizes) laid twice, centred on each x of ``centers`` at height ``z``. MuJoCo scales the image's red
+    channel to [0, 1]: platforms 2.23 m long at ``z + size[2] = 0.5`` m, ramps of one sample (0.13 m), gaps 0.78 m
+    at ``z = -1.5`` m, every 3.21 m; the robot starts on the platform over ``x in [-1.2, 0.8]``.
+
+    Examples
+    --------
+    >>> s = mujoco.MjSpec(); GapTerrain().add_to(s); m = s.compile(); int(m.hfield_ncol[0]), m.ngeom
+    (496, 2)
+    """
+
+    file: str = str(GAP_TERRAIN)
+    size: tuple[float, float, float, float] = (32.0, 32.0, 2.0, 0.1)
+    centers: tuple[float, ...] = (17.0, 49.0)
+    z: float = -1.5
+
+    def add_to(self, spec: mujoco.MjSpec) -> None:
+        add_light_and_floor_material(spec)
+        spec.add_hfield(name="gap", file=self.file, size=list(self.size))
+        for k, x in enumerate(self.centers):
+            geom = spec.worldbody.add_geom(name="floor" if k == 0 else f"floor_{k + 1}",
+                                           type=mujoco.mjtGeom.mjGEOM_HFIELD, hfieldname="gap", pos=[x, 0.0, self.z],
+                                           material="floor", contype=1, conaffinity=1)
+            _FLOOR_CONTACT.apply(geom)
+
+
+@dataclass(frozen=True)
+class Fluid(_PlanarWorld):
+    """The published swimmer's medium (``swimmer.xml``: ``density = 4000``, ``viscosity = 0.1``, MuJoCo's
+    inertia-box drag); no floor (the published one collides with nothing) and no gravity (the published
+    swimmer has no vertical freedom, :mod:`sard.planar`).
+
+    Examples
+    --------
+    >>> s = mujoco.MjSpec(); Fluid().add_to(s); m = s.compile(); m.opt.viscosity, m.opt.gravity.tolist()
+    (0.1, [0.0, 0.0, 0.0])
+    """
+
+    density: float = 4000.0
+    viscosity: float = 0.1
+
+    def add_to(self, spec: mujoco.MjSpec) -> None:
+        add_light_and_floor_material(spec)
+        spec.option.density = self.density
+        spec.option.viscosity = self.viscosity
+        spec.option.gravity = [0.0, 0.0, 0.0]

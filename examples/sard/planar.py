@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import Any, ClassVar
 
 import mujoco
@@ -30,102 +29,19 @@ import numpy as np
 
 import symdesign as sd
 
-from .arenas import add_floor_plane, add_light_and_floor_material
+from .arenas import FlatFloor, Fluid, GapTerrain, GeomContact
 from .env import SardEnv, TaskConfig
-from .robots import AttributeBounds, BuildConfig, GeomContact, PlanarConfig
+from .robots import AttributeBounds, BuildConfig, PlanarConfig
 
 __all__ = [
-    "GAP_TERRAIN",
-    "FlatFloor",
-    "Fluid",
     "GapCrosserEnv",
     "GapCrosserParams",
-    "GapTerrain",
     "Locomotion2DEnv",
     "Locomotion2DParams",
     "PlanarEnv",
     "SwimmerEnv",
+    "SwimmerParams",
 ]
-
-#: Transform2Act's gap heightfield (``assets/mujoco_terrains/gap_terrain.png``, vendored unchanged).
-GAP_TERRAIN = Path(__file__).resolve().parent / "assets" / "gap_terrain.png"
-#: The published floors' contact: the default class's (``sard.robots.GeomContact``) with ``condim = 3``.
-_FLOOR_CONTACT = GeomContact(condim=3)
-
-
-class _PlanarWorld:
-    """What :class:`sard.env.SardEnv` reads of an arena: no regenerated terrain, goal or box."""
-
-    terrain: ClassVar[bool] = False
-    goal: ClassVar[bool] = False
-    box_size: ClassVar[float] = 0.0
-
-
-@dataclass(frozen=True)
-class FlatFloor(_PlanarWorld):
-    """The published hopper's floor (``hopper.xml``): a plane of ``size`` metres at ``z = 0``.
-
-    Examples
-    --------
-    >>> s = mujoco.MjSpec(); FlatFloor().add_to(s); s.geom("floor").condim, float(s.geom("floor").size[0])
-    (3, 200.0)
-    """
-
-    size: float = 400.0
-
-    def add_to(self, spec: mujoco.MjSpec) -> None:
-        add_light_and_floor_material(spec)
-        add_floor_plane(spec, (self.size, self.size))
-        _FLOOR_CONTACT.apply(spec.geom("floor"))
-
-
-@dataclass(frozen=True)
-class GapTerrain(_PlanarWorld):
-    """The published gap terrain (``gap.xml``): the heightfield image ``file`` (``size`` its MuJoCo ``(x, y, z,
-    base)`` half-sizes) laid twice, centred on each x of ``centers`` at height ``z``. MuJoCo scales the image's red
-    channel to [0, 1]: platforms 2.23 m long at ``z + size[2] = 0.5`` m, ramps of one sample (0.13 m), gaps 0.78 m
-    at ``z = -1.5`` m, every 3.21 m; the robot starts on the platform over ``x in [-1.2, 0.8]``.
-
-    Examples
-    --------
-    >>> s = mujoco.MjSpec(); GapTerrain().add_to(s); m = s.compile(); int(m.hfield_ncol[0]), m.ngeom
-    (496, 2)
-    """
-
-    file: str = str(GAP_TERRAIN)
-    size: tuple[float, float, float, float] = (32.0, 32.0, 2.0, 0.1)
-    centers: tuple[float, ...] = (17.0, 49.0)
-    z: float = -1.5
-
-    def add_to(self, spec: mujoco.MjSpec) -> None:
-        add_light_and_floor_material(spec)
-        spec.add_hfield(name="gap", file=self.file, size=list(self.size))
-        for k, x in enumerate(self.centers):
-            geom = spec.worldbody.add_geom(name="floor" if k == 0 else f"floor_{k + 1}",
-                                           type=mujoco.mjtGeom.mjGEOM_HFIELD, hfieldname="gap", pos=[x, 0.0, self.z],
-                                           material="floor", contype=1, conaffinity=1)
-            _FLOOR_CONTACT.apply(geom)
-
-
-@dataclass(frozen=True)
-class Fluid(_PlanarWorld):
-    """The published swimmer's medium (``swimmer.xml``: ``density = 4000``, ``viscosity = 0.1``, MuJoCo's
-    inertia-box drag); no floor (the published one collides with nothing) and no gravity (module docstring).
-
-    Examples
-    --------
-    >>> s = mujoco.MjSpec(); Fluid().add_to(s); m = s.compile(); m.opt.viscosity, m.opt.gravity.tolist()
-    (0.1, [0.0, 0.0, 0.0])
-    """
-
-    density: float = 4000.0
-    viscosity: float = 0.1
-
-    def add_to(self, spec: mujoco.MjSpec) -> None:
-        add_light_and_floor_material(spec)
-        spec.option.density = self.density
-        spec.option.viscosity = self.viscosity
-        spec.option.gravity = [0.0, 0.0, 0.0]
 
 
 def _hopper_bounds() -> AttributeBounds:
@@ -231,7 +147,7 @@ class SwimmerEnv(PlanarEnv):
                         ``alive = 0``
     terminations        none (truncated after 1,000 steps)
     task observation    none
-    arena               fluid of density 4000 and viscosity 0.1, no floor, no gravity (:class:`Fluid`)
+    arena               fluid of density 4000 and viscosity 0.1, no floor, no gravity (:class:`sard.arenas.Fluid`)
     robot               root capsule 1 m long (radius 0.08) with the hinge at its top end, limbs +-100 degrees,
                         armature 0.1, no damping, density 1000, timestep 0.01 s (RK4); offsets +-1.5 m,
                         radius 0.06-0.20 m, ext_start 0-0.2 m, gear 20-300; no contacts
@@ -286,7 +202,7 @@ class Locomotion2DParams:
     ``max_height``      ``2.0``          the episode ends when the root height rises to this (m)
     ``max_angle_deg``   ``20.0``         the episode ends when ``|pitch|`` reaches this (degrees)
     ``forward_weight``  ``1.0``          the weight of the forward-velocity term
-    ``floor``           ``FlatFloor()``  the world (:class:`FlatFloor`)
+    ``floor``           ``FlatFloor()``  the world (:class:`sard.arenas.FlatFloor`)
     ==================  ===============  ===============================================================================
 
     Examples
@@ -312,7 +228,7 @@ class Locomotion2DEnv(PlanarEnv):
     terminations        root height ``z`` outside ``(0.7, 2.0)`` m or ``|pitch| >= 20`` degrees
                         (``info["healthy"]`` false)
     task observation    none
-    arena               a 400 m plane at ``z = 0`` (:class:`FlatFloor`)
+    arena               a 400 m plane at ``z = 0`` (:class:`sard.arenas.FlatFloor`)
     robot               root capsule 0.4 m (radius 0.05, hinge at its centre, 1.25 m up), limbs +-360 degrees,
                         damping and armature 1, friction 2.0 (root 0.9), density 1000, timestep 0.002 s (RK4),
                         soft contacts (solref 0.02 1, solimp 0.8 0.8 0.01); offsets +-0.5 m, radius 0.03-0.08 m,
@@ -366,7 +282,7 @@ class GapCrosserParams(Locomotion2DParams):
     ``max_height``      ``2.0``           the episode ends when the root height rises to this (m)
     ``max_angle_deg``   ``20.0``          the episode ends when ``|pitch|`` reaches this (degrees)
     ``forward_weight``  ``1.0``           the weight of the forward-velocity term
-    ``floor``           ``GapTerrain()``  the world (:class:`GapTerrain`)
+    ``floor``           ``GapTerrain()``  the world (:class:`sard.arenas.GapTerrain`)
     ``period``          ``3.2``           the gap period of the phase observation ``x / period - trunc(x / period)`` (m)
     ``lift``            ``0.05``          the published reset raises the robot by this step (m) until no geom touches
                                           the terrain
@@ -394,7 +310,7 @@ class GapCrosserEnv(Locomotion2DEnv):
     terminations        root height ``z`` outside ``(1.0, 2.0)`` m (0.5-1.5 m above the platforms) or
                         ``|pitch| >= 20`` degrees
     task observation    the published phase ``x / 3.2 - trunc(x / 3.2)`` (1)
-    arena               :class:`GapTerrain` (platforms at 0.5 m, 0.78 m gaps 2 m deep, period 3.21 m)
+    arena               :class:`sard.arenas.GapTerrain` (platforms at 0.5 m, 0.78 m gaps 2 m deep, period 3.21 m)
     robot               as Locomotion2D; at reset the robot is raised by 0.05 m until no geom touches the terrain
     ==================  ================================================================================
 

@@ -15,13 +15,12 @@ import numpy as np
 
 import symdesign as sd
 
-from .arenas import Arena, FlatArena
+from .arenas import Arena, FlatArena, GeomContact
 from .robot_bounds import SCALAR_NAMES, AttributeBounds
 
 __all__ = [
     "PLANAR_FRAME",
     "BuildConfig",
-    "GeomContact",
     "LimbGeometry",
     "MjcfSource",
     "PlanarConfig",
@@ -62,31 +61,6 @@ class MjcfSource:
 #: Planar mode's frame: ``PLANAR_FRAME @ (a1, a2, a3)`` is the world vector ``(x, y, z) = (a2, a3, -a1)`` of a
 #: vector in the group's coordinates (``a3``, the vertical of 3-D mode, becomes y; the builder drops it).
 PLANAR_FRAME = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]])
-
-
-@dataclass(frozen=True)
-class GeomContact:
-    """A geom's contact parameters (MuJoCo's ``condim``, ``solref``, ``solimp``, ``margin``); the defaults are
-    Transform2Act's ``<default><geom>`` of ``assets/mujoco_envs/hopper.xml`` and ``gap.xml``, whose floors set
-    ``condim = 3``.
-
-    Examples
-    --------
-    >>> s = mujoco.MjSpec(); g = s.worldbody.add_geom(); GeomContact(condim=3).apply(g); g.condim, g.margin
-    (3, 0.001)
-    """
-
-    condim: int = 1
-    solref: tuple[float, float] = (0.02, 1.0)
-    solimp: tuple[float, float, float] = (0.8, 0.8, 0.01)
-    margin: float = 0.001
-
-    def apply(self, geom: Any) -> None:
-        """Set these parameters on an ``MjsGeom``."""
-        geom.condim = self.condim
-        geom.solref = list(self.solref)
-        geom.solimp = [*self.solimp, 0.5, 2.0]
-        geom.margin = self.margin
 
 
 @dataclass(frozen=True)

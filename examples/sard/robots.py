@@ -77,11 +77,11 @@ attributes' physical ranges), :mod:`sard.robot_builder` (the build settings, the
 
 from __future__ import annotations
 
+from .arenas import GeomContact
 from .robot_bounds import SCALAR_NAMES, AttributeBounds
 from .robot_builder import (
     PLANAR_FRAME,
     BuildConfig,
-    GeomContact,
     LimbGeometry,
     MjcfSource,
     PlanarConfig,

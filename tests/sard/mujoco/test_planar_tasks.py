@@ -16,7 +16,7 @@ import symdesign as sd
 mujoco = pytest.importorskip("mujoco")
 pytest.importorskip("gymnasium")
 
-from sard import planar, robots, tasks  # noqa: E402
+from sard import arenas, robots, tasks  # noqa: E402
 from sard.experiments import Grid, run_grid  # noqa: E402
 from sard.report import write_report  # noqa: E402
 
@@ -53,7 +53,7 @@ HOPPER_FLOOR = '<geom conaffinity="1" condim="3" name="floor" size="200 200 .125
 # gap.xml: the same robot over two copies of the heightfield
 GAP_FLOOR = ('<geom name="floor1" pos="17 0 -1.5" type="hfield" conaffinity="1" condim="3" hfield="floor"/>'
              '<geom name="floor2" pos="49 0 -1.5" type="hfield" conaffinity="1" condim="3" hfield="floor"/>')
-GAP_ASSET = f'<asset><hfield name="floor" size="32 32 2 0.1" file="{planar.GAP_TERRAIN}"/></asset>'
+GAP_ASSET = f'<asset><hfield name="floor" size="32 32 2 0.1" file="{arenas.GAP_TERRAIN}"/></asset>'
 # swimmer.xml: collision="predefined" without pairs (no contacts) here contype = conaffinity = 0, no floor
 T2A_SWIMMER = """<mujoco model="swimmer">
   <compiler angle="degree" inertiafromgeom="true"/>
@@ -244,7 +244,7 @@ def _deviation(D: sd.DesignGraph, H: sd.Subgroup, controls: np.ndarray) -> float
     """Max over steps, limbs and ``g`` in ``H`` of ``|x(alpha_g v) - Q(g) x(v)|`` (world, about the root's start),
     swimming in the Swimmer's fluid (drag, no gravity, no contacts)."""
     cfg = tasks.task_config("Swimmer", D.n)
-    robot = robots.compile_design(D, cfg.bounds, cfg.build, planar.Fluid(), cache=robots.ModelCache())
+    robot = robots.compile_design(D, cfg.bounds, cfg.build, arenas.Fluid(), cache=robots.ModelCache())
     m = robot.model
     d = mujoco.MjData(m)
     index = {a: i for i, a in enumerate(D.nodes)}
