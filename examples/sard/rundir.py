@@ -15,12 +15,22 @@ so; delete ``run.lock`` by hand once that run is known to be gone. A run that en
 the lock removes any left by a killed writer when it opens the directory and when it closes it.
 
 **Checkpoints** (:func:`save_checkpoint`, :func:`load_checkpoint`): a magic line, a JSON header line with the
-SHA-256 and size of the payload and the SHA-256 of the run's configuration, then the payload (``torch.save`` of the
-state, read back with ``weights_only=True``). Every load verifies the checksum, the size, the configuration's hash
-and the format: a flipped bit anywhere in the file is a :class:`CorruptCheckpointError` naming the file. Each save
-is atomic (written to a temporary file, read back and verified, then renamed over ``checkpoint.pt``) and first
-renames the current ``checkpoint.pt``, if it verifies, to ``checkpoint.prev``; :meth:`RunDir.load_checkpoint` falls
-back to ``checkpoint.prev`` (one iteration older, with a warning) when ``checkpoint.pt`` is missing or corrupt.
+SHA-256 and size of the payload, the SHA-256 of the run's configuration and the run's id, then the payload
+(``torch.save`` of the state, read back with ``weights_only=True``). Every load verifies the checksum, the size, the
+configuration's hash, the run id and the format: a flipped bit anywhere in the file is a
+:class:`CorruptCheckpointError` naming the file. A load reads only a regular file (a directory, a FIFO or a device
+such as ``/dev/zero``, also behind a symlink, is refused without reading it) of at most
+:data:`MAX_CHECKPOINT_BYTES`, and a header line of at most 4,096 bytes. Each save is atomic (written to a temporary
+file, read back and verified, then renamed over ``checkpoint.pt``) and first renames the current ``checkpoint.pt``,
+if it verifies, to ``checkpoint.prev`` (a directory in its place is moved aside, with a warning);
+:meth:`RunDir.load_checkpoint` falls back to ``checkpoint.prev`` (one iteration older, with a warning) when
+``checkpoint.pt`` is missing, corrupt or not a file.
+
+**A checkpoint names its run.** A new run gets a random id (:meth:`RunDir.new_run`), recorded in ``run.json`` and in
+the header and state of every checkpoint it writes. A checkpoint whose id is not the directory's (one copied from
+another run) is a :class:`ForeignCheckpointError`, never resumed from, even as the fallback. A copy of a whole run
+directory is the same run (its ``run.json`` travels with it). A run directory from before run ids (no ``run.json``)
+adopts its checkpoint's id, or a new one.
 
 **Metrics** (``metrics.jsonl``, one JSON object per iteration): :meth:`RunDir.append_metrics` appends a line with
 one write, fsyncs it before the checkpoint of the same iteration is written, and truncates a partial line away if
@@ -55,8 +65,11 @@ import hashlib
 import io
 import json
 import os
+import re
 import socket
+import stat
 import time
+import uuid
 import warnings
 from pathlib import Path
 from types import TracebackType
@@ -64,15 +77,20 @@ from typing import Any
 
 from symdesign.io import write_bytes_atomic, write_text_atomic
 
-__all__ = ["CHECKPOINT_FORMAT", "CorruptCheckpointError", "CorruptMetricsError", "DiskFullError", "RunDir",
-           "RunDirWarning", "RunLockedError", "config_hash", "latest_checkpoint", "load_checkpoint", "read_metrics",
-           "save_checkpoint"]
+__all__ = ["CHECKPOINT_FORMAT", "MAX_CHECKPOINT_BYTES", "CorruptCheckpointError", "CorruptMetricsError",
+           "DiskFullError", "ForeignCheckpointError", "RunDir", "RunDirWarning", "RunLockedError", "config_hash",
+           "latest_checkpoint", "load_checkpoint", "read_bounded", "read_metrics", "run_id", "save_checkpoint"]
 
 #: The ``format`` entry of a training checkpoint's state.
 CHECKPOINT_FORMAT = "sard.train/1"
 _MAGIC = b"SARD-CHECKPOINT 1\n"
-_LOCK, _CHECKPOINT, _PREVIOUS, _METRICS = "run.lock", "checkpoint.pt", "checkpoint.prev", "metrics.jsonl"
+_LOCK, _CHECKPOINT, _PREVIOUS, _METRICS, _RUN = "run.lock", "checkpoint.pt", "checkpoint.prev", "metrics.jsonl", \
+    "run.json"
 _FULL = (errno.ENOSPC, errno.EDQUOT)
+#: The largest checkpoint file read (bytes); a paper-preset run's checkpoint is a few MB.
+MAX_CHECKPOINT_BYTES = 1 << 31
+_MAX_HEADER = 4096
+_RUN_ID = re.compile(r"[0-9a-f]{32}")
 
 
 class RunLockedError(FileExistsError):
@@ -86,6 +104,10 @@ class CorruptCheckpointError(ValueError):
 class CorruptMetricsError(ValueError):
     """``metrics.jsonl`` holds an unreadable line before its last one, or iterations that do not match the
     checkpoint (the message names the file and the line)."""
+
+
+class ForeignCheckpointError(ValueError):
+    """A checkpoint whose run id is not its run directory's: copied from another run (the message names both)."""
 
 
 class DiskFullError(OSError):
@@ -109,10 +131,60 @@ def config_hash(config: dict[str, Any]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+_KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+          (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+
+
+def read_bounded(path: str | os.PathLike, limit: int, what: str = "file") -> bytes:
+    """The bytes of the regular file at ``path`` (a symlink is followed), of at most ``limit`` bytes, read without
+    blocking on or draining anything that is not a regular file.
+
+    Raises
+    ------
+    FileNotFoundError
+        If nothing is at ``path``.
+    ValueError
+        Naming ``what`` and the file, if it is a directory, a FIFO, a device or a socket, or holds more than
+        ``limit`` bytes.
+    OSError
+        If it cannot be opened or read otherwise (e.g. a ``PermissionError``).
+
+    Examples
+    --------
+    >>> read_bounded("/dev/zero", 100, "design file")
+    Traceback (most recent call last):
+    ...
+    ValueError: design file '/dev/zero' is not a regular file but a character device
+    """
+    name = os.fspath(path)
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)  # O_NONBLOCK: a FIFO does not block the open
+    except OSError as exc:
+        if exc.errno == errno.ENXIO:  # a socket
+            raise ValueError(f"{what} {name!r} is not a regular file but a socket") from None
+        raise
+    try:
+        mode = os.fstat(fd).st_mode
+        if not stat.S_ISREG(mode):
+            kind = next((k for test, k in _KINDS if test(mode)), "not a file")
+            raise ValueError(f"{what} {name!r} is not a regular file but {kind}")
+        chunks, size = [], 0
+        while chunk := os.read(fd, min(1 << 24, limit + 1 - size)):
+            chunks.append(chunk)
+            size += len(chunk)
+            if size > limit:
+                raise ValueError(f"{what} {name!r} is larger than {limit} bytes")
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
+
+
 def save_checkpoint(path: str | os.PathLike, state: dict[str, Any]) -> None:
-    """Write ``state`` (a dict; its ``"config"`` dict, if any, is hashed into the header) to ``path`` atomically,
-    with a checksum, and verify the written file before it replaces ``path`` (a failed or corrupt write never
-    replaces a good checkpoint). A current ``path`` that verifies becomes ``checkpoint.prev`` beside it.
+    """Write ``state`` (a dict; its ``"config"`` dict, if any, is hashed into the header, its ``"run_id"``, if any,
+    copied there) to ``path`` atomically, with a checksum, and verify the written file before it replaces ``path`` (a
+    failed or corrupt write never replaces a good checkpoint). A current ``path`` that verifies becomes
+    ``checkpoint.prev`` beside it; a directory at ``path`` is moved aside to ``checkpoint.pt.moved-<ns>`` with a
+    :class:`RunDirWarning`.
 
     Examples
     --------
@@ -129,7 +201,8 @@ def save_checkpoint(path: str | os.PathLike, state: dict[str, Any]) -> None:
     payload = buffer.getvalue()
     config = state.get("config")
     header = {"sha256": hashlib.sha256(payload).hexdigest(), "bytes": len(payload),
-              "config_sha256": config_hash(config) if isinstance(config, dict) else None}
+              "config_sha256": config_hash(config) if isinstance(config, dict) else None,
+              "run_id": state.get("run_id")}
     path = Path(path)
 
     def verify_then_keep_previous(tmp: Path) -> None:
@@ -141,7 +214,13 @@ def save_checkpoint(path: str | os.PathLike, state: dict[str, Any]) -> None:
 
 def _keep_previous(path: Path) -> None:
     """Rename ``path`` to ``checkpoint.prev`` beside it if it is a good checkpoint (a bad one is left to be
-    replaced, so the previous good one stays)."""
+    replaced, so the previous good one stays; a directory, which no file can replace, is moved aside)."""
+    if path.is_dir() and not path.is_symlink():
+        aside = path.with_name(f"{path.name}.moved-{time.time_ns()}")
+        os.replace(path, aside)
+        warnings.warn(f"{os.fspath(path)!r} was a directory, not a checkpoint; moved it to {os.fspath(aside)!r}",
+                      RunDirWarning, stacklevel=4)
+        return
     try:
         load_checkpoint(path)
     except (FileNotFoundError, CorruptCheckpointError):
@@ -157,7 +236,9 @@ def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
     FileNotFoundError
         If there is no file at ``path``.
     CorruptCheckpointError
-        (a ``ValueError``) naming the file, if its checksum, size, configuration hash or format is wrong.
+        (a ``ValueError``) naming the file, if its checksum, size, configuration hash, run id or format is wrong, or
+        it is not a regular file (a directory, a FIFO, a device), is larger than :data:`MAX_CHECKPOINT_BYTES` or
+        cannot be read.
 
     Examples
     --------
@@ -171,22 +252,30 @@ def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
     import torch
 
     name = os.fspath(path)
-    try:
-        data = Path(path).read_bytes()
-    except FileNotFoundError:
-        raise FileNotFoundError(f"no checkpoint at {name!r}: nothing to resume") from None
 
     def corrupt(why: str) -> CorruptCheckpointError:
         return CorruptCheckpointError(f"checkpoint {name!r} is corrupt or not a checkpoint: {why}")
+
+    try:
+        data = read_bounded(path, MAX_CHECKPOINT_BYTES, "checkpoint")
+    except FileNotFoundError:
+        raise FileNotFoundError(f"no checkpoint at {name!r}: nothing to resume") from None
+    except ValueError as exc:
+        raise corrupt(str(exc)) from None
+    except OSError as exc:
+        raise corrupt(f"it cannot be read ({type(exc).__name__}: {exc.strerror or exc})") from None
 
     if not data.startswith(_MAGIC):
         raise corrupt(f"it does not start with {_MAGIC.decode().strip()!r} (a torn file, or one written by an "
                       f"older version without a checksum)")
     line, _, payload = data[len(_MAGIC):].partition(b"\n")
+    if len(line) > _MAX_HEADER:
+        raise corrupt(f"its header line is longer than {_MAX_HEADER} bytes")
     try:
         header = json.loads(line)
         digest, size, config_digest = header["sha256"], header["bytes"], header["config_sha256"]
-    except (ValueError, TypeError, KeyError):
+        run_id = header.get("run_id")
+    except (ValueError, TypeError, KeyError, AttributeError, RecursionError):
         raise corrupt("its header line is unreadable") from None
     if size != len(payload) or digest != hashlib.sha256(payload).hexdigest():
         raise corrupt(f"its checksum does not match its content ({len(payload)} bytes, {size} recorded): a flipped "
@@ -200,18 +289,65 @@ def load_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
     config = state.get("config")
     if config_digest != (config_hash(config) if isinstance(config, dict) else None):
         raise corrupt("its configuration does not match the configuration hash in its header")
+    if run_id != state.get("run_id"):
+        raise corrupt("its run id does not match the run id in its header")
     return state
+
+
+def run_id(folder: str | os.PathLike) -> str | None:
+    """The run id recorded in a run directory's ``run.json`` (:meth:`RunDir.new_run`), ``None`` if it has none (a
+    run from before run ids).
+
+    Raises
+    ------
+    ValueError
+        Naming the file, if ``run.json`` is not a small regular file holding ``{"run_id": <32 hex digits>}``.
+
+    Examples
+    --------
+    >>> import tempfile; run_id(tempfile.mkdtemp()) is None
+    True
+    """
+    path = Path(folder) / _RUN
+    try:
+        data = read_bounded(path, 4096, "run file")
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        raise ValueError(f"run file {os.fspath(path)!r} cannot be read ({type(exc).__name__}: {exc.strerror})") \
+            from None
+    try:
+        value = json.loads(data)["run_id"]
+    except (ValueError, TypeError, KeyError, RecursionError):
+        value = None
+    if not isinstance(value, str) or not _RUN_ID.fullmatch(value):
+        raise ValueError(f"run file {os.fspath(path)!r} is not a run record (a JSON object with a 'run_id' of 32 hex "
+                         f"digits)")
+    return value
+
+
+def _check_run(folder: Path, own: str | None, state: dict[str, Any], name: str) -> None:
+    """Refuse a checkpoint of another run than the directory's (``own``: its ``run.json`` id, ``None``: no record)."""
+    theirs = state.get("run_id")
+    if own is not None and theirs != own:
+        raise ForeignCheckpointError(
+            f"checkpoint {os.fspath(folder / name)!r} belongs to {'run ' + repr(theirs) if theirs else 'no run'}, not "
+            f"to the run of {os.fspath(folder)!r} (run {own!r}, {_RUN}): it was copied from another run; it is not "
+            f"resumed from. Restore this run's own checkpoint, or start a new run in another directory")
 
 
 def latest_checkpoint(folder: str | os.PathLike) -> tuple[dict[str, Any], Exception | None]:
     """The newest good checkpoint of a run directory and why ``checkpoint.pt`` was passed over (``None`` if it was
-    not): ``checkpoint.prev`` when ``checkpoint.pt`` is missing or corrupt and ``checkpoint.prev`` verifies.
+    not): ``checkpoint.prev`` when ``checkpoint.pt`` is missing, corrupt or not a file and ``checkpoint.prev``
+    verifies. Either must belong to the directory's run (:func:`run_id`).
 
     Raises
     ------
     FileNotFoundError, CorruptCheckpointError
         The error of ``checkpoint.pt`` if there is no ``checkpoint.prev``; a :class:`CorruptCheckpointError`
         naming both files if neither verifies.
+    ForeignCheckpointError
+        If the checkpoint to resume from names another run than the directory's ``run.json``.
 
     Examples
     --------
@@ -223,15 +359,18 @@ def latest_checkpoint(folder: str | os.PathLike) -> tuple[dict[str, Any], Except
     (1, 'CorruptCheckpointError')
     """
     folder = Path(folder)
+    own = run_id(folder)
     try:
-        return load_checkpoint(folder / _CHECKPOINT), None
+        state, problem, name = load_checkpoint(folder / _CHECKPOINT), None, _CHECKPOINT
     except (FileNotFoundError, CorruptCheckpointError) as exc:
         if not (folder / _PREVIOUS).exists():
             raise
         try:
-            return load_checkpoint(folder / _PREVIOUS), exc
+            state, problem, name = load_checkpoint(folder / _PREVIOUS), exc, _PREVIOUS
         except CorruptCheckpointError as second:
             raise CorruptCheckpointError(f"{exc}; and {second}") from None
+    _check_run(folder, own, state, name)
+    return state, problem
 
 
 def read_metrics(path: str | os.PathLike) -> list[dict[str, Any]]:
@@ -318,12 +457,16 @@ class RunDir:
         The directory.
     iteration : int or None
         The iteration of the last checkpoint saved or loaded through this object.
+    run_id : str or None
+        The run's id (module docstring), once :meth:`new_run`, :meth:`load_checkpoint` or :meth:`save_checkpoint`
+        has set it.
     """
 
     def __init__(self, path: Path, fd: int) -> None:
         self.path = path
         self._fd: int | None = fd
         self.iteration: int | None = None
+        self.run_id: str | None = None
 
     @classmethod
     def open(cls, path: str | os.PathLike, *, create: bool = True) -> RunDir:
@@ -347,17 +490,32 @@ class RunDir:
         >>> first.close(); RunDir.open(folder).close()
         """
         path = Path(path)
-        if create:
-            path.mkdir(parents=True, exist_ok=True)
-        elif not path.is_dir():
-            raise FileNotFoundError(f"no checkpoint at {os.fspath(path / _CHECKPOINT)!r} (no such run directory): "
-                                    f"nothing to resume")
-        fd = os.open(path / _LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+        lock = path / _LOCK
+        created = False
         try:
-            _take_lock(fd, path)
-        except BaseException:
-            os.close(fd)
-            raise
+            if create:
+                path.mkdir(parents=True, exist_ok=True)
+            elif not path.is_dir():
+                raise FileNotFoundError(f"no checkpoint at {os.fspath(path / _CHECKPOINT)!r} (no such run directory): "
+                                        f"nothing to resume")
+            try:
+                fd = os.open(lock, os.O_RDWR | os.O_CREAT | os.O_EXCL, 0o644)
+                created = True
+            except FileExistsError:
+                fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                _take_lock(fd, path)
+            except BaseException as exc:
+                if created and isinstance(exc, OSError) and exc.errno in _FULL:  # held by us: no empty run.lock stays
+                    lock.unlink(missing_ok=True)
+                os.close(fd)
+                raise
+        except OSError as exc:
+            if exc.errno not in _FULL:
+                raise
+            raise DiskFullError(exc.errno, f"no space left on the device of run directory {os.fspath(path)!r} "
+                                f"(taking its lock {os.fspath(lock)!r}); nothing was written: free some space, then "
+                                f"start the run again") from exc
         run = cls(path, fd)
         run._remove_temporaries()
         return run
@@ -399,19 +557,40 @@ class RunDir:
         """Whether the directory holds a run (``checkpoint.pt`` or ``checkpoint.prev``)."""
         return self.checkpoint_path.exists() or (self.path / _PREVIOUS).exists()
 
+    def new_run(self) -> str:
+        """Give the directory a new run: a fresh random id, written to ``run.json`` (replacing any earlier one, e.g.
+        of a start that wrote no checkpoint); returns it."""
+        self._record_run(uuid.uuid4().hex)
+        return self.run_id
+
+    def _record_run(self, value: str) -> None:
+        write_text_atomic(self.path / _RUN, json.dumps({"run_id": value}) + "\n")
+        self.run_id = value
+
     def save_checkpoint(self, state: dict[str, Any]) -> None:
-        """:func:`save_checkpoint` to ``checkpoint.pt`` (the previous one kept as ``checkpoint.prev``)."""
-        save_checkpoint(self.checkpoint_path, state)
+        """:func:`save_checkpoint` to ``checkpoint.pt`` (the previous one kept as ``checkpoint.prev``), the state
+        stamped with the run's id (``run.json``'s; a directory without one gets a new one)."""
+        if self.run_id is None:
+            known = run_id(self.path)
+            self._record_run(known or uuid.uuid4().hex)
+        save_checkpoint(self.checkpoint_path, {**state, "run_id": self.run_id})
         self.iteration = state.get("iteration")
 
     def load_checkpoint(self) -> dict[str, Any]:
-        """The run's checkpoint (:func:`latest_checkpoint`); a :class:`RunDirWarning` when it is
-        ``checkpoint.prev``."""
+        """The run's checkpoint (:func:`latest_checkpoint`: of this run only); a :class:`RunDirWarning` when it is
+        ``checkpoint.prev``. A directory without ``run.json`` (from before run ids) records the checkpoint's id,
+        or a new one."""
         state, problem = latest_checkpoint(self.path)
         if problem is not None:
             warnings.warn(f"{problem}; resuming from the previous checkpoint {os.fspath(self.path / _PREVIOUS)!r} "
                           f"(iteration {state.get('iteration')})", RunDirWarning, stacklevel=2)
         self.iteration = state.get("iteration")
+        own = run_id(self.path)
+        if own is None:
+            theirs = state.get("run_id")
+            self._record_run(theirs if isinstance(theirs, str) and _RUN_ID.fullmatch(theirs) else uuid.uuid4().hex)
+        else:
+            self.run_id = own
         return state
 
     def reset_metrics(self) -> None:
@@ -479,5 +658,10 @@ def _take_lock(fd: int, path: Path) -> None:
                       f"({alive})", RunDirWarning, stacklevel=3)
     record = json.dumps({"pid": os.getpid(), "host": host, "since": time.time()}).encode()
     os.ftruncate(fd, 0)
-    os.pwrite(fd, record, 0)
+    written = 0
+    while written < len(record):  # a short write (a filling disk) is continued, and then raises ENOSPC
+        n = os.pwrite(fd, record[written:], written)
+        if n <= 0:
+            raise OSError(errno.ENOSPC, "No space left on device (the lock record could not be written)")
+        written += n
     os.fsync(fd)

@@ -25,7 +25,8 @@ evaluations.
 replaced during it (``workers_replaced``, :mod:`sard.workers`).
 
 **A run directory** (``--out``, :mod:`sard.rundir`) has one writer, which holds its lock file ``run.lock`` for the
-run's life (a second run on it fails at once, naming the holder). It holds ``config.toml``, ``metrics.jsonl`` (one
+run's life (a second run on it fails at once, naming the holder). It holds ``run.json`` (the run's id, which every
+checkpoint names: a checkpoint copied from another run is refused), ``config.toml``, ``metrics.jsonl`` (one
 JSON object per iteration, appended and fsynced before the iteration's checkpoint; read tolerantly on resume),
 ``checkpoint.pt`` (checksummed, verified on every load, replaced atomically) and ``checkpoint.prev`` (the one
 before, which a resume falls back to if ``checkpoint.pt`` is corrupt), ``best_design.json`` and
@@ -85,7 +86,7 @@ from .sampler import local_point, point_input
 from .workers import learner_threads, make_sampler
 
 __all__ = ["CHECKPOINT_FORMAT", "Best", "config_differences", "load_checkpoint", "main", "make_agent", "make_search",
-           "parse_n", "resume_config", "save_checkpoint", "task_global_dim", "train"]
+           "parse_n", "resume_config", "save_checkpoint", "steps_done", "task_global_dim", "train"]
 
 _TIMING_KEYS = ("sample_seconds", "update_seconds", "evaluation_seconds", "steps_per_second", "wall_seconds")
 
@@ -172,18 +173,29 @@ def _prepare_out(cfg: TrainConfig, run: rundir.RunDir, resume: bool) -> dict[str
         if run.has_checkpoint():
             raise FileExistsError(f"{os.fspath(out)!r} already holds a run (checkpoint.pt); pass --resume to continue "
                                   f"it or choose another --out")
+        run.new_run()
         save_toml(cfg, out / "config.toml")
         run.reset_metrics()
         return None
-    state = run.load_checkpoint()
+    state = run.load_checkpoint()  # only this run's: a checkpoint copied from another run is refused
     saved = TrainConfig.from_dict(state["config"])
     diff = config_differences(saved, cfg)
     if diff:
         raise ValueError(f"cannot resume {os.fspath(out)!r} with a different configuration (only "
                          f"{', '.join(RESUME_MAY_CHANGE)} may change): {'; '.join(diff)}")
-    save_toml(cfg, out / "config.toml")
+    if steps_done(state) < cfg.timesteps:  # a budget already reached runs nothing and leaves config.toml as it is
+        save_toml(cfg, out / "config.toml")
     run.truncate_metrics(state["iteration"])  # drops iterations after the checkpoint (a run killed between writes)
     return state
+
+
+def steps_done(state: dict[str, Any]) -> int:
+    """The steps a checkpoint's run has taken (what the budget counts: control, design and evaluation steps).
+
+    >>> steps_done({"env_steps": 400, "design_steps": 60, "evaluation_steps": 0})
+    460
+    """
+    return state["env_steps"] + state["design_steps"] + state["evaluation_steps"]
 
 
 def _evaluate_due(search: SymmetrySearch, evaluator: Evaluator | None, cfg: TrainConfig, iteration: int,
@@ -200,15 +212,17 @@ def _evaluate_due(search: SymmetrySearch, evaluator: Evaluator | None, cfg: Trai
     return env_steps, design_steps
 
 
-def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progress: bool | Progress = True,
-          ) -> list[dict[str, Any]]:
+def train(cfg: TrainConfig, out: str | os.PathLike | rundir.RunDir, resume: bool = False,
+          progress: bool | Progress = True) -> list[dict[str, Any]]:
     """Run (or resume) SARD on ``cfg`` in the run directory ``out`` until ``cfg.timesteps``.
 
     Parameters
     ----------
     cfg : TrainConfig
-    out : path
-        The run directory (created; must not hold a run unless ``resume``).
+    out : path or RunDir
+        The run directory (created; must not hold a run unless ``resume``), or one already held by the caller
+        (:meth:`sard.rundir.RunDir.open`, e.g. :func:`sard.experiments.run_one`, which writes its files under the
+        lock first), which the caller closes.
     resume : bool
         Continue the run in ``out`` from its checkpoint; ``cfg`` must equal the saved configuration except
         ``timesteps``.
@@ -219,17 +233,22 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False, progre
     Returns
     -------
     list of dict
-        The metrics of the iterations run by this call (as appended to ``metrics.jsonl``).
+        The metrics of the iterations run by this call (as appended to ``metrics.jsonl``); empty when a resumed
+        run has already reached ``cfg.timesteps`` (then ``config.toml`` is left as it is).
 
     Raises
     ------
     sard.rundir.RunLockedError
         If another run holds ``out``.
+    sard.rundir.ForeignCheckpointError
+        If ``resume`` finds a checkpoint of another run (copied into ``out``).
     sard.rundir.DiskFullError
         If the disk fills up (``out`` stays resumable).
     """
     if not isinstance(cfg, TrainConfig):
         raise TypeError(f"cfg must be a TrainConfig, got {type(cfg).__name__}")
+    if isinstance(out, rundir.RunDir):
+        return _train_in(cfg, out, resume, progress)
     with rundir.RunDir.open(out, create=not resume) as run:
         return _train_in(cfg, run, resume, progress)
 
@@ -447,6 +466,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         last = records[-1]
         print(f"done: {last['total_steps']} steps, iteration {last['iteration']}, mean return "
               f"{last['mean_return']:.3f}, symmetry {last['point']}; run directory {os.fspath(out)}")
+    elif args.resume:
+        state, _ = rundir.latest_checkpoint(out)
+        print(f"nothing to run: {os.fspath(out)!r} is at {steps_done(state)} steps (iteration {state['iteration']}), "
+              f"already at or past the budget of {cfg.timesteps} steps (--timesteps); config.toml is unchanged. Give a "
+              f"larger --timesteps to extend the run", file=sys.stderr)
     return 0
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import re
 import time
 from pathlib import Path
@@ -41,6 +42,12 @@ FIELDS = [f.name for f in dataclasses.fields(TrainConfig)]
     ({"estimator": "best"}, ValueError, "TrainConfig.estimator must be one of"),
     ({"design": 0}, TypeError, "TrainConfig.design must be a str"),
     ({"design": "a\0b", "symmetry": "none"}, ValueError, "TrainConfig.design: cannot read"),
+    ({"seed": 2**70}, ValueError, "TrainConfig.seed must be an int in \\[0, 9223372036854775807\\]"),
+    ({"attribute_log_std": 1e308}, ValueError, "TrainConfig.attribute_log_std must lie in \\[-20.0, 20.0\\]"),
+    ({"control_log_std": -1e3}, ValueError, "TrainConfig.control_log_std must lie in \\[-20.0, 20.0\\]"),
+    ({"design": "/dev/zero", "symmetry": "none"}, ValueError,
+     "TrainConfig.design: cannot read '/dev/zero' as JSON .*not a regular file but a character device"),
+    ({"worker_timeout": math.inf}, ValueError, "TrainConfig.worker_timeout \\(seconds\\) must be a finite"),
 ])
 def test_bad_fields_are_refused_naming_them(fields: dict, error: type, message: str) -> None:
     with pytest.raises(error, match=message):
@@ -89,6 +96,36 @@ def test_config_files_nested_or_of_the_wrong_type(tmp_path: Path) -> None:
         load_toml(path)
     save_toml(TrainConfig(gamma=np.float64(0.9), seed=np.int64(2)), path)
     assert load_toml(path) == TrainConfig(gamma=0.9, seed=2)
+
+
+def test_config_and_design_files_that_are_not_text_files_name_the_file(tmp_path: Path) -> None:
+    path = tmp_path / "c.toml"
+    path.write_bytes(b"seed = 1\n\xff\xfe\x00binary")
+    with pytest.raises(ValueError, match="config file '.*c.toml' is not valid TOML: not UTF-8 text"):
+        load_toml(path)
+    (tmp_path / "conf").mkdir()
+    with pytest.raises(ValueError, match="config file '.*conf' is not a regular file but a directory"):
+        load_toml(tmp_path / "conf")
+    path.write_text(f"seed = {2**70}\n")
+    with pytest.raises(ValueError, match="config file '.*c.toml': TrainConfig.seed must be an int in"):
+        load_toml(path)
+    path.write_text("attribute_log_std = 1e308\n")
+    with pytest.raises(ValueError, match="config file '.*c.toml': TrainConfig.attribute_log_std must lie in"):
+        load_toml(path)
+    fifo = tmp_path / "design.json"
+    os.mkfifo(fifo)  # reading it would block until a writer came
+    with pytest.raises(ValueError, match="TrainConfig.design: cannot read .*design.json.*regular file but a FIFO"):
+        TrainConfig(design=str(fifo), symmetry="none")
+    with pytest.raises(ValueError, match="config file .*design.json' is not a regular file but a FIFO"):
+        load_toml(fifo)
+
+
+def test_the_largest_seed_trains() -> None:
+    from sard.train import make_agent, make_search
+
+    cfg = TrainConfig(seed=2**63 - 1)
+    make_agent(cfg)
+    assert make_search(cfg).current.name == "H_4"
 
 
 def test_from_dict_refuses_what_is_not_a_dict_of_fields() -> None:

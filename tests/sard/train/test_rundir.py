@@ -11,6 +11,7 @@ import json
 import math
 import os
 import random
+import re
 import shutil
 import signal
 import subprocess
@@ -26,10 +27,13 @@ from sard.methods import canonical_methods
 from sard.rundir import (
     CorruptCheckpointError,
     CorruptMetricsError,
+    ForeignCheckpointError,
     RunDir,
     RunDirWarning,
     RunLockedError,
+    latest_checkpoint,
     load_checkpoint,
+    run_id,
 )
 from sard.train import _TIMING_KEYS, train
 
@@ -254,6 +258,88 @@ def test_both_checkpoints_corrupt_is_an_error_naming_both(base: dict[str, object
     assert "checkpoint.pt' is corrupt" in done.stderr and "checkpoint.prev' is corrupt" in done.stderr
 
 
+@pytest.mark.parametrize("kind", ["a symlink to /dev/zero", "a directory"])
+def test_a_checkpoint_that_is_not_a_file_resumes_from_the_previous_one(kind: str, base: dict[str, object],
+                                                                        tmp_path: Path) -> None:
+    out = copy_run(base, tmp_path)
+    (out / "checkpoint.pt").unlink()
+    if kind == "a directory":
+        (out / "checkpoint.pt").mkdir()
+    else:
+        (out / "checkpoint.pt").symlink_to("/dev/zero")
+    why = "a character device" if "zero" in kind else "a directory"
+    with pytest.warns(RunDirWarning) as caught:
+        train(small(timesteps=360), out, resume=True, progress=False)
+    said = " | ".join(str(w.message) for w in caught)
+    assert re.search(f"checkpoint.pt' is not a regular file but {why}.*resuming from the previous checkpoint", said)
+    assert ("was a directory, not a checkpoint; moved it to" in said) == (kind == "a directory"), said
+    same_run(metrics(out), base["three"])
+    assert load_checkpoint(out / "checkpoint.pt")["iteration"] == 3 and not (out / "checkpoint.pt").is_symlink()
+    assert [p.is_dir() for p in out.glob("checkpoint.pt.moved-*")] == ([True] if kind == "a directory" else [])
+
+
+def test_hostile_checkpoint_files_are_refused_without_reading_them(base: dict[str, object], tmp_path: Path) -> None:
+    out = copy_run(base, tmp_path)
+    path = out / "checkpoint.pt"
+    cases = {"nested": b"SARD-CHECKPOINT 1\n" + b"[" * 100_000 + b"\n", "fifo": None,
+             "huge header": b"SARD-CHECKPOINT 1\n" + b" " * 10_000 + b"{}\n"}
+    for name, data in cases.items():
+        path.unlink()
+        if data is None:
+            os.mkfifo(path)  # opening it for reading would block until a writer came
+        else:
+            path.write_bytes(data)
+        with pytest.raises(CorruptCheckpointError, match="checkpoint.pt' is corrupt or not a checkpoint"):
+            load_checkpoint(path)
+        state, problem = latest_checkpoint(out)  # the fallback to checkpoint.prev
+        assert state["iteration"] == 1 and isinstance(problem, CorruptCheckpointError), name
+    assert "not a regular file but a FIFO" in str(problem) or "header" in str(problem)
+
+
+def test_a_checkpoint_of_another_run_is_refused_for_real(base: dict[str, object], tmp_path: Path) -> None:
+    out = copy_run(base, tmp_path)  # a copy of a whole run directory is the same run
+    other = base["root"] / "three"
+    assert run_id(out) == load_checkpoint(out / "checkpoint.pt")["run_id"] != run_id(other)
+    before = {name: (out / name).read_bytes() for name in ("config.toml", "metrics.jsonl")}
+    (out / "checkpoint.pt").unlink()
+    shutil.copy(other / "checkpoint.prev", out / "checkpoint.prev")  # the other run's iteration 2
+    done = run(cli("--out", str(out), "--resume", "--timesteps", "480"), tmp_path)
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert "checkpoint.prev' belongs to run" in done.stderr and "copied from another run" in done.stderr
+    assert {name: (out / name).read_bytes() for name in before} == before  # nothing rewritten
+    shutil.copy(other / "checkpoint.pt", out / "checkpoint.pt")  # as checkpoint.pt: refused too, not a fallback
+    with pytest.raises(ForeignCheckpointError, match="checkpoint.pt' belongs to run"):
+        train(small(timesteps=480), out, resume=True, progress=False)
+    assert {name: (out / name).read_bytes() for name in before} == before
+
+
+def test_a_resume_to_a_budget_already_reached_says_so_and_rewrites_nothing(base: dict[str, object],
+                                                                          tmp_path: Path) -> None:
+    out = copy_run(base, tmp_path)
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    done = run(cli("--out", str(out), "--resume", "--timesteps", "10"), tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "nothing to run:" in done.stderr and "already at or past the budget of 10 steps" in done.stderr
+    assert "config.toml is unchanged" in done.stderr
+    assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
+
+
+def test_a_grid_run_onto_a_held_directory_touches_nothing(tmp_path: Path) -> None:
+    from sard.experiments import Grid, run_one
+
+    spec = Grid(("sard",), ("LocomotionFlat",), (0,), tmp_path / "grid", config=dict(SMALL)).runs()[0]
+    holder = subprocess.Popen([sys.executable, "-c", HOLD, str(spec.out)], env=sub_env(), stdout=subprocess.PIPE,
+                              text=True)
+    with holder:
+        try:
+            assert holder.stdout.readline().strip() == "held"
+            with pytest.raises(RunLockedError, match=f"in use by pid {holder.pid}"):
+                run_one(spec)
+            assert sorted(p.name for p in spec.out.iterdir()) == ["run.lock"]  # no experiment.json written
+        finally:
+            holder.kill()
+
+
 # ------------------------------------------------------------------------------------------------ metrics
 
 
@@ -291,7 +377,7 @@ INJECT = textwrap.dedent("""
     import errno, os, re, runpy, sys
     pattern, fail_at = re.compile(os.environ["FAIL_NAME"]), int(os.environ["FAIL_AT"])
     names, count, full = {}, [0], set()
-    real_open, real_write, real_fdopen = os.open, os.write, os.fdopen
+    real_open, real_write, real_pwrite, real_fdopen = os.open, os.write, os.pwrite, os.fdopen
 
     def charge(fd, data):
         if fd in full:
@@ -313,6 +399,10 @@ INJECT = textwrap.dedent("""
         cut = charge(fd, data)
         return real_write(fd, data if cut is None else bytes(data)[:cut])
 
+    def pwrite(fd, data, offset):
+        cut = charge(fd, data)
+        return real_pwrite(fd, data if cut is None else bytes(data)[:cut], offset)
+
     class Limited:
         def __init__(self, f, fd):
             self.f, self.fd = f, fd
@@ -329,7 +419,7 @@ INJECT = textwrap.dedent("""
         def __exit__(self, *exc):
             self.f.close()
 
-    os.open, os.write = open_, write
+    os.open, os.write, os.pwrite = open_, write, pwrite
     os.fdopen = lambda fd, *a, **k: Limited(real_fdopen(fd, *a, **k), fd)
     sys.argv = ["sard.train", *sys.argv[1:]]
     runpy.run_module("sard.train", run_name="__main__")
@@ -372,3 +462,32 @@ def test_a_really_full_disk_ends_the_run_resumably(base: dict[str, object], tmp_
     out = tmp_path / "copy"
     train(small(timesteps=360), out, resume=True, progress=False)
     same_run(metrics(out), base["three"])
+
+
+FULL_AT_START = 'mount -t tmpfs -o size=65536 tmpfs "$1" && { dd if=/dev/zero of="$1/fill" bs=4096 2>/dev/null; ' \
+                '"$2" -m sard.train --config "$3" --out "$1/run" --no-progress; rc=$?; ls -a "$1/run"; exit $rc; }'
+
+
+def test_starting_on_a_full_disk_is_a_clear_error_and_leaves_no_lock_file(base: dict[str, object],
+                                                                          tmp_path: Path) -> None:
+    # injected: the lock record's write fails half-way (a short write, then ENOSPC)
+    out = tmp_path / "run"
+    done = run([sys.executable, "-c", INJECT, "--config", str(base["conf"]), "--out", str(out), "--no-progress"],
+               tmp_path, FAIL_NAME="run\\.lock", FAIL_AT="1")
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert "no space left on the device of run directory" in done.stderr and "nothing was written" in done.stderr
+    assert list(out.iterdir()) == []  # no empty run.lock left behind
+    train(small(), out, progress=False)  # once there is space, the run starts
+    assert iterations(out) == [1, 2]
+    # for real: a tmpfs with no byte left
+    if shutil.which("unshare") is None or subprocess.run(["unshare", "-rm", "true"], capture_output=True).returncode:
+        pytest.skip("no user namespaces to mount a small tmpfs in (the injected case above ran)")
+    mnt = tmp_path / "mnt"
+    mnt.mkdir()
+    done = subprocess.run(["unshare", "-rm", "sh", "-c", FULL_AT_START, "sh", str(mnt), sys.executable,
+                           str(base["conf"])], env=sub_env(), capture_output=True, text=True, timeout=300)
+    if "mount:" in done.stderr:
+        pytest.skip(f"cannot mount a tmpfs here: {done.stderr.strip()[:200]} (the injected case above ran)")
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert "no space left on the device of run directory" in done.stderr and "taking its lock" in done.stderr
+    assert done.stdout.split() == [".", ".."]  # the listing of the run directory: no run.lock

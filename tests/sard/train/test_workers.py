@@ -194,13 +194,15 @@ def grid(out: Path) -> Grid:
 
 def run_files(root: Path) -> dict[str, object]:
     """Every run file of a grid, the timing fields of the metrics and the checkpoints' bytes left out (their
-    weights compared)."""
+    weights compared), and of ``run.json`` (a random run id) only that it is there."""
     out: dict[str, object] = {}
     for path in sorted(root.rglob("*")):
         rel = path.relative_to(root).as_posix()
         if path.is_dir() or "tensorboard" in rel:
             continue
-        if path.name == "metrics.jsonl":
+        if path.name == "run.json":
+            out[rel] = "a run id"
+        elif path.name == "metrics.jsonl":
             out[rel] = strip([json.loads(ln) for ln in path.read_text().splitlines()])
         elif path.name in ("checkpoint.pt", "checkpoint.prev"):
             out[rel] = {k: v.tolist() for k, v in load_checkpoint(path)["agent"].items()}
