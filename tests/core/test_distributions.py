@@ -43,10 +43,10 @@ def _gen(seed):
     return torch.Generator().manual_seed(seed)
 
 
-def _normal(N, D, seed, requires_grad=False):
+def _normal(N, D, seed, requires_grad=False, dtype=None):
     g = _gen(seed)
-    loc = torch.randn(N, D, generator=g).requires_grad_(requires_grad)
-    scale = (0.3 + torch.rand(N, D, generator=g)).requires_grad_(requires_grad)
+    loc = torch.randn(N, D, generator=g, dtype=dtype).requires_grad_(requires_grad)
+    scale = (0.3 + torch.rand(N, D, generator=g, dtype=dtype)).requires_grad_(requires_grad)
     return Normal(loc, scale)
 
 
@@ -57,28 +57,29 @@ def _each(batch, designs, points, x):
 
 # ------------------------------------------------------------------------------------------ samples
 @given(batches(), st.integers(0, 2**31))
-def test_samples_are_symmetric(case, seed):
+def test_samples_are_symmetric(dtype, case, seed):
     G, designs, points, batch = case
     torch.manual_seed(seed)
-    N = batch.num_nodes
-    a = SymmetricCategorical(Categorical(logits=torch.randn(N, 3)), batch).sample()
-    v = SymmetricNormal(_normal(N, 3, seed), batch, kind="vector").sample()
-    s_rep = SymmetricNormal(_normal(N, 2, seed), batch, kind="scalar", mode="representative").sample()
-    s_mean = SymmetricNormal(_normal(N, 2, seed), batch, kind="scalar", mode="pushforward").sample()
+    N, tdtype = batch.num_nodes, getattr(torch, dtype.name)
+    a = SymmetricCategorical(Categorical(logits=torch.randn(N, 3, dtype=tdtype)), batch).sample()
+    v = SymmetricNormal(_normal(N, 3, seed, dtype=tdtype), batch, kind="vector").sample()
+    s_rep = SymmetricNormal(_normal(N, 2, seed, dtype=tdtype), batch, kind="scalar", mode="representative").sample()
+    s_mean = SymmetricNormal(_normal(N, 2, seed, dtype=tdtype), batch, kind="scalar", mode="pushforward").sample()
+    assert v.dtype == s_rep.dtype == s_mean.dtype == tdtype
     for i, (D, p) in enumerate(zip(designs, points)):
         sl = slice(batch.offsets[i], batch.offsets[i + 1])
         lo, hi, _ = sd.point_endpoints(p)
-        testing.assert_g_symmetric(D, lo, vectors=v[sl], scalars=s_mean[sl])
-        testing.assert_g_symmetric(D, hi, vectors=np.zeros((len(D), 2)), scalars=s_rep[sl])
+        testing.assert_g_symmetric(D, lo, vectors=v[sl], scalars=s_mean[sl], dtype=dtype)
+        testing.assert_g_symmetric(D, hi, vectors=np.zeros((len(D), 2)), scalars=s_rep[sl], dtype=dtype)
         np.testing.assert_array_equal(a[sl].numpy(), sd.symmetrize_skeleton(D, hi, a[sl].numpy()))
 
 
 # --------------------------------------------------------------------------------------- log-probs
 @given(batches(), st.integers(0, 2**31))
-def test_skeleton_log_prob_counts_representatives(case, seed):
+def test_skeleton_log_prob_counts_representatives(dtype, case, seed):
     G, designs, points, batch = case
     torch.manual_seed(seed)
-    base = Categorical(logits=torch.randn(batch.num_nodes, 3))
+    base = Categorical(logits=torch.randn(batch.num_nodes, 3, dtype=getattr(torch, dtype.name)))
     dist = SymmetricCategorical(base, batch)
     a = dist.sample()
     rep = torch.as_tensor(batch.upper.rep)
@@ -135,19 +136,25 @@ def _dense_pushforward(batch, loc, scale, y, vector):
 
 
 @given(batches(max_n=5, max_designs=2), st.integers(0, 2**31), st.sampled_from([2, 3]))
-def test_pushforward_equals_dense_computation(case, seed, width):
+def test_pushforward_equals_dense_computation(dtype, case, seed, width):
+    """float64 to 1e-7; in float32 the density is compared with the float64 dense reference at float32's tolerance
+    times the number of terms summed."""
     G, designs, points, batch = case
-    base = _normal(batch.num_nodes, width, seed)
+    tdtype = getattr(torch, dtype.name)
+    tol = 1e-7 if dtype == np.float64 else batch.num_nodes * width * testing.float_tolerance(dtype)[1]
+    base = _normal(batch.num_nodes, width, seed, dtype=tdtype)
     dist = SymmetricNormal(base, batch, kind="vector")
     y = dist.sample()
-    ref_lp, ref_ent = _dense_pushforward(batch, base.loc, base.scale, y, vector=True)
-    torch.testing.assert_close(dist.log_prob(y).sum(), ref_lp, rtol=1e-7, atol=1e-7)
-    torch.testing.assert_close(dist.entropy().sum(), ref_ent, rtol=1e-7, atol=1e-7)
-    sdist = SymmetricNormal(_normal(batch.num_nodes, 2, seed + 1), batch, kind="scalar")
+    ref_lp, ref_ent = _dense_pushforward(batch, base.loc.double(), base.scale.double(), y.double(), vector=True)
+    assert dist.log_prob(y).dtype == tdtype
+    torch.testing.assert_close(dist.log_prob(y).sum().double(), ref_lp, rtol=tol, atol=tol)
+    torch.testing.assert_close(dist.entropy().sum().double(), ref_ent, rtol=tol, atol=tol)
+    sdist = SymmetricNormal(_normal(batch.num_nodes, 2, seed + 1, dtype=tdtype), batch, kind="scalar")
     s = sdist.sample()
-    ref_lp, ref_ent = _dense_pushforward(batch, sdist.base.loc, sdist.base.scale, s, vector=False)
-    torch.testing.assert_close(sdist.log_prob(s).sum(), ref_lp, rtol=1e-7, atol=1e-7)
-    torch.testing.assert_close(sdist.entropy().sum(), ref_ent, rtol=1e-7, atol=1e-7)
+    ref_lp, ref_ent = _dense_pushforward(batch, sdist.base.loc.double(), sdist.base.scale.double(), s.double(),
+                                         vector=False)
+    torch.testing.assert_close(sdist.log_prob(s).sum().double(), ref_lp, rtol=tol, atol=tol)
+    torch.testing.assert_close(sdist.entropy().sum().double(), ref_ent, rtol=tol, atol=tol)
 
 
 def _integrate(dist, basis, lim=8.0, steps=401):

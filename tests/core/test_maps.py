@@ -23,32 +23,42 @@ def design_and_subgroup(draw, max_n=8, **kw):
     return G, H, D
 
 
-def _rand(shape, seed):
-    return np.random.default_rng(seed).normal(size=shape)
+def _rand(shape, seed, dtype=np.float64):
+    return np.random.default_rng(seed).normal(size=shape).astype(dtype)
+
+
+def at_least(atol, dtype):
+    """A test's own absolute tolerance, or the dtype's (``testing.float_tolerance``) where that is looser: float64
+    runs keep the test's tolerance, float32 runs get float32's."""
+    return max(atol, testing.float_tolerance(dtype)[1])
 
 
 # ------------------------------------------------------------------------------------------ Theorem 1
 @given(design_and_subgroup(), st.integers(0, 2**31), st.sampled_from([2, 3]))
-def test_theorem1_projection(args, seed, width):
+def test_theorem1_projection(dtype, args, seed, width):
     G, H, D = args
-    z = _rand((len(D), width), seed)
+    z = _rand((len(D), width), seed, dtype)
     out = sd.project_vectors(D, H, z)
-    testing.assert_g_symmetric(D, H, vectors=out, scalars=np.zeros((len(D), 0)))
+    assert out.dtype == dtype
+    testing.assert_g_symmetric(D, H, vectors=out, scalars=np.zeros((len(D), 0)), dtype=dtype)
     for g in H.generators:  # the generators suffice, and they agree with the full check above
-        assert sd.is_symmetric(D, G.subgroup_generated([g]), vectors=out, atol=1e-9)
+        assert sd.is_symmetric(D, G.subgroup_generated([g]), vectors=out, atol=at_least(1e-9, dtype))
     testing.assert_allclose(sd.project_vectors(D, H, out), out)  # idempotent
-    y = _rand((len(D), width), seed + 1)
-    assert np.isclose(np.sum(sd.project_vectors(D, H, y) * z), np.sum(y * out))  # self-adjoint
-    testing.assert_allclose(out, testing.reference_project(D, H, z))  # the paper's formula, literally
+    y = _rand((len(D), width), seed + 1, dtype)
+    rtol, atol = testing.float_tolerance(dtype)  # a sum of products: ten times the dtype's tolerance, at least
+    assert np.isclose(np.sum(sd.project_vectors(D, H, y) * z), np.sum(y * out),  # self-adjoint
+                      rtol=max(1e-5, 10 * rtol), atol=max(1e-8, 10 * atol))
+    testing.assert_allclose(out, testing.reference_project(D, H, z), dtype=dtype)  # the paper's formula, literally
 
 
 @given(sst.groups(max_n=8), st.data())
-def test_theorem1_fixes_symmetric_inputs(G, data):
+def test_theorem1_fixes_symmetric_inputs(dtype, G, data):
     H = data.draw(sst.subgroups(G))
     D = data.draw(sst.symmetric_designs(H))
-    testing.assert_allclose(sd.project_vectors(D, H, D.vectors), D.vectors)
-    testing.assert_allclose(sd.symmetrize_scalars(D, H, D.scalars), D.scalars)
-    testing.assert_allclose(sd.symmetrize_scalars(D, H, D.scalars, mode="mean"), D.scalars)
+    z, s = D.vectors.astype(dtype), D.scalars.astype(dtype)
+    testing.assert_allclose(sd.project_vectors(D, H, z), z)
+    testing.assert_allclose(sd.symmetrize_scalars(D, H, s), s)
+    testing.assert_allclose(sd.symmetrize_scalars(D, H, s, mode="mean"), s)
 
 
 def test_appendix_worked_example():
@@ -75,25 +85,26 @@ def midpoint_case(draw, max_n=8):
 
 
 @given(midpoint_case(), st.integers(0, 2**31))
-def test_theorem3_midpoint(case, seed):
+def test_theorem3_midpoint(dtype, case, seed):
     G, m, D = case
     lo, hi = m.lower, m.upper
-    z = _rand(D.vectors.shape, seed)
+    z = _rand(D.vectors.shape, seed, dtype)
     out = sd.project_vectors(D, m, z)
-    testing.assert_g_symmetric(D, lo, vectors=out, scalars=np.zeros((len(D), 0)))
-    testing.assert_allclose(out, testing.reference_midpoint(D, m, z))  # eq. 4 with the coset sum
+    assert out.dtype == dtype
+    testing.assert_g_symmetric(D, lo, vectors=out, scalars=np.zeros((len(D), 0)), dtype=dtype)
+    testing.assert_allclose(out, testing.reference_midpoint(D, m, z), dtype=dtype)  # eq. 4 with the coset sum
     # it returns z when z is G'-symmetric
-    testing.assert_allclose(sd.project_vectors(D, m, D.vectors), D.vectors)
+    testing.assert_allclose(sd.project_vectors(D, m, D.vectors.astype(dtype)), D.vectors, dtype=dtype)
     # the straight line between the endpoints
     p_lo, p_hi = sd.project_vectors(D, lo, z), sd.project_vectors(D, hi, z)
-    testing.assert_allclose(out, (1 - float(m.t)) * p_lo + float(m.t) * p_hi)
+    testing.assert_allclose(out, (1 - float(m.t)) * p_lo + float(m.t) * p_hi, dtype=dtype)
     # beta = beta0 gives Pi_{G'}, beta = 1 gives Pi_G; Pi_{G'} = beta0 Pi_G + (1 - beta0) Pi_{G' \ G}
     rest = [g for g in hi.elements if g not in lo]
     c = z.T
     pi_rest = sum(g.matrix_nd(c.shape[0]) @ c @ testing.dense_permutation(D, ~g) for g in rest).T / len(rest)
     beta0 = lo.order / hi.order
-    testing.assert_allclose(p_hi, beta0 * p_lo + (1 - beta0) * pi_rest)
-    testing.assert_allclose(p_lo, 1.0 * p_lo + 0.0 * pi_rest)
+    testing.assert_allclose(p_hi, beta0 * p_lo + (1 - beta0) * pi_rest, dtype=dtype)
+    testing.assert_allclose(p_lo, 1.0 * p_lo + 0.0 * pi_rest, dtype=dtype)
 
 
 def test_midpoint_needs_upper_closure():
@@ -110,29 +121,30 @@ def test_midpoint_needs_upper_closure():
 
 
 @given(midpoint_case(), st.integers(0, 2**31))
-def test_midpoint_scalars_and_skeleton(case, seed):
+def test_midpoint_scalars_and_skeleton(dtype, case, seed):
     G, m, D = case
-    s = _rand(D.scalars.shape, seed)
+    s = _rand(D.scalars.shape, seed, dtype)
     mean = sd.symmetrize_scalars(D, m, s, mode="mean")
     lo_mean = sd.symmetrize_scalars(D, m.lower, s, mode="mean")
     hi_mean = sd.symmetrize_scalars(D, m.upper, s, mode="mean")
-    testing.assert_allclose(mean, (1 - float(m.t)) * lo_mean + float(m.t) * hi_mean)
-    testing.assert_g_symmetric(D, m.lower, vectors=np.zeros((len(D), 2)), scalars=mean)
+    testing.assert_allclose(mean, (1 - float(m.t)) * lo_mean + float(m.t) * hi_mean, dtype=dtype)
+    testing.assert_g_symmetric(D, m.lower, vectors=np.zeros((len(D), 2)), scalars=mean, dtype=dtype)
     rep = sd.symmetrize_scalars(D, m, s)
-    testing.assert_g_symmetric(D, m.upper, vectors=np.zeros((len(D), 2)), scalars=rep)  # upper orbits
+    testing.assert_g_symmetric(D, m.upper, vectors=np.zeros((len(D), 2)), scalars=rep, dtype=dtype)  # upper orbits
     a = np.random.default_rng(seed).integers(0, 3, size=len(D))
     np.testing.assert_array_equal(sd.symmetrize_skeleton(D, m, a), sd.symmetrize_skeleton(D, m.upper, a))
 
 
 # --------------------------------------------------------------------------------- scalars, skeleton
 @given(design_and_subgroup(), st.integers(0, 2**31))
-def test_scalar_and_skeleton_maps(args, seed):
+def test_scalar_and_skeleton_maps(dtype, args, seed):
     G, H, D = args
-    s = _rand((len(D), 3), seed)
+    s = _rand((len(D), 3), seed, dtype)
     orb = sd.orbits(D, H)
     rep = sd.symmetrize_scalars(D, H, s)
     np.testing.assert_array_equal(rep, s[orb.rep])
     mean = sd.symmetrize_scalars(D, H, s, mode="mean")
+    assert mean.dtype == dtype
     for members in orb.members():
         testing.assert_allclose(mean[members], np.broadcast_to(s[members].mean(0), (len(members), 3)))
         assert orb.rep[members].min() == members.min() == orb.rep[members[0]]  # smallest index represents
@@ -143,14 +155,15 @@ def test_scalar_and_skeleton_maps(args, seed):
 
 
 # ------------------------------------------------------------------------------- numpy, torch, dtypes
-@given(design_and_subgroup(max_n=6), st.integers(0, 2**31), st.sampled_from([torch.float32, torch.float64]))
-def test_torch_equals_numpy(args, seed, dtype):
+@given(design_and_subgroup(max_n=6), st.integers(0, 2**31))
+def test_torch_equals_numpy(dtype, args, seed):
     G, H, D = args
     z = _rand((4, len(D), 3), seed)
     s = _rand((4, len(D), 2), seed + 1)
-    zt, st_ = torch.tensor(z, dtype=dtype), torch.tensor(s, dtype=dtype)
+    torch_dtype = getattr(torch, dtype.name)
+    zt, st_ = torch.tensor(z, dtype=torch_dtype), torch.tensor(s, dtype=torch_dtype)
     out = sd.project_vectors(D, H, zt)
-    assert isinstance(out, torch.Tensor) and out.dtype == dtype and out.shape == zt.shape
+    assert isinstance(out, torch.Tensor) and out.dtype == torch_dtype and out.shape == zt.shape
     testing.assert_allclose(out, sd.project_vectors(D, H, z), dtype=dtype)
     testing.assert_allclose(sd.symmetrize_scalars(D, H, st_, mode="mean"),
                             sd.symmetrize_scalars(D, H, s, mode="mean"), dtype=dtype)
@@ -160,7 +173,6 @@ def test_torch_equals_numpy(args, seed, dtype):
                                   sd.symmetrize_skeleton(D, H, a))
 
 
-@pytest.mark.parametrize("dtype", [np.float32, np.float64])
 def test_numpy_dtypes_preserved(dtype):
     G = sd.Dihedral(6)
     D = sd.symmetrize(sd.DesignGraph(6), G.whole)

@@ -8,7 +8,7 @@ Examples
 >>> from symdesign import testing
 >>> G = sd.Dihedral(5)
 >>> testing.assert_group_axioms(G); testing.assert_representations(G)
->>> testing.tolerance("float32")
+>>> testing.float_tolerance("float32")
 (1e-05, 1e-05)
 """
 
@@ -25,6 +25,7 @@ from ..lattice import Point, point_endpoints
 from ..maps import image_table
 
 __all__ = [
+    "FLOAT_DTYPES",
     "TOLERANCES",
     "assert_allclose",
     "assert_equivariant",
@@ -37,10 +38,13 @@ __all__ = [
     "closure",
     "dense_permutation",
     "equivariance_error",
+    "float_tolerance",
     "reference_midpoint",
     "reference_project",
-    "tolerance",
 ]
+
+#: The floating dtypes the core's numeric tests run under (the ``dtype`` fixture of ``tests/core/conftest.py``).
+FLOAT_DTYPES: tuple[str, ...] = ("float32", "float64")
 
 #: ``(rtol, atol)`` per floating dtype for comparisons of map outputs.
 TOLERANCES: dict[str, tuple[float, float]] = {
@@ -51,13 +55,32 @@ TOLERANCES: dict[str, tuple[float, float]] = {
 }
 
 
-def tolerance(dtype: Any) -> tuple[float, float]:
-    """``(rtol, atol)`` for a numpy or torch dtype (or its name).
+def float_tolerance(dtype: Any) -> tuple[float, float]:
+    """``(rtol, atol)`` for a numpy or torch dtype (or its name): the closeness a computation in ``dtype`` is held to
+    (as e3nn's ``float_tolerance``), from :data:`TOLERANCES`.
+
+    Parameters
+    ----------
+    dtype : numpy dtype, torch dtype or str
+        A floating dtype among :data:`TOLERANCES`.
+
+    Returns
+    -------
+    tuple of float
+
+    Raises
+    ------
+    ValueError
+        If ``dtype`` is not one of them.
 
     Examples
     --------
-    >>> tolerance(np.float64)
-    (1e-10, 1e-10)
+    >>> float_tolerance(np.float64), float_tolerance("float32")
+    ((1e-10, 1e-10), (1e-05, 1e-05))
+    >>> float_tolerance("int64")
+    Traceback (most recent call last):
+    ...
+    ValueError: dtype must be a floating dtype among ['bfloat16', 'float16', 'float32', 'float64'], got 'int64'
     """
     name = str(dtype).removeprefix("torch.")
     if name not in TOLERANCES:
@@ -84,7 +107,7 @@ def assert_allclose(actual: Any, desired: Any, dtype: Any = None, err_msg: str =
     >>> assert_allclose(np.float32(1.0) + np.float32(1e-7), 1.0)
     """
     dt = dtype if dtype is not None else getattr(actual, "dtype", np.float64)
-    rtol, atol = tolerance(dt)
+    rtol, atol = float_tolerance(dt)
     np.testing.assert_allclose(_np(actual), _np(desired), rtol=rtol, atol=atol, err_msg=err_msg)
 
 
@@ -272,7 +295,7 @@ def assert_g_symmetric(design: DesignGraph, point: Point, vectors: Any = None, s
     lo, _, _ = point_endpoints(point)
     z = design.vectors if vectors is None else _np(vectors)
     s = design.scalars if scalars is None else _np(scalars)
-    rtol, atol = tolerance(dtype)
+    rtol, atol = float_tolerance(dtype)
     scale = max(1.0, float(np.abs(z).max(initial=0.0)), float(np.abs(s).max(initial=0.0)))
     images = image_table(design.skeleton_key, lo.group.permutations(lo.element_indices))
     Ms = lo.group.matrices(z.shape[1])[lo.element_indices]
@@ -400,7 +423,7 @@ def assert_equivariant(fn: Callable[[Any, Any], tuple[Any, Any]], design: Design
     """
     __tracebackhide__ = True
     errors, scale, out_dtype = _errors(fn, design, point, vectors, scalars, seed)
-    rtol, atol = tolerance(out_dtype if dtype is None else dtype)
+    rtol, atol = float_tolerance(out_dtype if dtype is None else dtype)
     if not errors:
         return
     worst = max(errors, key=errors.__getitem__)
