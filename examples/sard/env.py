@@ -1,5 +1,6 @@
-"""The base of the six tasks: one design compiled through the cache, simulated with MuJoCo, observed in the layout
-of :mod:`sard.observations`; and the episode rules common to all tasks (:class:`TaskConfig`).
+"""The base of the six tasks: one design, written into its skeleton's compiled model (:mod:`sard.fastmodel`),
+simulated with MuJoCo, observed in the layout of :mod:`sard.observations`; and the episode rules common to all tasks
+(:class:`TaskConfig`).
 
 Episode rules, as the published SARD code runs them (``design_opt/envs/derl_envs/``; sources in
 ``docs/mujoco.md``), each a named field of :class:`TaskConfig` that switches it off:
@@ -32,8 +33,9 @@ step earns only the control cost, and ``info["unstable"]`` is set. A NaN or infi
 
 Every reward term is reported in ``info`` under ``reward_<name>`` (gymnasium's convention): the task's terms,
 ``reward_alive`` and ``reward_ctrl`` (negative); the step's reward is their sum.
-Terrain is regenerated per episode by writing ``model.hfield_data`` (each terrain env owns a copy of the cached
-model), never by recompiling. Goals and boxes are given in the torso frame.
+Terrain is regenerated per episode by writing ``model.hfield_data`` (each env owns its model), never by
+recompiling; a new design is not compiled either, where its skeleton has been (:class:`sard.fastmodel.ModelSlot`).
+Goals and boxes are given in the torso frame.
 
 A task (:mod:`sard.tasks`) subclasses :class:`SardEnv` and fills in its hooks: :meth:`~SardEnv.make_arena`,
 :meth:`~SardEnv.start_xy`, :meth:`~SardEnv.reset_task`, :meth:`~SardEnv.task_inputs` and
@@ -44,7 +46,6 @@ Actions: ``Box(-1, 1, (N,))``, ``ctrl[i]`` for node ``D.nodes[i]`` (scaled by it
 
 from __future__ import annotations
 
-import copy
 from dataclasses import dataclass, field, replace
 from typing import Any, ClassVar
 
@@ -58,6 +59,7 @@ from symdesign.validation import check_real_array
 
 from . import robots
 from .arenas import TaskArena
+from .fastmodel import ModelSlot, SkeletonModels
 from .observations import OBS_LIMIT, ObservationBuffers, crop_offsets, edge_index, observation_space
 
 __all__ = ["DIVERGED_QVEL", "SardEnv", "TaskConfig"]
@@ -135,7 +137,10 @@ class SardEnv(gymnasium.Env):
         Common settings; ``max_episode_steps`` overrides ``config.max_episode_steps``.
     render_mode : {"rgb_array", None}
     cache : robots.ModelCache, optional
-        Default: :data:`sard.robots.default_cache`.
+        Where skeletons' templates (and designs that are not written, :func:`sard.fastmodel.writable`) are compiled;
+        default :data:`sard.robots.default_cache` with the process's shared :data:`sard.fastmodel.default_models`.
+        The env owns its model and ``MjData`` (:class:`sard.fastmodel.ModelSlot`): a new design of the same skeleton
+        is written into the model and the ``MjData`` reused, bit for bit a fresh compile's.
 
     Examples
     --------
@@ -181,7 +186,7 @@ class SardEnv(gymnasium.Env):
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.config = config
         self.render_mode = render_mode
-        self.cache = robots.default_cache if cache is None else cache
+        self._slot = ModelSlot(None if cache is None else SkeletonModels(cache))
         self.n = design.n if isinstance(design, sd.DesignGraph) else None
         self.arena = self.make_arena()
         self._crop_points = crop_offsets(*config.crop, self.arena.resolution) if self.uses_crop else np.zeros((0, 2))
@@ -221,13 +226,12 @@ class SardEnv(gymnasium.Env):
             raise TypeError(f"design must be a symdesign.DesignGraph, got {type(design).__name__}")
         if design.n != self.n:
             raise ValueError(f"design has n = {design.n} root slots but this environment was made for n = {self.n}")
-        robot = self.cache.get(design, self.config.bounds, self.config.build, self.arena)
-        if self.design is not None and robot.key == self.robot.key:
+        robot, data = self._slot.load(design, self.config.bounds, self.config.build, self.arena)
+        if self.design is not None and robot is self.robot:
             return
         self.robot = robot
         self.design = design.copy()
-        self.model = copy.copy(robot.model) if self.arena.terrain else robot.model
-        self.data = mujoco.MjData(self.model)
+        self.model, self.data = robot.model, data
         N = len(design)
         self.observation_space = observation_space(N, self.task_dim + len(self._crop_points))
         self.action_space = spaces.Box(-1.0, 1.0, (N,), np.float32)

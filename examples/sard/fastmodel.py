@@ -2,15 +2,16 @@
 
 Two designs with the same skeleton (the same ``n`` and node addresses) compile to models of the same sizes, element
 order and names; they differ only in numbers. :class:`SkeletonModels` compiles the first design of a skeleton once
-(a template, through :func:`sard.robot_cache.compile_design`) and every later design of that skeleton is *written* into
-a copy of the template: the bodies' positions, the capsule geoms' and touch sites' frames and sizes (from their
-``fromto``), the hinge axes, the gears, the torso's height (and the free joint's ``qpos0``), and the masses and
-inertias they imply, with MuJoCo's own compiler arithmetic (``user_objects.cc``: ``mjCGeom::Compile`` with
-``fromto``, ``mjuu_z2quat``, ``GetVolume``, ``SetInertia``, a single-geom body's inertial frame, its bounding
-volume), done here operation for operation in IEEE double precision; then ``mj_setConst`` recomputes what the
-compiler derives from them (subtree masses, ``qpos0`` inertias and invweights, actuator lengths and accelerations,
-the model statistics, the same-frame flags), as the compiler itself does. The result equals a fresh compile of the
-design **bit for bit** in every numeric field (``tests/sard/mujoco/test_fastmodel.py`` compares every array of the
+(a template, through the compile cache :class:`sard.robot_cache.ModelCache`) and every later design of that
+skeleton is *written* into a copy of the template: the bodies' positions, the capsule geoms' and touch sites'
+frames and sizes (from their ``fromto``), the hinge axes, the gears, the torso's height (and the free joint's
+``qpos0``), and the masses, inertias and bounding volumes they imply, with MuJoCo's own compiler arithmetic
+(``user_objects.cc``: ``mjCGeom::Compile`` with ``fromto``, ``mjuu_z2quat``, ``GetVolume``, ``SetInertia``, a
+single-geom body's inertial frame, ``MakeBVH``) done here operation for operation in IEEE double precision; then
+``mj_setConst`` recomputes what the compiler derives from them (subtree masses, ``qpos0`` inertias and invweights,
+actuator lengths and accelerations, the same-frame flags) and the model statistics are computed as the compiler's
+``setStat`` does (``mj_setConst`` of the bindings leaves them). The result equals a fresh compile of the design
+**bit for bit** in every numeric field (``tests/sard/mujoco/test_fastmodel.py`` compares every array of the
 ``MjModel`` and simulates both), so training with it gives the same numbers as compiling every design.
 
 A :class:`ModelSlot` is one environment's model and ``MjData``: a design of the slot's current skeleton is written
@@ -49,7 +50,7 @@ import symdesign as sd
 from .arenas import Arena
 from .robot_bounds import AttributeBounds
 from .robot_builder import BuildConfig, LimbGeometry, limb_geometry
-from .robot_cache import ModelCache, RobotModel, compile_design
+from .robot_cache import ModelCache, RobotModel, default_cache
 
 __all__ = ["ModelSlot", "SkeletonModels", "skeleton_key", "writable", "write_design"]
 
@@ -245,6 +246,7 @@ def write_design(model: mujoco.MjModel, data: mujoco.MjData, template: RobotMode
     >>> import symdesign as sd
     >>> D = sd.DesignGraph(1, 3); D.set_node((0,), vectors=[0.8, 0.0, 0.0])
     >>> E = D.copy(); E.set_node((0,), vectors=[0.4, 0.0, 0.0])
+    >>> from sard.robot_cache import compile_design
     >>> t = compile_design(D, cache=ModelCache(1)); m = copy.copy(t.model); d = mujoco.MjData(m)
     >>> h = write_design(m, d, t, limb_geometry(E), BuildConfig())
     >>> fresh = compile_design(E, cache=ModelCache(1)).model
@@ -301,8 +303,9 @@ class SkeletonModels:
     data) pairs: at most ``max_free`` of them holding at most ``max_bytes`` of model and data buffers (the MjData
     arena not counted: its pages are taken as a simulation touches them), the oldest dropped first.
 
-    ``compiles`` counts the templates compiled, ``writes`` the designs written into a model; the designs of a
-    configuration that is not :func:`writable` are compiled through :attr:`cache`.
+    Templates, and the designs of a configuration that is not :func:`writable`, are compiled through ``cache``
+    (default :data:`sard.robot_cache.default_cache`); a template is kept here even when the cache drops it.
+    ``compiles`` counts the templates made, ``writes`` the designs written into a model.
 
     Examples
     --------
@@ -310,7 +313,8 @@ class SkeletonModels:
     8
     """
 
-    def __init__(self, max_free: int = 64, max_bytes: int = 256 * 2**20, max_templates: int = 4096) -> None:
+    def __init__(self, cache: ModelCache | None = None, max_free: int = 64, max_bytes: int = 256 * 2**20,
+                 max_templates: int = 4096) -> None:
         for name, value in (("max_free", max_free), ("max_bytes", max_bytes), ("max_templates", max_templates)):
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:
                 raise ValueError(f"{name} must be an int >= 0, got {value!r}")
@@ -319,16 +323,7 @@ class SkeletonModels:
         self._templates: OrderedDict[tuple, tuple[RobotModel, _Index]] = OrderedDict()
         self._free: OrderedDict[int, tuple[tuple, mujoco.MjModel, mujoco.MjData]] = OrderedDict()
         self._free_bytes = 0
-        self._fresh = ModelCache(maxsize=1)
-        #: The compiled designs of the configurations that are not :func:`writable` (content-keyed).
-        self.cache = ModelCache()
-
-    def compile(self, design: sd.DesignGraph, bounds: AttributeBounds, config: BuildConfig,
-                arena: Arena | None) -> RobotModel:
-        """A fresh compile of ``design`` (not kept)."""
-        self.compiles += 1
-        self._fresh.clear()
-        return compile_design(design, bounds, config, arena, cache=self._fresh)
+        self.cache = default_cache if cache is None else cache
 
     def template(self, key: tuple, design: sd.DesignGraph, bounds: AttributeBounds, config: BuildConfig,
                  arena: Arena | None) -> tuple[RobotModel, _Index]:
@@ -336,7 +331,8 @@ class SkeletonModels:
         first time, and its element ids."""
         entry = self._templates.get(key)
         if entry is None:
-            robot = self.compile(design, bounds, config, arena)
+            robot = self.cache.get(design, bounds, config, arena)
+            self.compiles += 1
             entry = self._templates[key] = (robot, _index(robot))
             if len(self._templates) > self.max_templates:
                 self._templates.popitem(last=False)
@@ -395,7 +391,7 @@ class ModelSlot:
         bounds = AttributeBounds() if bounds is None else bounds
         config = BuildConfig() if config is None else config
         if not writable(config):
-            robot = compile_design(design, bounds, config, arena, cache=self.models.cache)
+            robot = self.models.cache.get(design, bounds, config, arena)
             if self.robot is None or robot.key != self.robot.key:
                 self.release()
                 model = copy.copy(robot.model)
