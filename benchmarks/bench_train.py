@@ -19,8 +19,9 @@ Run from the repository root::
 
 ``--before REV`` measures the pipeline of git revision ``REV`` too (its ``src``, ``adapters`` and ``examples``
 exported to a temporary folder and run by this script in a subprocess), in the same run, and prints the
-before/after table. ``--scaling`` adds a run with one worker (sampling with 1 and 2 workers). The machine may be
-shared: the load average is printed with every figure.
+before/after table; ``--after REV`` measures that revision, exported the same way, instead of the working tree.
+``--scaling`` adds a run with one worker (sampling with 1 and 2 workers). The machine may be shared: the load
+average is printed with every figure.
 """
 
 from __future__ import annotations
@@ -243,21 +244,22 @@ def report(run: dict[str, Any], label: str) -> None:
         print(run["top_costs"], end="", flush=True)
 
 
-def export_revision(rev: str, folder: Path) -> None:
-    """``git archive`` of ``rev``'s ``src``, ``adapters`` and ``examples`` into ``folder``, the adapters placed
-    under ``src/symdesign`` (so the exported tree imports without the editable install's mapping)."""
-    archive = subprocess.run(["git", "-C", str(ROOT), "archive", "--format=tar", rev, "src", "adapters", "examples"],
+def export_revision(rev: str, folder: Path, repo: Path = ROOT) -> None:
+    """``git archive`` of ``rev``'s ``src``, ``adapters`` and ``examples`` (of the repository ``repo``) into
+    ``folder``, the adapters placed under ``src/symdesign`` (so the exported tree imports without the editable
+    install's mapping)."""
+    archive = subprocess.run(["git", "-C", str(repo), "archive", "--format=tar", rev, "src", "adapters", "examples"],
                              check=True, capture_output=True).stdout
     with tarfile.open(fileobj=io.BytesIO(archive)) as tar:
         tar.extractall(folder, filter="data")
     (folder / "adapters").rename(folder / "src" / "symdesign" / "adapters")
 
 
-def measure_revision(rev: str, workers: int, iterations: int, profile: bool) -> dict[str, Any]:
+def measure_revision(rev: str, workers: int, iterations: int, profile: bool, repo: Path = ROOT) -> dict[str, Any]:
     """:func:`measure` of the pipeline at git revision ``rev``, in a subprocess running this script."""
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        export_revision(rev, folder)
+        export_revision(rev, folder, repo)
         out = folder / "run.json"
         env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(folder / "src"), str(folder / "examples")])}
         args = [sys.executable, __file__, "--workers", str(workers), "--iterations", str(iterations),
@@ -293,6 +295,9 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=TrainConfig().workers, help="rollout workers (default 2)")
     parser.add_argument("--iterations", type=int, default=3, help="training iterations of the run")
     parser.add_argument("--before", metavar="REV", help="also measure git revision REV, in the same run")
+    parser.add_argument("--after", metavar="REV", help="measure git revision REV instead of the working tree (both "
+                        "exported, so edits made while the benchmark runs do not change what it measures)")
+    parser.add_argument("--repo", type=Path, default=ROOT, help="the git repository of --before and --after")
     parser.add_argument("--scaling", action="store_true", help="also a run with one worker")
     parser.add_argument("--no-profile", action="store_true", help="skip the top costs")
     parser.add_argument("--json", help=argparse.SUPPRESS)  # used by --before's subprocess
@@ -304,16 +309,25 @@ def main() -> None:
     print(f"CPU default: {cfg.task}, {cfg.num_envs} envs, batch {cfg.batch_size}, {cfg.epochs} epochs; "
           f"{os.cpu_count()} CPUs, {load()}", flush=True)
     before = None
+    profile = not args.no_profile
     if args.before:
-        before = measure_revision(args.before, args.workers, args.iterations, not args.no_profile)
+        before = measure_revision(args.before, args.workers, args.iterations, profile, args.repo)
         report(before, f"before: {args.before}")
-    after = measure(args.workers, args.iterations, not args.no_profile)
-    report(after, "after" if before else "run")
+    if args.after:
+        after = measure_revision(args.after, args.workers, args.iterations, profile, args.repo)
+    else:
+        after = measure(args.workers, args.iterations, profile)
+    report(after, f"after: {args.after or 'working tree'}" if before else "run")
     if before is not None:
         table(before, after, args.before)
     if args.scaling:
-        one = measure(1, args.iterations, False) if args.workers != 1 else after
-        two = after if args.workers == 2 else measure(2, args.iterations, False)
+        def again(workers: int) -> dict[str, Any]:
+            if args.after:
+                return measure_revision(args.after, workers, args.iterations, False, args.repo)
+            return measure(workers, args.iterations, False)
+
+        one = again(1) if args.workers != 1 else after
+        two = after if args.workers == 2 else again(2)
         for run in (one, two):
             report(run, f"scaling: {run['workers']} worker(s)")
         s1, s2 = ratios(one)["sampling"], ratios(two)["sampling"]
