@@ -40,16 +40,16 @@ Command line::
 extended in stages reports any earlier stage from its latest run files.
 
 The report is built in four modules, one per job, whose public names this module re-exports:
-:mod:`sard.report_runs` reads the run files (the only module that does) and a run at a budget,
-:mod:`sard.report_tables` makes the tables and Welch's tests, :mod:`sard.report_plots` draws the plots and
-:mod:`sard.report_replay` replays the best robots; this module assembles the page and holds the command line.
+:mod:`sard.report_runs` reads the run files (the only module that does: metrics, configuration, best design, its
+MJCF, the checkpoint) and a run at a budget, :mod:`sard.report_tables` makes the tables and Welch's tests,
+:mod:`sard.report_plots` draws the plots and :mod:`sard.report_replay` replays the best robots; this module assembles
+the page and holds the command line.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
-import shutil
 import sys
 from collections.abc import Iterable, Sequence
 from pathlib import Path
@@ -62,7 +62,7 @@ from .methods import NGE_METHODS, slug
 from .page import Block, Bold, Code, Heading, Image, Link, Paragraph, Table, to_html, to_markdown
 from .report_plots import plot_curves, plot_overview, plot_symmetry
 from .report_replay import render_best
-from .report_runs import Run, at_budget, final_return, load_runs, methods_and_tasks, relative_path
+from .report_runs import Run, at_budget, copy_best_mjcf, final_return, load_runs, methods_and_tasks, relative_path
 from .report_tables import (
     TableCell,
     budget_blocks,
@@ -195,7 +195,7 @@ def _task_section(runs: Sequence[Run], task: str, methods: Sequence[str], out: P
             continue
         best = max(group, key=lambda r: r.best["return"])
         stem = out / f"best-{task}-{slug(method)}"
-        shutil.copyfile(best.path / "best_design.xml", stem.with_suffix(".xml"))
+        copy_best_mjcf(best, stem.with_suffix(".xml"))
         still, gif = relative_path(stem.with_suffix(".png"), out), relative_path(stem.with_suffix(".gif"), out)
         files: list[Any] = [Link("MJCF", relative_path(stem.with_suffix(".xml"), out))]
         if render and gl_message is None:

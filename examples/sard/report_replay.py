@@ -16,7 +16,7 @@ from symdesign.validation import check_int
 from .env import TaskConfig
 from .gait import SineGait
 from .observations import pad_observation
-from .report_runs import Run
+from .report_runs import Run, checkpoint_agent_state
 from .tasks import make_task
 
 __all__ = ["render_best"]
@@ -25,17 +25,18 @@ __all__ = ["render_best"]
 def _controller(run: Run, design: Any, point_name: str) -> Callable[[dict[str, np.ndarray]], np.ndarray] | None:
     """The run's trained control policy (mean action) for ``design`` at ``point_name``; ``None`` without a
     checkpoint."""
-    if not (run.path / "checkpoint.pt").exists():
+    state = checkpoint_agent_state(run)
+    if state is None:
         return None
     import torch
 
     from .policies import control_states, slot_directions
     from .sampler import point_input
-    from .train import load_checkpoint, make_agent
+    from .train import make_agent
 
     cfg = run.config
     agent = make_agent(cfg)
-    agent.load_state_dict(load_checkpoint(run.path / "checkpoint.pt")["agent"])
+    agent.load_state_dict(state)
     agent.eval()
     space = cfg.space()
     point_vec = point_input(space.point(point_name), space)[1].unsqueeze(0)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -19,7 +20,8 @@ from .config import TrainConfig, load_toml
 from .methods import METHODS, NGE_METHODS, method_of
 from .rundir import read_metrics
 
-__all__ = ["Run", "at_budget", "final_return", "load_runs", "methods_and_tasks", "relative_path"]
+__all__ = ["Run", "at_budget", "checkpoint_agent_state", "copy_best_mjcf", "final_return", "load_runs",
+           "methods_and_tasks", "relative_path"]
 
 
 @dataclass(frozen=True)
@@ -145,3 +147,40 @@ def relative_path(path: Path, root: Path) -> str:
     '../run-0'
     """
     return os.path.relpath(path, root).replace(os.sep, "/")
+
+
+def copy_best_mjcf(run: Run, dest: str | os.PathLike) -> Path:
+    """Copy the MJCF of the run's best design (its ``best_design.xml``) to ``dest``; returns ``dest``.
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     _ = (Path(d) / "best_design.xml").write_text("<mujoco/>")
+    ...     run = Run(Path(d), "sard", "LocomotionFlat", 0, TrainConfig(), (), None)
+    ...     copy_best_mjcf(run, Path(d) / "copy.xml").read_text()
+    '<mujoco/>'
+
+    Raises
+    ------
+    FileNotFoundError
+        If the run has no ``best_design.xml`` (naming the run).
+    """
+    source = run.path / "best_design.xml"
+    if not source.is_file():
+        raise FileNotFoundError(f"run {os.fspath(run.path)!r} has no best_design.xml")
+    shutil.copyfile(source, dest)
+    return Path(dest)
+
+
+def checkpoint_agent_state(run: Run) -> dict[str, Any] | None:
+    """The trained agent's weights (``state_dict``) in the run's ``checkpoint.pt``
+    (:func:`sard.train.load_checkpoint`), or ``None`` where the run has no checkpoint. Needs torch only then.
+
+    >>> checkpoint_agent_state(Run(Path("no-such-run"), "sard", "LocomotionFlat", 0, TrainConfig(), (), None)) is None
+    True
+    """
+    path = run.path / "checkpoint.pt"
+    if not path.exists():
+        return None
+    from .train import load_checkpoint
+
+    return load_checkpoint(path)["agent"]
