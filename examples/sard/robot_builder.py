@@ -7,6 +7,7 @@ contacts, the planar mode, prebuilt robots) are stated in :mod:`sard.robots`; co
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -29,6 +30,7 @@ __all__ = [
     "address_name",
     "build_spec",
     "check_design",
+    "friction_cone",
     "limb_geometry",
     "planar_torso",
     "sard_offsets",
@@ -100,8 +102,10 @@ class BuildConfig:
     is larger a rigid strut joins torso and joint). Physics defaults are the published SARD template's (module
     docstring): density 500, timestep 0.01 s with RK4 (frame skip 4 in :class:`sard.env.TaskConfig`: a control
     step of 0.04 s), joint range +-60 degrees, damping, armature and stiffness 1 (the spring pulls to ``qpos0``),
-    ``solimplimit`` (0, 0.99, 0.01), friction (0.7, 0.1, 0.1), the pyramidal friction ``cone`` (``"elliptic"``
-    keeps floor contact exactly mirror-symmetric; MuJoCo's pyramid has edges along the world axes).
+    ``solimplimit`` (0, 0.99, 0.01), friction (0.7, 0.1, 0.1). The friction ``cone``, ``"auto"`` by default, is
+    :func:`friction_cone`'s for the design's ``n`` and the layout: MuJoCo's pyramid (the published template's) where
+    ``Dih_n`` maps the pyramid's edges onto themselves (n = 1, 2, 4), the elliptic cone otherwise, so floor contact
+    keeps every symmetry the design has; ``"pyramidal"`` or ``"elliptic"`` force one.
     ``offset_z``: ``"sard"`` (the limb slopes down at ``z = -|h|/2``, :mod:`sard.robots`) or ``"free"`` (the design's
     z). ``clearance`` is the gap between the lowest point and the ground at ``qpos0`` (0.2 m: the published
     ``FLOOR_OFFSET``, which the reset noise of +-0.1 m on the torso height cannot push into the floor).
@@ -129,7 +133,7 @@ class BuildConfig:
     friction: tuple[float, float, float] = (0.7, 0.1, 0.1)
     timestep: float = 0.01
     integrator: str = "rk4"
-    cone: str = "pyramidal"
+    cone: str = "auto"
     offset_z: str = "sard"
     min_limb_length: float = 1e-3
     clearance: float = 0.2
@@ -144,8 +148,8 @@ class BuildConfig:
             raise ValueError(
                 f"BuildConfig.integrator must be euler, rk4, implicit or implicitfast, got {self.integrator!r}"
             )
-        if self.cone not in ("pyramidal", "elliptic"):
-            raise ValueError(f"BuildConfig.cone must be 'pyramidal' or 'elliptic', got {self.cone!r}")
+        if self.cone not in ("auto", "pyramidal", "elliptic"):
+            raise ValueError(f"BuildConfig.cone must be 'auto', 'pyramidal' or 'elliptic', got {self.cone!r}")
         if self.offset_z not in ("sard", "free"):
             raise ValueError(f"BuildConfig.offset_z must be 'sard' or 'free', got {self.offset_z!r}")
         for name in ("torso_radius", "density", "timestep", "min_limb_length"):
@@ -421,6 +425,28 @@ _INTEGRATORS = {
 _CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
+@functools.cache
+def friction_cone(n: int, layout: str = "plus") -> str:
+    """The friction cone that keeps floor contact as symmetric as ``Dih_n`` in ``layout`` (``BuildConfig.cone =
+    "auto"``). MuJoCo's pyramidal cone has its edges along the contact frame's tangent axes, on the floor the world x
+    and y axes: a rotation or mirror of the group that does not map those axes onto themselves (up to sign) changes the
+    friction a mirrored limb feels, and a symmetric design's motion drifts apart (up to metres in 100 control steps at
+    n = 3, 5, 6, ``docs/mujoco.md``). So: ``"pyramidal"`` where every element of ``Dih_n`` maps the world axes onto
+    themselves (n = 1, 2, 4 in both layouts: the paper's n = 4 keeps the published template's physics bit for bit),
+    ``"elliptic"`` (invariant under every rotation and mirror about the normal) otherwise.
+
+    Examples
+    --------
+    >>> [friction_cone(n) for n in (1, 2, 3, 4, 5, 6, 8)], friction_cone(4, "cross")
+    (['pyramidal', 'pyramidal', 'elliptic', 'pyramidal', 'elliptic', 'elliptic', 'elliptic'], 'pyramidal')
+    """
+    for g in sd.Dihedral(n, layout).elements:
+        q = np.abs(g.matrix_nd(2))
+        if not np.allclose(q, np.round(q), atol=1e-9):  # a signed permutation maps the axes onto themselves
+            return "elliptic"
+    return "pyramidal"
+
+
 def build_spec(
     design: sd.DesignGraph,
     bounds: AttributeBounds | None = None,
@@ -446,16 +472,16 @@ def build_spec(
     """
     bounds = AttributeBounds() if bounds is None else bounds
     config = BuildConfig() if config is None else config
-    return spec_of_geometry(limb_geometry(design, bounds, config), config, arena)
+    return spec_of_geometry(limb_geometry(design, bounds, config), config, arena, design.n)
 
 
-def spec_of_geometry(geo: LimbGeometry, config: BuildConfig, arena: Arena | None) -> mujoco.MjSpec:
+def spec_of_geometry(geo: LimbGeometry, config: BuildConfig, arena: Arena | None, n: int) -> mujoco.MjSpec:
     """:func:`build_spec` from the design's limb geometry (:func:`limb_geometry`), so that a caller holding the
-    geometry (the compile cache) does not compute it twice.
+    geometry (the compile cache) does not compute it twice; ``n`` is the design's (for ``cone = "auto"``).
 
     >>> import symdesign as sd
     >>> D = sd.DesignGraph(2, scalar_dim=3); D.set_attributes(vectors=[[0.4, 0, 0], [-0.4, 0, 0]])
-    >>> spec_of_geometry(limb_geometry(D), BuildConfig(), None).compile().nu
+    >>> spec_of_geometry(limb_geometry(D), BuildConfig(), None, D.n).compile().nu
     2
     """
     if config.source is not None:
@@ -465,7 +491,8 @@ def spec_of_geometry(geo: LimbGeometry, config: BuildConfig, arena: Arena | None
     spec.compiler.degree = False
     spec.option.timestep = config.timestep
     spec.option.integrator = _INTEGRATORS[config.integrator]
-    spec.option.cone = _CONES[config.cone]
+    auto = "pyramidal" if config.planar is not None else friction_cone(n, config.layout)  # planar: in its plane
+    spec.option.cone = _CONES[auto if config.cone == "auto" else config.cone]
     add_robot(spec, geo, config)  # first: the torso's free joint is qpos[0:7], qvel[0:6]
     (FlatArena() if arena is None else arena).add_to(spec)
     return spec

@@ -64,7 +64,7 @@ def _sensor_adr(model: mujoco.MjModel, name: str) -> int:
 
 def _compile(design: sd.DesignGraph, bounds: AttributeBounds, config: BuildConfig, arena: Arena | None, key: tuple):
     geo = limb_geometry(design, bounds, config)
-    model = spec_of_geometry(geo, config, arena).compile()
+    model = spec_of_geometry(geo, config, arena, design.n).compile()
     if config.source is None:
         torso = "torso"
         bodies = [model.body(f"limb_{address_name(a)}").id for a in geo.addresses]

@@ -46,7 +46,9 @@ symmetric design's motion symmetric to 1e-9 m; negated controls break it, by mor
 
 **Physics.** :class:`BuildConfig`'s defaults are the published SARD template's (density 500, timestep 0.01 s with
 RK4, joint range +-60 degrees, damping, armature and stiffness 1, ``solimplimit (0, 0.99, 0.01)``, friction
-``(0.7, 0.1, 0.1)``, MuJoCo's pyramidal friction cone); ``docs/mujoco.md`` lists each with its source file.
+``(0.7, 0.1, 0.1)``, MuJoCo's pyramidal friction cone), except that the cone is elliptic where ``Dih_n`` does not
+map the pyramid's edges onto themselves (n = 3, 5, 6, ...: :func:`~sard.robot_builder.friction_cone`), so floor
+contact keeps the design's symmetry; ``docs/mujoco.md`` lists each with its source file.
 
 **Contacts.** Limbs touch the terrain and objects but not each other (``contype=1, conaffinity=0`` as in the Ant);
 parent-child pairs are also excluded explicitly, so :attr:`BuildConfig.self_collision` can switch the rest on.
@@ -89,6 +91,7 @@ from .robot_builder import (
     add_torso_sensors,
     address_name,
     build_spec,
+    friction_cone,
     limb_geometry,
     planar_torso,
     sard_offsets,
@@ -113,6 +116,7 @@ __all__ = [
     "address_name",
     "build_spec",
     "compile_design",
+    "friction_cone",
     "default_cache",
     "design_digest",
     "limb_geometry",
