@@ -88,6 +88,10 @@ def _int_array(values: Any, name: str) -> np.ndarray:
         values = values.detach().cpu().numpy()
     if isinstance(values, (str, bytes)):
         raise TypeError(f"{name} must be a sequence of integers, got a {type(values).__name__}")
+    if isinstance(values, (list, tuple)):  # numpy would read True as 1 and mixed text as text silently
+        for j, v in enumerate(values):
+            if isinstance(v, (bool, np.bool_, str, bytes)):
+                raise TypeError(f"{name}[{j}] is a {type(v).__name__} ({v!r}), not an integer")
     try:
         arr = np.asarray(values)
     except (TypeError, ValueError) as err:
@@ -102,7 +106,7 @@ def _int_array(values: Any, name: str) -> np.ndarray:
         return arr.astype(np.int64)
     if arr.dtype.kind == "f":
         bad = arr[arr != np.round(arr)]
-        raise ValueError(f"{name} must hold integers, got {bad[0]!r}" if bad.size else f"{name} is too large")
+        raise ValueError(f"{name} must hold integers, got {float(bad[0])}" if bad.size else f"{name} is too large")
     what = {"b": "bool", "c": "complex", "U": "text", "S": "text", "O": "non-numeric"}.get(arr.dtype.kind, "")
     raise TypeError(f"{name} must hold integers, got {what or arr.dtype} values")
 
@@ -152,7 +156,6 @@ class NodeMap:
         return self
 
     def _set(self, rows: np.ndarray) -> None:
-        rows.flags.writeable = False
         self.rows = rows
         self._index: dict[str, torch.Tensor] = {}
 
@@ -390,6 +393,7 @@ def from_t2a(states: Sequence[Any], group: sd.FiniteGroup, *, kind: str = "names
     Returns
     -------
     designs : list of DesignGraph
+        Each carrying ``group`` (``design.group``), which ``sd.stabilizer`` and ``sd.is_symmetric`` use.
     node_map : NodeMap
         Row ``rows[k]`` of the minibatch's stacked bodies holds packed design node ``k``.
 
@@ -431,6 +435,7 @@ def from_t2a(states: Sequence[Any], group: sd.FiniteGroup, *, kind: str = "names
     designs, rows, row0 = [], [], 0
     for i, p in enumerate(parsed):
         D = sd.DesignGraph(group.n, scalar_dim=scalar_dim, vector_dim=vector_dim)
+        D.group = group
         present = {a[0] for a in p.skeleton_key[1:]}
         for j in sorted(set(range(group.n)) - present, reverse=True):
             D.remove((j,))

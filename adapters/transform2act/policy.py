@@ -237,6 +237,7 @@ class T2APolicy(torch.nn.Module):
             stages = t2a_stages(control_dim if control_dim is not None else _net_attr(net, "control_action_dim"))
         self.stages = stages
         self._parsed: dict[bytes, Parsed] = {}
+        self._batches: dict[BatchEntry, sd.DesignBatch] = {}
         self._features: dict[Any, torch.Tensor] = {}
         self._point: sd.Point | None = None
         if point is not None:
@@ -337,17 +338,39 @@ class T2APolicy(torch.nn.Module):
         if isinstance(x, (str, bytes)) or not isinstance(x, Sequence) or not len(x):
             raise TypeError(f"x must be a non-empty list of Transform2Act states, got {type(x).__name__}")
         s, m = self.positions["stage"], self.positions["num_nodes"]
-        codes, sizes = np.empty(len(x), dtype=np.int64), np.empty(len(x), dtype=np.int64)
-        for i, x_i in enumerate(x):
-            if len(x_i) <= max(s, m):
-                raise ValueError(f"x[{i}] has {len(x_i)} entries but the stage and num_nodes positions are {s} and "
-                                 f"{m} (T2APolicy(stage=..., num_nodes=...))")
-            codes[i] = _item(x_i[s], f"x[{i}][{s}] (the stage)")
-            sizes[i] = _item(x_i[m], f"x[{i}][{m}] (num_nodes)")
-            if codes[i] not in self._by_code:
-                raise ValueError(f"x[{i}] is in stage {codes[i]}, which no stage describes (stages have codes "
-                                 f"{sorted(self._by_code)}): pass stages=[T2AStage(...), ...]")
+        codes, sizes = self._column(x, s, "the stage"), self._column(x, m, "num_nodes")
+        known = np.isin(codes, list(self._by_code))
+        if not known.all():
+            i = int(np.flatnonzero(~known)[0])
+            raise ValueError(f"x[{i}] is in stage {codes[i]}, which no stage describes (stages have codes "
+                             f"{sorted(self._by_code)}): pass stages=[T2AStage(...), ...]")
+        if (sizes < 1).any():
+            i = int(np.flatnonzero(sizes < 1)[0])
+            raise ValueError(f"x[{i}] has num_nodes {sizes[i]}: a state has at least its torso")
         return codes, sizes
+
+    @staticmethod
+    def _column(x: Sequence[Any], pos: int, what: str) -> np.ndarray:
+        """Entry ``pos`` of every state as int64: one numpy call for Transform2Act's one-element arrays, else
+        value by value with errors naming the state."""
+        try:
+            values = [x_i[pos] for x_i in x]
+        except (IndexError, TypeError, KeyError):
+            values = None
+        if values is not None and not isinstance(values[0], torch.Tensor):
+            try:
+                arr = np.asarray(values)
+            except (TypeError, ValueError):
+                arr = None
+            if arr is not None and arr.dtype.kind in "iu" and arr.size == len(x):
+                return arr.reshape(-1).astype(np.int64, copy=False)
+        out = np.empty(len(x), dtype=np.int64)
+        for i, x_i in enumerate(x):
+            if not hasattr(x_i, "__len__") or len(x_i) <= pos:
+                raise ValueError(f"x[{i}] has no entry {pos} ({what}): set T2APolicy's positions (stage=..., "
+                                 f"num_nodes=..., body_ind=...) to the states' layout")
+            out[i] = _item(x_i[pos], f"x[{i}][{pos}] ({what})")
+        return out
 
     def _parse(self, x_i: Any, i: int, size: int) -> Parsed:
         b = self.positions["body_ind"]
@@ -382,7 +405,7 @@ class T2APolicy(torch.nn.Module):
         counts = [len(p.order) for p in parsed]
         entries = [BatchEntry(p.skeleton_key, lo, hi, t) for p in parsed]
         try:
-            batch = sd.DesignBatch.from_entries(entries)
+            batch = self._single_batch(entries[0]) if len(entries) == 1 else sd.DesignBatch.from_entries(entries)
         except sd.SkeletonClosureError:
             for i, e in zip(which, entries):
                 try:
@@ -393,6 +416,15 @@ class T2APolicy(torch.nn.Module):
             raise
         node_state = torch.from_numpy(np.repeat(np.arange(len(which)), counts))
         return _Designs(batch, NodeMap._trusted(rows, int(sizes[which].sum())), node_state, parsed)
+
+    def _single_batch(self, entry: BatchEntry) -> sd.DesignBatch:
+        """A one-state batch, kept per (skeleton, point) with its tensors: the sampler's design steps repeat them."""
+        batch = self._batches.get(entry)
+        if batch is None:
+            if len(self._batches) > 4096:
+                self._batches.clear()
+            batch = self._batches[entry] = sd.DesignBatch.from_entries([entry])
+        return batch
 
     def _check_states(self, x: Sequence[Any], which: np.ndarray, designs: _Designs, stage: T2AStage) -> None:
         if self.attributes is None:
