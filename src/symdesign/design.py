@@ -180,6 +180,12 @@ class DesignGraph:
     vector_dim : int
         Width of the vector attribute per node (limb offset): 2 or 3. Attributes start at zero.
 
+    Attributes
+    ----------
+    group : FiniteGroup or None
+        The design's group (its slot layout) when known, else None; ``stabilizer`` and ``is_symmetric`` act with it
+        (``from_t2a`` sets it, copies keep it).
+
     Examples
     --------
     >>> D = DesignGraph(4, scalar_dim=1)
@@ -201,6 +207,7 @@ class DesignGraph:
         self._order: tuple[tuple[Address, _Node], ...] | None = None
         self._nodes: tuple[Address, ...] | None = None
         self._indices: dict[Address, int] | None = None
+        self.group: Any = None
 
     # ----------------------------------------------------------------- structure
     def _new_node(self) -> _Node:
@@ -540,6 +547,7 @@ class DesignGraph:
         out = DesignGraph(self.n, self.scalar_dim, self.vector_dim)
         out._slots = [None if s is None else s.copy() for s in self._slots]
         out._nodes, out._indices = self._nodes, self._indices  # the same structure; both are never mutated
+        out.group = self.group
         return out
 
     def __eq__(self, other: object) -> bool:

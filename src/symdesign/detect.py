@@ -7,7 +7,8 @@
   orbit takes its representative slot's subtree), then the attributes by the maps.
 
 Everything here uses the group only through the :class:`~symdesign.groups.FiniteGroup` interface; the functions
-that take a design alone act with ``Dihedral(design.n, layout)`` unless given ``group``.
+that take a design alone act with its own group (``design.group``, set by ``from_t2a``), else with
+``Dihedral(design.n, layout)``, unless given ``group``.
 """
 
 from __future__ import annotations
@@ -34,11 +35,31 @@ def _attrs(design: DesignGraph, values: Any, default: np.ndarray, name: str) -> 
     return arr
 
 
+def _own_group(design: DesignGraph) -> FiniteGroup | None:
+    """The group a design carries (``design.group``, set by ``from_t2a``), checked, or None."""
+    own = getattr(design, "group", None)
+    if own is None:
+        return None
+    if not isinstance(own, FiniteGroup):
+        raise TypeError(f"design.group must be a symdesign.FiniteGroup or None, got {type(own).__name__}")
+    if own.n != design.n:
+        raise ValueError(f"design.group is {own.name} but the design has n = {design.n} root slots")
+    return own
+
+
+def _describe(group: FiniteGroup) -> str:
+    layout = getattr(group, "layout", None)
+    return f"{group.name} ({layout} layout)" if layout else group.name
+
+
 def _group_for(design: DesignGraph, group: FiniteGroup | None, layout: str) -> FiniteGroup:
-    """``group``, or ``Dihedral(design.n, layout)`` when it is None."""
+    """``group``, else the design's own group (``design.group``), else ``Dihedral(design.n, layout)``."""
     if group is None:
         if not isinstance(design, DesignGraph):
             raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
+        own = _own_group(design)
+        if own is not None and layout == "plus":
+            return own
         return Dihedral(design.n, layout)  # type: ignore[arg-type]
     if layout != "plus":
         raise ValueError(f"layout must be left at its default when group is given (the group has its own), "
@@ -128,7 +149,8 @@ def symmetric_elements(
     design: DesignGraph, vectors: Any = None, scalars: Any = None, atol: float = 1e-9, layout: str = "plus",
     group: FiniteGroup | None = None,
 ) -> tuple[Any, ...]:
-    """The elements ``g`` of ``group`` (default ``Dihedral(design.n, layout)``) under which the design is symmetric
+    """The elements ``g`` of ``group`` (default ``design.group``, else ``Dihedral(design.n, layout)``) under which the
+    design is symmetric
     (``vectors``/``scalars`` default to the design's own attributes).
 
     Examples
@@ -160,6 +182,10 @@ def is_symmetric(
     (True, False)
     """
     lo, _, _ = point_endpoints(H)
+    own = _own_group(design) if isinstance(design, DesignGraph) else None
+    if own is not None and own != lo.group:
+        raise ValueError(f"H is a point of {_describe(lo.group)} but the design's group (design.group) is "
+                         f"{_describe(own)}: another slot layout has other M(g)")
     return bool(_Checker(design, lo.group, vectors, scalars, atol).passes(lo.element_indices, stop_early=True).all())
 
 
@@ -167,8 +193,8 @@ def stabilizer(
     design: DesignGraph, vectors: Any = None, scalars: Any = None, atol: float = 1e-9, layout: str = "plus",
     group: FiniteGroup | None = None,
 ) -> FiniteSubgroup:
-    """The largest subgroup ``H`` of ``group`` (default ``Dihedral(design.n, layout)``) under which the design is
-    symmetric.
+    """The largest subgroup ``H`` of ``group`` (default ``design.group``, else ``Dihedral(design.n, layout)``) under
+    which the design is symmetric.
 
     The symmetric elements of an exactly symmetric design form a subgroup, which is returned. With a tolerance
     they may not (approximate equality is not transitive); then the largest subgroup all of whose elements pass
@@ -184,6 +210,8 @@ def stabilizer(
     >>> _ = D.add_child((0,)); _ = D.add_child((2,))
     >>> stabilizer(D).name
     'H_{2,0}'
+    >>> D.group = sd.Dihedral(4, layout="cross"); stabilizer(D).name   # a design that carries its group
+    'H_{2,1}'
     """
     group = _group_for(design, group, layout)
     check = _Checker(design, group, vectors, scalars, atol)
