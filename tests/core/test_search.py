@@ -443,7 +443,9 @@ def test_symmetry_search_errors():
 def test_symmetry_search():
     s = SymmetrySearch(SPACES[3])
     assert (s.space, s.current, s.start, s.iteration) == (SPACES[3], G4.trivial, G4.trivial, 0)
-    assert (s.epsilon, s.estimator, s.ema_decay, s.unstructured, s.fixed) == (0.01, "latest", 0.9, False, False)
+    assert (s.preset, s.rule, s.epsilon, s.unstructured, s.fixed) == ("duel", "duel", 0.0, False, False)
+    g = SymmetrySearch(SPACES[3], preset="greedy")  # the defaults before presets
+    assert (g.epsilon, g.estimator, g.ema_decay, g.unstructured, g.fixed) == (0.01, "latest", 0.9, False, False)
     assert (s.candidate_rule, s.trend_window, s.evaluate_every, s.evaluation_episodes) == ("neighbours", 100, 1, 20)
     assert "SymmetrySearch(SymmetrySpace(Dihedral(4), K=3), current=H_4" in repr(s)
     assert s.best() is None

@@ -1,11 +1,18 @@
 """The symmetry search of SARD (paper section 4.2, Algorithm 2; docs/search.md and docs/concepts.md).
 
-:class:`SymmetrySearch` walks a :class:`~symdesign.lattice.SymmetrySpace`: it starts at the trivial group (no prior
-on the symmetry), the learner trains on the current point for one iteration and :meth:`~SymmetrySearch.report` s
-the mean return of the complete episodes of that batch, and :meth:`~SymmetrySearch.step` picks the next point
-epsilon-greedily among the candidates (``Neighbor(current)``, the current point included) on the values ``V``.
+:class:`SymmetrySearch` walks a :class:`~symdesign.lattice.SymmetrySpace` from the trivial group (no prior on the
+symmetry). Each iteration the learner asks :meth:`~SymmetrySearch.assign` for the point of each of its batch's
+episodes, trains on the batch, :meth:`~SymmetrySearch.report_episodes` each finished episode's return with its point,
+and :meth:`~SymmetrySearch.step` chooses the point of the next iteration. How it chooses is a named preset
+(:mod:`~symdesign.search.presets`): the default ``"duel"`` compares points under the same policy in the same batches
+and moves on evidence (:mod:`~symdesign.search.duel`); ``"paper"``, ``"published"`` and ``"trend"`` are the paper's
+rule, the published code's and the committed comparison's, epsilon-greedy on values ``V``. A learner that trains one
+point per batch may call :meth:`~SymmetrySearch.report` with the batch's mean return instead (the greedy presets).
 
 The package, a module per job:
+
+* :mod:`~symdesign.search.presets`: the named presets, each a complete set of settings with its source and cost.
+* :mod:`~symdesign.search.duel`: the duel rule (screening, duels, exploitation) and its statistics.
 
 * :mod:`~symdesign.search.estimators`: the rules, one registry entry each: the value estimators
   (:data:`ESTIMATORS`), the candidate rules (:data:`CANDIDATES`) and the epsilon-greedy choice. A new rule goes
@@ -14,7 +21,7 @@ The package, a module per job:
 * :mod:`~symdesign.search.records`: :class:`SearchRecord`, :class:`SearchSummary`, :func:`summarize`.
 * :mod:`~symdesign.search.state`: loading a ``state_dict``, field by field.
 
-Rules (documented, seedable, explicit):
+The greedy presets' rules (documented, seedable, explicit):
 
 * **Values** (``estimator``): ``"latest"``, ``"ema"``, ``"trend"`` (no extra env steps) and ``"neighbours"``
   (fresh evaluations of every candidate, the published code's rule: :meth:`~SymmetrySearch.evaluation_due` names
@@ -53,7 +60,8 @@ H_{2,0}
 
 from __future__ import annotations
 
-from .core import SymmetrySearch
+from .core import RULES, UNVISITED, SymmetrySearch
+from .duel import CHALLENGERS, DIRECTIONS, paired_difference, screen_points, skeleton_group
 from .estimators import (
     CANDIDATE_RULES,
     CANDIDATES,
@@ -70,10 +78,17 @@ from .estimators import (
     trend_slope,
     trend_value,
 )
+from .presets import DEFAULT_PRESET, PRESETS, preset_settings
 from .records import SearchRecord, SearchSummary, summarize
 
 __all__ = [
     "CANDIDATES",
+    "CHALLENGERS",
+    "DEFAULT_PRESET",
+    "DIRECTIONS",
+    "PRESETS",
+    "RULES",
+    "UNVISITED",
     "CANDIDATE_RULES",
     "ESTIMATORS",
     "ESTIMATOR_REGISTRY",
@@ -88,6 +103,10 @@ __all__ = [
     "ema_value",
     "epsilon_greedy",
     "greedy_pool",
+    "paired_difference",
+    "preset_settings",
+    "screen_points",
+    "skeleton_group",
     "summarize",
     "trend_slope",
     "trend_value",

@@ -17,14 +17,26 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Mapping, Sequence
+from collections.abc import Hashable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
-from ..lattice import Point, SymmetrySpace
+from ..lattice import Midpoint, Point, SymmetrySpace
 from ..multispace import space_from_key
 from ..validation import check_flag, check_int, check_real, check_seed, rng_from_state, rng_state
+from .duel import (
+    CHALLENGERS,
+    DIRECTIONS,
+    Duel,
+    duel_decision,
+    duel_share,
+    height,
+    paired_difference,
+    screen_points,
+    skeleton_challengers,
+    split_assignment,
+)
 from .estimators import (
     CANDIDATE_RULES,
     ESTIMATOR_REGISTRY,
@@ -37,10 +49,31 @@ from .estimators import (
     epsilon_greedy,
     trend_slope,
 )
+from .presets import PRESETS, preset_settings
 from .records import SearchRecord, SearchSummary, summarize
-from .state import FORMAT, _field, _load_evaluation, _load_history, _load_stats, _load_window
+from .state import (
+    FORMAT,
+    LEGACY_FORMAT,
+    _field,
+    _load_evaluation,
+    _load_history,
+    _load_pending,
+    _load_stats,
+    _load_window,
+)
 
-__all__ = ["SymmetrySearch"]
+__all__ = ["RULES", "UNVISITED", "SymmetrySearch"]
+
+#: How a step chooses: epsilon-greedy on the values, or the duel of the current point and one challenger.
+RULES = ("greedy", "duel")
+
+#: What an unvisited candidate is worth to the greedy rule: more than any visited one, or 0 (the paper's start).
+UNVISITED = ("optimistic", "zero")
+
+_SETTING_ATTRIBUTES = ("preset", "rule", "epsilon", "estimator", "ema_decay", "fixed", "trend_window",
+                       "evaluate_every", "evaluation_episodes", "unvisited", "bias_correction", "subgroups_until",
+                       "horizon", "share", "explore_fraction", "z", "carryover", "max_duel", "min_episodes",
+                       "direction", "challengers", "screen", "screen_reach")
 
 
 def _check_reward(mean_reward: object, name: str = "mean_reward") -> float:
@@ -143,17 +176,33 @@ class SymmetrySearch:
     def __init__(
         self,
         space: SymmetrySpace,
-        epsilon: float = 0.01,
+        epsilon: float | None = None,
         seed: int | None = 0,
         start: Point | None = None,
-        estimator: str = "latest",
-        ema_decay: float = 0.9,
+        estimator: str | None = None,
+        ema_decay: float | None = None,
         candidates: str = NEIGHBOURS,
         unstructured: bool = False,
         fixed: bool = False,
-        trend_window: int = 100,
-        evaluate_every: int = 1,
-        evaluation_episodes: int = 20,
+        trend_window: int | None = None,
+        evaluate_every: int | None = None,
+        evaluation_episodes: int | None = None,
+        *,
+        preset: str | None = None,
+        unvisited: str | None = None,
+        bias_correction: bool | None = None,
+        subgroups_until: int | None = None,
+        horizon: int | None = None,
+        share: float | None = None,
+        explore_fraction: float | None = None,
+        z: float | None = None,
+        carryover: float | None = None,
+        max_duel: int | None = None,
+        min_episodes: int | None = None,
+        direction: str | None = None,
+        challengers: str | None = None,
+        screen: float | None = None,
+        screen_reach: int | None = None,
     ) -> None:
         if not isinstance(space, SymmetrySpace):
             raise TypeError(f"space must be a SymmetrySpace, got {type(space).__name__}")
@@ -163,9 +212,14 @@ class SymmetrySearch:
             if candidates not in (NEIGHBOURS, "subgroups"):
                 raise ValueError(f"unstructured=True means candidates='subgroups'; got candidates={candidates!r}")
             candidates = "subgroups"
-        self._configure({"epsilon": epsilon, "estimator": estimator, "ema_decay": ema_decay, "candidates": candidates,
-                         "fixed": fixed, "trend_window": trend_window, "evaluate_every": evaluate_every,
-                         "evaluation_episodes": evaluation_episodes})
+        name, settings = preset_settings(preset, {
+            "epsilon": epsilon, "estimator": estimator, "ema_decay": ema_decay, "trend_window": trend_window,
+            "evaluate_every": evaluate_every, "evaluation_episodes": evaluation_episodes, "unvisited": unvisited,
+            "bias_correction": bias_correction, "subgroups_until": subgroups_until, "horizon": horizon,
+            "share": share, "explore_fraction": explore_fraction, "z": z, "carryover": carryover, "max_duel": max_duel,
+            "min_episodes": min_episodes, "direction": direction,
+            "challengers": challengers, "screen": screen, "screen_reach": screen_reach})
+        self._configure({**settings, "preset": name, "candidates": candidates, "fixed": fixed})
         self._rng = np.random.default_rng(check_seed(seed))
         start = space.group.trivial if start is None else space.check_point(start, "start")
         self._start: Point = start
@@ -179,8 +233,17 @@ class SymmetrySearch:
         self._window: list[tuple[int, Point, float]] = []
         self._slope = 0.0
         self._history: list[SearchRecord] = [SearchRecord(0, start, None)]
+        # this iteration's batch: the points assign() gave out (None: only the current point) and the episode
+        # returns reported per point, (count, sum, sum of squares); and the duel rule's state
+        self._assigned: tuple[Point, ...] | None = None
+        self._pending: dict[Point, tuple[int, float, float]] = {}
+        self._duel = Duel()
 
     def _configure(self, settings: Mapping[str, object]) -> None:
+        preset = settings["preset"]
+        if preset not in PRESETS:
+            raise ValueError(f"preset must be one of {sorted(PRESETS)}, got {preset!r}")
+        rule = canonical_choice(settings["rule"], "rule", RULES)
         epsilon = check_real(settings["epsilon"], "epsilon", low=0, high=1)
         estimator = canonical_choice(settings["estimator"], "estimator", tuple(ESTIMATOR_REGISTRY))
         ema_decay = check_real(settings["ema_decay"], "ema_decay", low=0, high=1, low_open=True, high_open=True)
@@ -189,25 +252,45 @@ class SymmetrySearch:
         trend_window = check_int(settings["trend_window"], "trend_window", low=2)
         evaluate_every = check_int(settings["evaluate_every"], "evaluate_every", low=1)
         evaluation_episodes = check_int(settings["evaluation_episodes"], "evaluation_episodes", low=1)
+        unvisited = canonical_choice(settings["unvisited"], "unvisited", UNVISITED)
+        bias_correction = check_flag(settings["bias_correction"], "bias_correction")
+        subgroups_until = check_int(settings["subgroups_until"], "subgroups_until", low=0)
+        horizon = check_int(settings["horizon"], "horizon", low=1)
+        share = check_real(settings["share"], "share", low=0, high=1, high_open=True)
+        explore_fraction = check_real(settings["explore_fraction"], "explore_fraction", low=0, high=1, low_open=True)
+        z = check_real(settings["z"], "z", low=0, low_open=True)
+        carryover = check_real(settings["carryover"], "carryover", low=0, high=1, low_open=True)
+        max_duel = check_int(settings["max_duel"], "max_duel", low=1)
+        min_episodes = check_int(settings["min_episodes"], "min_episodes", low=2)
+        direction = canonical_choice(settings["direction"], "direction", DIRECTIONS)
+        challengers = canonical_choice(settings["challengers"], "challengers", CHALLENGERS)
+        screen = check_real(settings["screen"], "screen", low=0, high=1, high_open=True)
+        screen_reach = check_int(settings["screen_reach"], "screen_reach", low=0)
+        if (challengers == "skeletons" or (rule == "duel" and screen and screen_reach)) and \
+                not hasattr(self.space, "lattice"):
+            raise ValueError("challengers='skeletons' and screening (screen > 0) need a SymmetrySpace over one group "
+                             "(with a lattice); pass screen=0 for a MultiSymmetrySpace")
         if candidates != NEIGHBOURS and fixed:
             raise ValueError(f"candidates={candidates!r} (unstructured) and fixed are exclusive ablations; "
                              "set at most one of them")
+        if rule == "duel" and ESTIMATOR_REGISTRY[estimator].evaluates:
+            raise ValueError(f"estimator={estimator!r} evaluates candidates outside the batches, which the duel rule "
+                             "does inside them; use preset='published' for it")
+        if subgroups_until and not hasattr(self.space, "lattice"):
+            raise ValueError("subgroups_until needs a SymmetrySpace over one group (with a lattice)")
+        self.preset, self.rule = preset, rule
         self.epsilon, self.estimator, self.ema_decay = epsilon, estimator, ema_decay
         self._rule = ESTIMATOR_REGISTRY[estimator]
         self.candidate_rule, self.fixed, self.trend_window = candidates, fixed, trend_window
         self.evaluate_every, self.evaluation_episodes = evaluate_every, evaluation_episodes
+        self.unvisited, self.bias_correction, self.subgroups_until = unvisited, bias_correction, subgroups_until
+        self.horizon, self.share, self.explore_fraction, self.z = horizon, share, explore_fraction, z
+        self.carryover = carryover
+        self.max_duel, self.min_episodes, self.direction = max_duel, min_episodes, direction
+        self.challengers, self.screen, self.screen_reach = challengers, screen, screen_reach
 
     def _settings(self) -> dict[str, Any]:
-        return {
-            "epsilon": self.epsilon,
-            "estimator": self.estimator,
-            "ema_decay": self.ema_decay,
-            "candidates": self.candidate_rule,
-            "fixed": self.fixed,
-            "trend_window": self.trend_window,
-            "evaluate_every": self.evaluate_every,
-            "evaluation_episodes": self.evaluation_episodes,
-        }
+        return {key: getattr(self, key) for key in _SETTING_ATTRIBUTES} | {"candidates": self.candidate_rule}
 
     def __repr__(self) -> str:
         return (
@@ -312,7 +395,15 @@ class SymmetrySearch:
         """
         if self.fixed:
             return (self._current,)
-        return _sorted_points(CANDIDATE_RULES[self.candidate_rule](self.space, self._current))
+        current = self._current
+        if self._iteration < self.subgroups_until and self.candidate_rule == NEIGHBOURS and \
+                not isinstance(current, Midpoint):
+            points = self.space.lattice.neighbors(current)  # type: ignore[attr-defined]
+        else:
+            points = CANDIDATE_RULES[self.candidate_rule](self.space, current)
+        if self.direction == "up":
+            points = [p for p in points if p == current or height(p) > height(current)]
+        return _sorted_points(points)
 
     def report(self, point: Point, mean_reward: float) -> None:
         """Record the mean return of the complete episodes of a training batch collected under ``point``.
@@ -332,13 +423,142 @@ class SymmetrySearch:
         >>> s.report(s.current, 2.5); s.report(s.current, 1.0); s.value(s.current)
         1.0
         """
-        point = self.space.check_point(point, "point")
-        r = _check_reward(mean_reward)
+        self._record(self.space.check_point(point, "point"), _check_reward(mean_reward))
+
+    def _record(self, point: Point, r: float) -> None:
         count, _, m, mt = self._stats.get(point, (0, 0.0, 0.0, 0.0))
         d = self.ema_decay
         self._stats[point] = (count + 1, r, ema_update(m, r, d), ema_update(mt, float(self._iteration), d))
         self._window = [*self._window, (self._iteration, point, r)][-self.trend_window:]
         self._slope = trend_slope(self._window)
+
+    def assign(self, n: int) -> list[Point]:
+        """The point of each of the next batch's ``n`` episodes (or environments), in order.
+
+        The greedy rule, and the duel rule once its share is 0 (late in the run, or ``fixed``), give every slot the
+        current point. While the duel rule explores, ``round(share * n)`` slots, spread evenly, go to the challenger:
+        a neighbour of the current point, the least tried so far (uniformly at random among ties), kept until its
+        duel is decided. Calling it again in one iteration gives the same points. Each finished episode's return is
+        then :meth:`report_episodes` ed with its point.
+
+        Parameters
+        ----------
+        n : int
+            How many episodes or environments, ``>= 1``.
+
+        Examples
+        --------
+        >>> from symdesign.groups import Dihedral
+        >>> from symdesign.lattice import SymmetrySpace
+        >>> S = SymmetrySpace(Dihedral(4), K=1)
+        >>> s = SymmetrySearch(S, seed=0, screen_reach=1)      # the "duel" preset screens first
+        >>> [p.name for p in s.assign(6)]
+        ['H_4', 'H_2', 'K_0', 'K_1', 'K_2', 'K_3']
+        >>> s = SymmetrySearch(S, seed=0, screen=0)            # no screening: a duel from the start
+        >>> [p.name for p in s.assign(10)]
+        ['H_4', 'H_4', 'H_4', 'H_4', 'K_3', 'H_4', 'H_4', 'H_4', 'H_4', 'K_3']
+        >>> SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), preset="trend").assign(3)
+        [H_4, H_4, H_4]
+        """
+        n = check_int(n, "n", low=1)
+        if self._screening():
+            pool = [self._current, *self._duel.screen]
+            self._assigned = tuple(pool)
+            return [pool[i % len(pool)] for i in range(n)]
+        k = 0
+        if self.rule == "duel" and not self.fixed:
+            k = int(math.floor(duel_share(self._iteration, self.horizon, self.share, self.explore_fraction) * n + 0.5))
+            k = min(k, n - 1)
+            if k == 0:
+                if self._duel.challenger is not None:
+                    self._duel.drop()
+            elif self._duel.challenger is None:
+                if self._duel.pick(self._challengers(), self._rng) is None:
+                    k = 0
+        challenger = self._duel.challenger
+        slots = [challenger if taken else self._current for taken in split_assignment(n, k)]
+        self._assigned = tuple(dict.fromkeys([self._current, *([challenger] if k else [])]))
+        return slots  # type: ignore[return-value]
+
+    def _screen_end(self) -> int:
+        """The first iteration after the screening phase (0: no screening)."""
+        if self.rule != "duel" or self.fixed or not self.screen_reach:
+            return 0
+        return int(math.floor(self.screen * self.horizon + 0.5))
+
+    def _screening(self) -> bool:
+        """Whether this iteration screens (the duel rule's first ``screen * horizon`` iterations); the first call
+        of a run fills the screen."""
+        if self._iteration >= self._screen_end():
+            return False
+        if self._iteration == 0 and not self._duel.screen:
+            self._duel.screen = {p: [] for p in screen_points(self.space, self._current, self.screen_reach)}
+        return bool(self._duel.screen)
+
+    def _challengers(self) -> list[Point]:
+        """The duel's possible challengers now (see ``challengers`` and ``direction``), sorted by name."""
+        if self.challengers == "neighbours":
+            return [p for p in self.candidates() if p != self._current]
+        points = skeleton_challengers(self.space, self._current)
+        if self.direction == "up":
+            points = [p for p in points if height(p) > height(self._current)]
+        return list(_sorted_points(points))
+
+    def report_episodes(self, points: Sequence[Point], returns: Sequence[float]) -> None:
+        """Record the returns of finished episodes, each with the point it was assigned (:meth:`assign`).
+
+        May be called several times in an iteration (e.g. once per worker); :meth:`step` settles them: each point's
+        mean return is recorded as :meth:`report` would, and the duel rule compares the two sides. Without a call of
+        :meth:`assign` in this iteration only the current point may be reported.
+
+        Parameters
+        ----------
+        points : sequence of Subgroup or Midpoint
+            Each episode's point; every one must have been assigned in this iteration.
+        returns : sequence of float
+            Each episode's return, finite, as many as ``points``.
+
+        Examples
+        --------
+        >>> from symdesign.groups import Dihedral
+        >>> from symdesign.lattice import SymmetrySpace
+        >>> G = Dihedral(4); s = SymmetrySearch(SymmetrySpace(G, K=1), preset="paper")
+        >>> s.report_episodes([G.trivial, G.trivial], [1.0, 2.0]); _ = s.step(); s.value(G.trivial)
+        1.5
+        >>> s.report_episodes([G.subgroup("K_0")], [1.0])
+        Traceback (most recent call last):
+        ...
+        ValueError: points[0] = K_0 was not assigned in iteration 1 (assigned: H_4); report the points assign() gave
+        """
+        if isinstance(points, (str, bytes)) or not isinstance(points, (Sequence, np.ndarray)):
+            raise TypeError(f"points must be a sequence of points, got {type(points).__name__}")
+        if isinstance(returns, (str, bytes)) or not hasattr(returns, "__len__"):
+            raise TypeError(f"returns must be a sequence of numbers, got {type(returns).__name__}")
+        if len(points) != len(returns):
+            raise ValueError(f"points and returns must have one entry per episode; got {len(points)} points and "
+                             f"{len(returns)} returns")
+        assigned = self._assigned if self._assigned is not None else (self._current,)
+        values = np.asarray(returns) if not isinstance(returns, np.ndarray) else returns
+        if values.dtype.kind not in "iuf" or values.shape != (len(points),):  # bools, strings, objects: one by one
+            values = np.array([_check_reward(r, f"returns[{i}]") for i, r in enumerate(returns)], dtype=float)
+        values = values.astype(float)
+        bad = np.flatnonzero(~np.isfinite(values))
+        if len(bad):
+            raise ValueError(f"returns[{bad[0]}] must be finite, got {values[bad[0]]}")
+        index = {p: k for k, p in enumerate(assigned)}
+        side = np.empty(len(points), dtype=np.int64)
+        for i, p in enumerate(points):
+            k = index.get(p) if isinstance(p, Hashable) else None
+            if k is None:
+                p = self.space.check_point(p, f"points[{i}]")
+                raise ValueError(f"points[{i}] = {p.name} was not assigned in iteration {self._iteration} (assigned: "
+                                 f"{', '.join(q.name for q in assigned)}); report the points assign() gave")
+            side[i] = k
+        for k, p in enumerate(assigned):
+            r = values[side == k]
+            if len(r):
+                n, total, squares = self._pending.get(p, (0, 0.0, 0.0))
+                self._pending[p] = (n + len(r), total + float(r.sum()), squares + float(r @ r))
 
     def evaluation_due(self) -> tuple[Point, ...]:
         """The candidates the learner must evaluate now (``"neighbours"``, an estimator that evaluates), before
@@ -409,7 +629,8 @@ class SymmetrySearch:
         stats = (self._evaluations if self._rule.evaluates else self._stats).get(point)
         if stats is None:
             return None
-        return self._rule.value(stats, ValueContext(self.ema_decay, self._slope, self._iteration))
+        return self._rule.value(stats, ValueContext(self.ema_decay, self._slope, self._iteration,
+                                                 self.bias_correction))
 
     def visit_count(self, point: Point) -> int:
         """How many training returns were reported for ``point``.
@@ -461,18 +682,68 @@ class SymmetrySearch:
         due = self.evaluation_due()
         if due:
             raise RuntimeError(f"evaluations are due for {[p.name for p in due]}: report_evaluation them before step()")
-        if self._rule.evaluates and self._iteration % self.evaluate_every:
-            candidates: tuple[Point, ...] = (self._current,)
-            values = [self.value(self._current)]
-            index = 0
+        self._settle()
+        if self.rule == "duel":
+            nxt, value = self._duel_step()
+        elif self._rule.evaluates and self._iteration % self.evaluate_every:
+            nxt, value = self._current, self.value(self._current)
         else:
             candidates = self.candidates()
             values = [self.value(p) for p in candidates]
+            if self.unvisited == "zero":
+                values = [0.0 if v is None else v for v in values]
             index = epsilon_greedy(self._rng, values, self.epsilon)
-        self._current = candidates[index]
+            nxt, value = candidates[index], values[index]
+        self._current = nxt
         self._iteration += 1
-        self._history.append(SearchRecord(self._iteration, self._current, values[index]))
+        self._history.append(SearchRecord(self._iteration, self._current, value))
         return self._current
+
+    def _settle(self) -> None:
+        """Record this iteration's episode reports: each point's mean return, and the duel's row."""
+        for p in _sorted_points(list(self._pending)):
+            n, total, _ = self._pending[p]
+            self._record(p, total / n)
+        challenger = self._duel.challenger
+        empty = (0, 0.0, 0.0)
+        if self.rule == "duel" and challenger is not None:
+            self._duel.add(*self._pending.get(self._current, empty), *self._pending.get(challenger, empty))
+        if self._duel.screen and self._iteration < self._screen_end():
+            for p, rows in self._duel.screen.items():
+                rows.append((*self._pending.get(self._current, empty), *self._pending.get(p, empty)))
+        self._pending, self._assigned = {}, None
+
+    def _duel_step(self) -> tuple[Point, float | None]:
+        """The duel rule's step: move to the challenger, drop it, or go on (see :mod:`symdesign.search.duel`)."""
+        duel = self._duel
+        if duel.screen and self._iteration + 1 >= self._screen_end():
+            return self._screen_step()
+        if duel.challenger is None:
+            return self._current, self.value(self._current)
+        difference = paired_difference(duel.rows, self.carryover)
+        enough = min(sum(r[0] for r in duel.rows), sum(r[3] for r in duel.rows)) >= self.min_episodes
+        decision = duel_decision(difference if enough else None, self.z, len(duel.rows), self.max_duel)
+        if decision == "move":
+            winner = duel.challenger
+            duel.reset()
+            return winner, difference[0]  # type: ignore[index]
+        if decision == "drop":
+            duel.drop()
+        return self._current, self.value(self._current)
+
+    def _screen_step(self) -> tuple[Point, float | None]:
+        """The end of screening: move to the screened point of the highest lower confidence bound over the current
+        point in the screen's second half, if that bound is above 0."""
+        best: tuple[float, float, Point] | None = None
+        for p in _sorted_points(list(self._duel.screen)):
+            rows = self._duel.screen[p]
+            difference = paired_difference(rows[len(rows) // 2:], self.carryover)
+            if difference is not None and (best is None or difference[0] - self.z * difference[1] > best[0]):
+                best = (difference[0] - self.z * difference[1], difference[0], p)
+        self._duel.reset()
+        if best is not None and best[0] > 0:
+            return best[2], best[1]
+        return self._current, self.value(self._current)
 
     # ------------------------------------------------------------------------------------------------------------
     # checkpoints
@@ -518,6 +789,9 @@ class SymmetrySearch:
                             for p, (c, latest, m, i) in by_name(self._evaluations)},
             "window": [[t, p.name, r] for t, p, r in self._window],
             "history": [[rec.iteration, rec.point.name, rec.value] for rec in self._history],
+            "assigned": None if self._assigned is None else [p.name for p in self._assigned],
+            "pending": {p.name: list(v) for p, v in by_name(self._pending)},
+            "duel": self._duel.to_dict(),
         }
 
     @classmethod
@@ -562,8 +836,9 @@ class SymmetrySearch:
         if not isinstance(state, dict):
             raise TypeError(f"state must be a dict from state_dict(), got {type(state).__name__}")
         try:
-            if state["format"] != FORMAT:
-                raise ValueError(f"state_dict format {state['format']!r} is not {FORMAT!r}")
+            legacy = state["format"] == LEGACY_FORMAT
+            if state["format"] != FORMAT and not legacy:
+                raise ValueError(f"state_dict format {state['format']!r} is not {FORMAT!r} (or {LEGACY_FORMAT!r})")
             for key, kind in (("space", dict), ("settings", dict), ("stats", dict), ("evaluations", dict),
                               ("history", list), ("window", list)):
                 if not isinstance(state[key], kind):
@@ -572,7 +847,9 @@ class SymmetrySearch:
             ours = {"group": self.space.group.key, "K": self.space.K}
             if dict(space) != ours:
                 raise ValueError(f"state_dict is for the space {space}, not this search's {ours}")
-            settings = {key: state["settings"][key] for key in self._settings()}
+            # a state from before presets holds the greedy rule's settings only
+            saved = {**PRESETS["greedy"], "preset": "greedy", **state["settings"]} if legacy else state["settings"]
+            settings = {key: saved[key] for key in self._settings()}
             parse = self.space.point
             start, current = _field("start", parse, state["start"]), _field("current", parse, state["current"])
             iteration = check_int(state["iteration"], "state_dict['iteration']", low=0)
@@ -584,6 +861,18 @@ class SymmetrySearch:
                 for name, s in d.items()}, state["evaluations"])
             history = _field("history", _load_history, state["history"], parse, start, current, iteration)
             window = _field("window", _load_window, state["window"], parse, iteration)
+            if legacy:
+                assigned, pending, duel = None, {}, Duel()
+            else:
+                assigned = _field("assigned", lambda a: None if a is None else tuple(parse(name) for name in a),
+                                  state["assigned"])
+                pending = _field("pending", _load_pending, state["pending"], parse)
+                duel = _field("duel", Duel.from_dict, state["duel"], parse)
+                allowed = assigned if assigned is not None else (current,)
+                if assigned is not None and current not in assigned:
+                    raise ValueError("state_dict['assigned'] must hold state_dict['current']")
+                if any(p not in allowed for p in pending):
+                    raise ValueError("state_dict['pending'] holds a point that state_dict['assigned'] does not")
             probe = SymmetrySearch(self.space)
             _field("settings", probe._configure, settings)
             if len(window) > probe.trend_window:
@@ -596,3 +885,4 @@ class SymmetrySearch:
         self._start, self._current, self._iteration = start, current, iteration
         self._stats, self._evaluations, self._history = stats, evaluations, history
         self._window, self._slope = window, trend_slope(window)
+        self._assigned, self._pending, self._duel = assigned, pending, duel

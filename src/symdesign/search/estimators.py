@@ -208,6 +208,9 @@ class ValueContext:
         The current :func:`trend_slope` of the search's window.
     iteration : int
         The search's current iteration.
+    bias_correction : bool
+        Whether an EMA is divided by ``1 - d ** count`` (Adam's correction); without it an EMA starts from 0, as the
+        published code's does.
 
     Examples
     --------
@@ -218,6 +221,18 @@ class ValueContext:
     ema_decay: float
     slope: float
     iteration: int
+    bias_correction: bool = True
+
+
+def _ema(m: float, count: int, context: ValueContext) -> float:
+    """An EMA's value under the context: bias-corrected (:func:`ema_value`) or from 0 as it stands.
+
+    Examples
+    --------
+    >>> _ema(0.25, 1, ValueContext(0.75, 0.0, 0)), _ema(0.25, 1, ValueContext(0.75, 0.0, 0, bias_correction=False))
+    (1.0, 0.25)
+    """
+    return ema_value(m, count, context.ema_decay) if context.bias_correction else m
 
 
 def latest_estimate(stats: ReportStats, context: ValueContext) -> float:
@@ -239,7 +254,7 @@ def ema_estimate(stats: ReportStats, context: ValueContext) -> float:
     >>> ema_estimate((1, 4.0, 2.0, 0.0), ValueContext(0.5, 0.0, 1))
     4.0
     """
-    return ema_value(stats[2], stats[0], context.ema_decay)
+    return _ema(stats[2], stats[0], context)
 
 
 def trend_estimate(stats: ReportStats, context: ValueContext) -> float:
@@ -252,7 +267,7 @@ def trend_estimate(stats: ReportStats, context: ValueContext) -> float:
     """
     count, _, m, mt = stats
     d = context.ema_decay
-    return trend_value(ema_value(m, count, d), ema_value(mt, count, d), context.slope, context.iteration)
+    return trend_value(_ema(m, count, context), ema_value(mt, count, d), context.slope, context.iteration)
 
 
 def evaluation_estimate(evaluation: EvaluationStats, context: ValueContext) -> float:
@@ -263,7 +278,7 @@ def evaluation_estimate(evaluation: EvaluationStats, context: ValueContext) -> f
     >>> evaluation_estimate((1, 3.0, 0.3, 0), ValueContext(0.9, 0.0, 0))
     3.0
     """
-    return ema_value(evaluation[2], evaluation[0], context.ema_decay)
+    return _ema(evaluation[2], evaluation[0], context)
 
 
 @dataclass(frozen=True)

@@ -21,10 +21,13 @@ from .records import SearchRecord
 if TYPE_CHECKING:
     from ..lattice import Point
 
-__all__ = ["FORMAT"]
+__all__ = ["FORMAT", "LEGACY_FORMAT"]
 
 #: The format tag of a search's ``state_dict``.
-FORMAT = "symdesign.SymmetrySearch/2"
+FORMAT = "symdesign.SymmetrySearch/3"
+
+#: The format before presets and the batch API (loaded as the ``"greedy"`` preset with those settings).
+LEGACY_FORMAT = "symdesign.SymmetrySearch/2"
 
 
 def _field(key: str, load: Any, *args: Any) -> Any:
@@ -126,3 +129,25 @@ def _load_window(rows: Sequence[Sequence[Any]], parse: Any, iteration: int) -> l
         t = check_int(row[0], f"state_dict['window'][{i}] iteration", low=low, high=iteration)
         window.append((t, parse(row[1]), check_real(row[2], f"state_dict['window'][{i}] return")))
     return window
+
+
+def _load_pending(data: Mapping[str, Any], parse: Any) -> dict[Point, tuple[int, float, float]]:
+    """This iteration's episode reports per point, ``[count, sum, sum of squares]``, from a state dict.
+
+    Examples
+    --------
+    >>> from symdesign.groups import Dihedral
+    >>> from symdesign.lattice import SymmetrySpace
+    >>> _load_pending({"H_4": [2, 3.0, 5.0]}, SymmetrySpace(Dihedral(4), K=1).point)
+    {H_4: (2, 3.0, 5.0)}
+    """
+    if not isinstance(data, Mapping):
+        raise TypeError(f"state_dict['pending'] must be a dict, got {type(data).__name__}")
+    out = {}
+    for name, row in data.items():
+        if not isinstance(row, (list, tuple)) or len(row) != 3:
+            raise ValueError(f"state_dict['pending'][{name!r}] must be [count, sum, sum of squares], got {row!r}")
+        label = f"state_dict['pending'][{name!r}]"
+        out[parse(name)] = (check_int(row[0], f"{label}[0]", low=1), check_real(row[1], f"{label}[1]"),
+                            check_real(row[2], f"{label}[2]", low=0))
+    return out
