@@ -73,7 +73,7 @@ import torch
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
-from symdesign.search import CANDIDATES, ESTIMATORS, SymmetrySearch
+from symdesign.search import CANDIDATES, ESTIMATORS, SPELLINGS, SymmetrySearch
 
 from . import robots, rundir, tasks
 from .config import RESUME_MAY_CHANGE, TrainConfig, config_differences, load_toml, save_toml
@@ -375,6 +375,12 @@ def parse_n(text: str) -> int | tuple[int, ...]:
     return ns[0] if len(ns) == 1 else ns
 
 
+def _spellings(choices: Sequence[str]) -> tuple[str, ...]:
+    """``choices`` and the other spellings that name one of them (``"neighbors"``, :data:`symdesign.search.SPELLINGS`);
+    :class:`~sard.config.TrainConfig` stores the canonical name."""
+    return (*choices, *(other for other, name in SPELLINGS.items() if name in choices))
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m sard.train", description=__doc__.split("\n")[0])
     p.add_argument("--task", choices=sorted(tasks.TASKS), help="the task (default: the config's)")
@@ -384,9 +390,11 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--n", type=parse_n, help="the design space's n (root slots), or several: 3,4,5 (one search "
                                           "and one policy across them)")
     p.add_argument("--K", type=int, help="midpoints per lattice edge (1, 3, 5)")
-    p.add_argument("--estimator", choices=ESTIMATORS, help="how the search values a point (default trend)")
-    p.add_argument("--candidates", choices=CANDIDATES, help="what the search chooses from: neighbours (SARD), "
-                                                            "subgroups (the unstructured ablation), points")
+    p.add_argument("--estimator", choices=_spellings(ESTIMATORS),
+                   help="how the search values a point (default trend; neighbors means neighbours)")
+    p.add_argument("--candidates", choices=_spellings(CANDIDATES),
+                   help="what the search chooses from: neighbours (SARD; or neighbors), subgroups (the unstructured "
+                        "ablation), points")
     p.add_argument("--design", help="control only on a given design: ant | <design JSON path> (needs --symmetry "
                                     "none)")
     p.add_argument("--config", type=Path, help="a TOML file with any TrainConfig fields (and preset)")

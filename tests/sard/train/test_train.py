@@ -103,6 +103,13 @@ def test_cli_rejects_bad_input(args: list[str], message: str, tmp_path: Path,
     assert not (tmp_path / "run" / "checkpoint.pt").exists()
 
 
+def test_the_cli_takes_both_spellings_of_neighbours() -> None:
+    from sard.train import _config_from_args, _parser
+
+    cfg = _config_from_args(_parser().parse_args(["--estimator", "neighbors", "--candidates", "neighbors"]))
+    assert (cfg.estimator, cfg.candidates) == ("neighbours", "neighbours")
+
+
 def test_bad_configuration_files(tmp_path: Path) -> None:
     bad = tmp_path / "bad.toml"
     bad.write_text("batch_size = -1\n")
