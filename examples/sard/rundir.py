@@ -77,9 +77,10 @@ from typing import Any
 
 from symdesign.io import write_bytes_atomic, write_text_atomic
 
-__all__ = ["CHECKPOINT_FORMAT", "MAX_CHECKPOINT_BYTES", "CorruptCheckpointError", "CorruptMetricsError",
-           "DiskFullError", "ForeignCheckpointError", "RunDir", "RunDirWarning", "RunLockedError", "config_hash",
-           "latest_checkpoint", "load_checkpoint", "read_bounded", "read_metrics", "run_id", "save_checkpoint"]
+__all__ = ["CHECKPOINT_FORMAT", "MAX_CHECKPOINT_BYTES", "MAX_METRICS_BYTES", "CorruptCheckpointError",
+           "CorruptMetricsError", "DiskFullError", "ForeignCheckpointError", "RunDir", "RunDirWarning",
+           "RunLockedError", "config_hash", "latest_checkpoint", "load_checkpoint", "read_bounded", "read_metrics",
+           "run_id", "save_checkpoint"]
 
 #: The ``format`` entry of a training checkpoint's state.
 CHECKPOINT_FORMAT = "sard.train/1"
@@ -89,6 +90,8 @@ _LOCK, _CHECKPOINT, _PREVIOUS, _METRICS, _RUN = "run.lock", "checkpoint.pt", "ch
 _FULL = (errno.ENOSPC, errno.EDQUOT)
 #: The largest checkpoint file read (bytes); a paper-preset run's checkpoint is a few MB.
 MAX_CHECKPOINT_BYTES = 1 << 31
+#: The largest ``metrics.jsonl`` read (bytes); a 50M-step paper run writes about 1,000 lines of 2 kB.
+MAX_METRICS_BYTES = 1 << 28
 _MAX_HEADER = 4096
 _RUN_ID = re.compile(r"[0-9a-f]{32}")
 
@@ -376,7 +379,8 @@ def latest_checkpoint(folder: str | os.PathLike) -> tuple[dict[str, Any], Except
 def read_metrics(path: str | os.PathLike) -> list[dict[str, Any]]:
     """The records of a ``metrics.jsonl`` (blank lines skipped), read tolerantly: a torn last line is dropped with a
     :class:`RunDirWarning`; an unreadable line before it, or a line that is not a JSON object with an int
-    ``iteration``, is a :class:`CorruptMetricsError` naming the file and the line.
+    ``iteration``, is a :class:`CorruptMetricsError` naming the file and the line, and so is a file that is not a
+    regular file or holds more than :data:`MAX_METRICS_BYTES`.
 
     Examples
     --------
@@ -395,9 +399,11 @@ def read_metrics(path: str | os.PathLike) -> list[dict[str, Any]]:
 def _metric_lines(path: Path) -> list[tuple[int, str, dict[str, Any]]]:
     """``(line number, text, record)`` of every non-blank line of ``path`` (see :func:`read_metrics`)."""
     try:
-        lines = path.read_text(encoding="utf-8", errors="replace").split("\n")
+        lines = read_bounded(path, MAX_METRICS_BYTES, "metrics file").decode("utf-8", errors="replace").split("\n")
     except FileNotFoundError:
         return []
+    except ValueError as exc:  # a directory, a FIFO, a device, too large
+        raise CorruptMetricsError(str(exc)) from None
     numbered = [(k, text) for k, text in enumerate(lines, 1) if text.strip()]
     out = []
     for k, text in numbered:
