@@ -50,7 +50,7 @@ from typing import Any
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
-from symdesign.search import CANDIDATES, ESTIMATORS, SPELLINGS
+from symdesign.search import CANDIDATES, ESTIMATORS, PRESETS, SPELLINGS
 from symdesign.validation import check_int, check_real
 
 from . import robots, tasks
@@ -94,14 +94,26 @@ class TrainConfig:
     symmetry : str
         ``"search"`` (SARD), ``"fixed:<point name>"`` (e.g. ``"fixed:H_{2,0}"``) or ``"none"`` (the trivial group
         throughout: Transform2Act-like).
+    search : str
+        The search's preset (:data:`symdesign.search.PRESETS`, ``docs/search.md``): ``"duel"`` (the default:
+        points compared under the same policy in shared batches, a move on evidence), ``"paper"`` (section 4.2),
+        ``"published"`` (the published code's evaluations, counted in the budget), ``"trend"`` (the committed
+        comparison's rule) or ``"greedy"``: the epsilon-greedy rule with the settings ``epsilon``, ``estimator``,
+        ``trend_window``, ``evaluate_every`` and ``evaluation_episodes`` below, which apply to it only. Left empty
+        it is ``"greedy"`` if one of those settings is given (a configuration from before presets, e.g. the
+        committed runs' ``config.toml``, means what it meant) and ``"duel"`` otherwise.
+    search_horizon : int
+        The iterations the search plans for (``"duel"``'s schedule); ``0`` (the default) is
+        ``timesteps // batch_size`` when the run starts. A run extended later (``--timesteps``) keeps the horizon
+        it started with: set it to plan for the final budget from the start.
     K, epsilon
-        The symmetry space (``K`` midpoints per lattice edge) and the search's exploration rate.
+        The symmetry space (``K`` midpoints per lattice edge) and the greedy rule's exploration rate.
     estimator : str
-        How the search values a point (:data:`symdesign.search.ESTIMATORS`, docs/search.md). The default
-        ``"trend"`` costs no extra env steps and compares points on the common training trend, so a point valued
-        while the policy was worse is not left behind; ``"latest"`` and ``"ema"`` are the paper's text;
-        ``"neighbours"`` evaluates every candidate with fresh episodes (:mod:`sard.evaluation`), counted in the
-        budget.
+        ``search = "greedy"``: how the search values a point (:data:`symdesign.search.ESTIMATORS`,
+        docs/search.md). The default ``"trend"`` costs no extra env steps and compares points on the common training
+        trend, so a point valued while the policy was worse is not left behind; ``"latest"`` and ``"ema"`` are the
+        paper's text; ``"neighbours"`` evaluates every candidate with fresh episodes (:mod:`sard.evaluation`),
+        counted in the budget.
     candidates : str
         What the search chooses from (:data:`symdesign.search.CANDIDATES`): ``"neighbours"`` (the lattice
         neighbourhood, SARD), ``"subgroups"`` (every subgroup: the paper's unstructured ablation) or ``"points"``
@@ -158,6 +170,8 @@ class TrainConfig:
     timesteps: int = 600_000
     seed: int = 0
     symmetry: str = "search"
+    search: str = ""
+    search_horizon: int = 0
     K: int = 3
     epsilon: float = 0.01
     estimator: str = "trend"
@@ -194,6 +208,14 @@ class TrainConfig:
     def __post_init__(self) -> None:
         for name, value in _checked_fields(self).items():
             object.__setattr__(self, name, value)
+        greedy = [name for name in GREEDY_FIELDS if getattr(self, name) != _DEFAULTS[name]]
+        if not self.search:
+            object.__setattr__(self, "search", "greedy" if greedy else "duel")
+        if self.search not in PRESETS:
+            raise ValueError(f"TrainConfig.search must be one of {sorted(PRESETS)} (or empty), got {self.search!r}")
+        if greedy and self.search != "greedy":
+            raise ValueError(f"TrainConfig.{greedy[0]} applies to search = 'greedy' (the epsilon-greedy rule with "
+                             f"these settings); search = {self.search!r} fixes its own")
         if self.minibatch_size > self.batch_size:
             raise ValueError(f"TrainConfig.minibatch_size ({self.minibatch_size}) must be <= batch_size "
                              f"({self.batch_size})")
@@ -358,12 +380,19 @@ class TrainConfig:
         if unknown:
             raise ValueError(f"unknown configuration keys {unknown}; the keys are {sorted(names)}")
         values = {k: tuple(v) if isinstance(v, list) else v for k, v in data.items()}
+        if "search" not in values and any(k in values for k in GREEDY_FIELDS):
+            values["search"] = "greedy"  # a configuration from before presets (e.g. a committed run's)
         if preset == "paper":
             return cls.paper(**values)
         if preset == "cpu":
             return cls.cpu(**values)
         raise ValueError(f"preset must be 'cpu' or 'paper', got {preset!r}")
 
+
+#: The settings of ``search = "greedy"`` (the epsilon-greedy rule); the named presets fix their own.
+GREEDY_FIELDS = ("epsilon", "estimator", "trend_window", "evaluate_every", "evaluation_episodes")
+
+_DEFAULTS = {f.name: f.default for f in dataclasses.fields(TrainConfig)}
 
 #: The fields a resumed run may change: the budget, and where and how it runs (not what it computes).
 RESUME_MAY_CHANGE = ("timesteps", "backend", "workers", "ray_address", "threads", "worker_timeout")
@@ -386,7 +415,7 @@ def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Seque
 def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
     """Every field of ``cfg`` checked alone (type, range) and in its canonical Python type; raises naming the field."""
     out: dict[str, Any] = {}
-    for name in ("task", "symmetry", "estimator", "candidates", "design", "backend", "ray_address"):
+    for name in ("task", "symmetry", "search", "estimator", "candidates", "design", "backend", "ray_address"):
         if not isinstance(getattr(cfg, name), str):
             raise TypeError(f"TrainConfig.{name} must be a str, got {getattr(cfg, name)!r} of type "
                             f"{type(getattr(cfg, name)).__name__}")
@@ -399,6 +428,8 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
                              f"'neighbours'), got {getattr(cfg, name)!r}")
         out[name] = value
     out["trend_window"] = check_int(cfg.trend_window, "TrainConfig.trend_window", low=2)
+    out["search_horizon"] = check_int(cfg.search_horizon, "TrainConfig.search_horizon (0: timesteps // batch_size)",
+                                      low=0, high=10**9)
     if cfg.backend not in ("local", "ray"):
         raise ValueError(f"TrainConfig.backend must be 'local' or 'ray', got {cfg.backend!r}")
     out["threads"] = check_int(cfg.threads, "TrainConfig.threads (0: one per CPU core)", low=0)

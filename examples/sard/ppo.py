@@ -107,6 +107,7 @@ def gae(rewards: np.ndarray, values: np.ndarray, next_index: np.ndarray, termina
 def minibatch_log_prob(agent: Agent, rollout: RolloutBatch, index: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
     """The current log-probability of the stored actions of transitions ``index`` (one forward per stage)."""
     states = rollout.states[index]
+    points = rollout.transition_points() if rollout.mix else None  # a mixed batch: each design at its own point
     out = torch.zeros(len(index))
     for stage in (EpisodeStage.CONTROL, EpisodeStage.SKELETON, EpisodeStage.ATTRIBUTE):
         pos = torch.nonzero(states.stage == stage).squeeze(1)
@@ -120,7 +121,7 @@ def minibatch_log_prob(agent: Agent, rollout: RolloutBatch, index: torch.Tensor,
         ids = index[pos].tolist()
         designs = [rollout.designs[i] for i in ids]
         action = torch.cat([rollout.design_actions[i] for i in ids])
-        batch = sd.DesignBatch(designs, rollout.point)
+        batch = sd.DesignBatch(designs, [points[i] for i in ids] if rollout.mix else rollout.point)
         if stage == EpisodeStage.SKELETON:
             mask = torch.from_numpy(np.concatenate(
                 [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))

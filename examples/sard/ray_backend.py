@@ -129,18 +129,21 @@ class RaySampler:
         init(cfg.ray_address)
         self.cfg, self.agent, self.workers = cfg, agent, cfg.workers
         self.replaced: list[int] = []
+        self._batch_size: int | None = None  # the batch size of the last dispatch (a replacement collects the same)
         self._agent_ref = ray.put(agent)
         self.actors = [self._start(i) for i in range(self.workers)]
 
     def _start(self, index: int) -> Any:
         return _Actor.remote(self.cfg.to_dict(), self._agent_ref, index, self.workers)
 
-    def dispatch(self, point: sd.Point, seed: int) -> tuple[Any, dict[str, object], list[Any]]:
+    def dispatch(self, point: sd.Point, seed: int, batch_size: int | None = None) -> tuple[Any, dict[str, object],
+                                                                                         list[Any]]:
         """Put the weights in the object store once and start every actor's share; returns what :meth:`gather`
         needs."""
         weights = ray.put(self.agent.state_dict())
         where = sd.point_to_dict(point)
-        return weights, where, [a.collect.remote(weights, where, seed) for a in self.actors]
+        self._batch_size = batch_size
+        return weights, where, [a.collect.remote(weights, where, seed, batch_size) for a in self.actors]
 
     def gather(self, weights: Any, point: dict[str, object], seed: int, refs: list[Any]) -> RolloutBatch:
         """The shares in worker order; a dead actor, or one that sends no share within ``worker_timeout`` seconds
@@ -167,16 +170,18 @@ class RaySampler:
                     self.replaced.append(i)
                     self.actors[i] = self._start(i)
                     ready = self.actors[i].__ray_ready__.remote()  # started (and the lost one's CPU freed) first,
-                    ref = self.actors[i].collect.remote(weights, point, seed)  # so the timeout is the share's alone
+                    ref = self.actors[i].collect.remote(weights, point, seed,  # so the timeout is the share's alone
+                                                        self._batch_size)
                     try:
                         ray.get(ready, timeout=timeout)
                     except (RayActorError, OutOfMemoryError, GetTimeoutError):
                         pass  # the share's ray.get raises it again, counted as another loss
         return RolloutBatch.cat(parts)
 
-    def collect(self, point: sd.Point, seed: int) -> RolloutBatch:
-        """The iteration's batch (:meth:`dispatch` then :meth:`gather`)."""
-        weights, where, refs = self.dispatch(point, seed)
+    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch:
+        """The iteration's batch (:meth:`dispatch` then :meth:`gather`); ``batch_size`` defaults to
+        ``cfg.batch_size``."""
+        weights, where, refs = self.dispatch(point, seed, batch_size)
         return self.gather(weights, where, seed, refs)
 
     def close(self) -> None:

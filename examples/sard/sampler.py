@@ -154,8 +154,11 @@ class RolloutBatch:
     built : list of DesignGraph
         Every design built in the batch (one per episode).
     point : Point
-        The batch's point, as the maps take it (:func:`local_point`).
+        The batch's point, as the maps take it (:func:`local_point`); of a mixed batch, its first part's.
     env_steps, design_steps : int
+    mix : tuple of (Point, int, int)
+        A mixed batch (:meth:`mixed`): each part's point, transitions and episodes, in order; ``()`` when every
+        transition is at :attr:`point`.
     """
 
     states: PolicyInput
@@ -173,16 +176,42 @@ class RolloutBatch:
     point: sd.Point
     env_steps: int
     design_steps: int
+    mix: tuple[tuple[sd.Point, int, int], ...] = ()
 
     def __len__(self) -> int:
         return len(self.rewards)
 
     def __getstate__(self) -> dict:
-        """Pickled (to and from rollout workers) with the point as :func:`symdesign.point_to_dict`."""
-        return {**self.__dict__, "point": sd.point_to_dict(self.point)}
+        """Pickled (to and from rollout workers) with the points as :func:`symdesign.point_to_dict`."""
+        return {**self.__dict__, "point": sd.point_to_dict(self.point),
+                "mix": [(sd.point_to_dict(p), n, e) for p, n, e in self.mix]}
 
     def __setstate__(self, state: dict) -> None:
-        self.__dict__.update({**state, "point": sd.point_from_dict(state["point"])})
+        self.__dict__.update({**state, "point": sd.point_from_dict(state["point"]),
+                              "mix": tuple((sd.point_from_dict(p), n, e) for p, n, e in state["mix"])})
+
+    def transition_points(self) -> list[sd.Point]:
+        """The point of each transition (the parts' points repeated; :attr:`point` throughout if not mixed)."""
+        if not self.mix:
+            return [self.point] * len(self)
+        return [p for p, n, _ in self.mix for _ in range(n)]
+
+    def episode_points(self) -> list[sd.Point]:
+        """The point of each of :attr:`episodes`."""
+        if not self.mix:
+            return [self.point] * len(self.episodes)
+        return [p for p, _, e in self.mix for _ in range(e)]
+
+    @staticmethod
+    def mixed(parts: Sequence[RolloutBatch]) -> RolloutBatch:
+        """One batch of parts collected under different points (a mixed batch: :meth:`symdesign.SymmetrySearch.assign`
+        gave several); :meth:`cat` of them, recording each part's point, transitions and episodes in :attr:`mix`. One
+        part is returned as it is."""
+        if len(parts) == 1:
+            return parts[0]
+        batch = RolloutBatch.cat(parts)
+        batch.mix = tuple((p.point, len(p), len(p.episodes)) for p in parts)
+        return batch
 
     @staticmethod
     def cat(parts: Sequence[RolloutBatch]) -> RolloutBatch:
@@ -190,6 +219,8 @@ class RolloutBatch:
         transition indices shifted by the lengths of the parts before it."""
         if not parts:
             raise ValueError("parts must hold at least one RolloutBatch")
+        if any(p.mix for p in parts):
+            raise ValueError("cat takes batches of one point each (RolloutBatch.mixed makes a mixed one)")
         offsets = np.cumsum([0] + [len(p) for p in parts[:-1]])
         designs, design_actions = {}, {}
         for p, o in zip(parts, offsets.tolist()):
@@ -371,10 +402,11 @@ class Sampler:
             return self.make_env(self._designs, **kwargs)
         return SardVectorEnv(cfg.task, self._designs, **kwargs)
 
-    def collect(self, point: sd.Point, seed: int | Sequence[int]) -> RolloutBatch:
+    def collect(self, point: sd.Point, seed: int | Sequence[int], batch_size: int | None = None) -> RolloutBatch:
         """Collect one batch under symmetry ``point`` (a point of ``cfg.space()``, :func:`point_input`); ``seed``
         seeds the environments' resets (with torch's global generator, seeded by the caller, it makes the batch
-        reproducible). The batch's :attr:`RolloutBatch.point` is :func:`local_point` of it.
+        reproducible). The batch's :attr:`RolloutBatch.point` is :func:`local_point` of it. ``batch_size`` (default
+        the sampler's) is this batch's transition threshold, e.g. a point's share of a mixed batch.
 
         Returns
         -------
@@ -382,6 +414,7 @@ class Sampler:
         """
         cfg = self.cfg
         B = self.num_envs
+        threshold = self.batch_size if batch_size is None else check_int(batch_size, "batch_size", low=1)
         point, point_vec = point_input(point, self.space)
         seeds = [int(s) for s in np.random.SeedSequence(seed).generate_state(B)]
         buf = _TransitionBuffer()
@@ -430,7 +463,7 @@ class Sampler:
                     episodes.append(Episode(float(ep_ret[b]), int(ep_len[b]), self._designs[b], bool(terminated[b])))
                 ep_ret[ended], ep_len[ended] = 0.0, 0
                 last[ended] = -1
-                if not keeps_starting(buf.count, self.batch_size):
+                if not keeps_starting(buf.count, threshold):
                     running[ended] = False  # the rule: no new episode; the env idles until the batch ends
                     continue
                 new = self._assign(ended.tolist(), point, point_vec, buf, last)
@@ -512,15 +545,18 @@ class RolloutWorker:
         self.sampler = Sampler(cfg, agent, num_envs=split(cfg.num_envs, self.workers)[self.index],
                                batch_size=split(cfg.batch_size, self.workers)[self.index])
 
-    def collect(self, weights: dict[str, torch.Tensor] | None, point: dict[str, object], seed: int) -> RolloutBatch:
+    def collect(self, weights: dict[str, torch.Tensor] | None, point: dict[str, object], seed: int,
+                batch_size: int | None = None) -> RolloutBatch:
         """Load ``weights`` (a state dict; ``None`` keeps the agent's) and collect this worker's share under
-        ``point`` (a :func:`symdesign.point_to_dict`) for the iteration seed ``seed``."""
+        ``point`` (a :func:`symdesign.point_to_dict`) for the iteration seed ``seed``; ``batch_size`` (default
+        ``cfg.batch_size``) is the whole batch's, of which this worker collects its :func:`split` share."""
         if weights is not None:
             self.sampler.agent.load_state_dict(weights)
         torch_seed, env_seed = worker_seeds(seed, self.workers)[self.index]
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(torch_seed)
-            return self.sampler.collect(sd.point_from_dict(point), env_seed)
+            share = None if batch_size is None else split(batch_size, self.workers)[self.index]
+            return self.sampler.collect(sd.point_from_dict(point), env_seed, share)
 
     def close(self) -> None:
         """Close the environments."""

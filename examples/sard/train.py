@@ -3,20 +3,25 @@
 Each iteration:
 
 1. seed torch and the environments from ``(seed, iteration)`` (so a resumed run repeats an uninterrupted one);
-2. collect one batch under the search's current point (:class:`~sard.sampler.Sampler`): every episode's design is
-   built by the symmetric design policy at that point;
-3. update the policies and the value network with PPO (:func:`~sard.ppo.ppo_update`);
-4. report the batch's mean episode return to the search for that point; with ``estimator = "neighbours"``, run
-   the evaluations the search asks for (:meth:`~symdesign.search.SymmetrySearch.evaluation_due`, each
-   ``evaluation_episodes`` complete episodes of the updated policy, :mod:`sard.evaluation`) and report them; step
-   the search to the next point;
+2. collect one batch under the points the search assigns (:meth:`~symdesign.search.SymmetrySearch.assign`, one
+   per environment slot; :func:`collect_mixed`): the batch's transitions are shared among those points as the slots
+   are, each part collected by the sampler (:class:`~sard.sampler.Sampler`) under its point, so every episode's
+   design is built by the symmetric design policy at the episode's point. The greedy presets and the end of a
+   ``"duel"`` run assign one point: the batch is then exactly a one-point batch;
+3. update the policies and the value network with PPO (:func:`~sard.ppo.ppo_update`), every design's log-prob at
+   its own point;
+4. report every episode's return with its point to the search
+   (:meth:`~symdesign.search.SymmetrySearch.report_episodes`); with ``search = "published"`` (or the greedy
+   ``estimator = "neighbours"``), run the evaluations the search asks for
+   (:meth:`~symdesign.search.SymmetrySearch.evaluation_due`, each ``evaluation_episodes`` complete episodes of the
+   updated policy, :mod:`sard.evaluation`) and report them; step the search to the next point;
 5. append a metrics line, write the checkpoint atomically, export the best design so far.
 
 **Step accounting.** ``total_steps`` (the budget) counts every stored transition: control steps (one env step
 each) and design steps (``skeleton_steps + 1`` per episode, no physics) of the training batches, plus every step
-of the ``"neighbours"`` evaluations. The other estimators (``"trend"``, the default, ``"latest"``, ``"ema"``) value
-a candidate by the training batch it shapes, so they cost no extra steps: every step spent trying candidates (the
-exploration of unvisited neighbours included) is a training step. The metrics give ``env_steps`` and
+of the ``"neighbours"`` evaluations. The other rules value a candidate by the training episodes it gets (the
+``"duel"`` default: a share of each batch), so they cost no extra steps: every step spent trying candidates is a
+training step. The metrics give ``env_steps`` and
 ``design_steps`` of training, and ``evaluation_steps`` (this iteration's) and ``total_evaluation_steps`` of the
 evaluations.
 
@@ -73,17 +78,17 @@ import torch
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
-from symdesign.search import CANDIDATES, ESTIMATORS, SPELLINGS, SymmetrySearch
+from symdesign.search import CANDIDATES, ESTIMATORS, PRESETS, SPELLINGS, SymmetrySearch, skeleton_group
 
 from . import robots, rundir, tasks
-from .config import RESUME_MAY_CHANGE, TrainConfig, config_differences, load_toml, save_toml
+from .config import GREEDY_FIELDS, RESUME_MAY_CHANGE, TrainConfig, config_differences, load_toml, save_toml
 from .evaluation import Evaluator
 from .policies import NODE_INPUT_DIM, Agent
 from .ppo import gae, make_optimiser, ppo_update, rollout_values
 from .progress import Progress
 from .rundir import CHECKPOINT_FORMAT, load_checkpoint, save_checkpoint
-from .sampler import local_point, point_input
-from .workers import learner_threads, make_sampler
+from .sampler import RolloutBatch, local_point, point_input
+from .workers import BatchSampler, learner_threads, make_sampler
 
 __all__ = ["CHECKPOINT_FORMAT", "Best", "config_differences", "load_checkpoint", "main", "make_agent", "make_search",
            "parse_n", "resume_config", "save_checkpoint", "steps_done", "task_global_dim", "train"]
@@ -136,19 +141,60 @@ def make_agent(cfg: TrainConfig) -> Agent:
 
 
 def make_search(cfg: TrainConfig) -> SymmetrySearch:
-    """The symmetry search of ``cfg.symmetry``: SARD's search, or a fixed point (``"fixed:<name>"``, ``"none"``),
-    with the configuration's estimator, candidates and their settings.
+    """The symmetry search of ``cfg.symmetry``: SARD's search with the preset ``cfg.search`` (the greedy rule's
+    settings from ``cfg`` when ``search = "greedy"``), or a fixed point (``"fixed:<name>"``, ``"none"``). It plans
+    for ``cfg.search_horizon`` iterations, ``cfg.timesteps // cfg.batch_size`` when that is 0.
 
     >>> make_search(TrainConfig(symmetry="fixed:K_0")).candidates()
     (K_0,)
-    >>> s = make_search(TrainConfig(candidates="subgroups")); s.estimator, len(s.candidates())
+    >>> s = make_search(TrainConfig(candidates="subgroups", estimator="trend", search="greedy"))
+    >>> s.estimator, len(s.candidates())
     ('trend', 10)
+    >>> make_search(TrainConfig(timesteps=81920)).preset, make_search(TrainConfig(timesteps=81920)).horizon
+    ('duel', 10)
     """
     fixed = cfg.symmetry_point()
-    return SymmetrySearch(cfg.space(), epsilon=cfg.epsilon, seed=cfg.seed, start=fixed, estimator=cfg.estimator,
+    greedy = {name: getattr(cfg, name) for name in GREEDY_FIELDS} if cfg.search == "greedy" else {}
+    return SymmetrySearch(cfg.space(), seed=cfg.seed, start=fixed, preset=cfg.search,
                           candidates="neighbours" if fixed is not None else cfg.candidates, fixed=fixed is not None,
-                          trend_window=cfg.trend_window, evaluate_every=cfg.evaluate_every,
-                          evaluation_episodes=cfg.evaluation_episodes)
+                          horizon=cfg.search_horizon or max(1, cfg.timesteps // cfg.batch_size),
+                          screen=0.0 if isinstance(cfg.space(), sd.MultiSymmetrySpace) else None, **greedy)
+
+
+def collect_mixed(sampler: BatchSampler, points: Sequence[sd.Point], cfg: TrainConfig, seed: int) -> RolloutBatch:
+    """One batch under the points of ``cfg.num_envs`` slots (:meth:`~symdesign.search.SymmetrySearch.assign`):
+    each distinct point, in order of first appearance, gets its slots' share of ``cfg.batch_size`` transitions (at
+    least 1), collected by ``sampler`` under it, and the parts are joined (:meth:`RolloutBatch.mixed`). One point
+    is one ordinary batch, seeded by ``seed``; a further part ``j`` is seeded by ``seed + j``.
+
+    >>> from sard.train import make_agent
+    >>> from sard.workers import make_sampler
+    >>> cfg = TrainConfig(num_envs=4, batch_size=80, minibatch_size=80, max_episode_steps=10, workers=1)
+    >>> G = sd.Dihedral(4); s = make_sampler(cfg, make_agent(cfg))
+    >>> batch = collect_mixed(s, [G.trivial, G.trivial, G.trivial, G.subgroup("K_0")], cfg, seed=0); s.close()
+    >>> [(p.name, n >= k) for (p, n, _), k in zip(batch.mix, (60, 20))]
+    [('H_4', True), ('K_0', True)]
+    """
+    shares: dict[sd.Point, int] = {}
+    for p in points:
+        shares[p] = shares.get(p, 0) + 1
+    if len(shares) == 1:
+        return sampler.collect(local_point(points[0]), seed=seed)
+    parts = [sampler.collect(local_point(p), seed=seed + j,
+                             batch_size=max(1, round(cfg.batch_size * k / len(points))))
+             for j, (p, k) in enumerate(shares.items())]
+    return RolloutBatch.mixed(parts)
+
+
+def _point_shares(rollout: RolloutBatch, returns: Sequence[float]) -> dict[str, list[float]] | None:
+    """A mixed batch's parts: per point name, ``[transitions, episodes, mean return]``; ``None`` for one point."""
+    if not rollout.mix:
+        return None
+    out, start = {}, 0
+    for p, n, e in rollout.mix:
+        out[p.name] = [n, e, float(np.mean(returns[start:start + e])) if e else None]
+        start += e
+    return out
 
 
 def _seed(cfg: TrainConfig, iteration: int, stream: int) -> int:
@@ -285,7 +331,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
             torch.manual_seed(_seed(cfg, iteration, 0))
             point = search.current
             t0 = time.perf_counter()
-            rollout = sampler.collect(local_point(point), seed=_seed(cfg, iteration, 1))
+            rollout = collect_mixed(sampler, search.assign(cfg.num_envs), cfg, _seed(cfg, iteration, 1))
             t1 = time.perf_counter()
             values, boot = rollout_values(agent, rollout)
             adv, ret = gae(rollout.rewards, values, rollout.next_index, rollout.terminated, rollout.bootstrap_index,
@@ -293,20 +339,22 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
             stats = ppo_update(agent, optimiser, rollout, adv, ret, cfg)
             t2 = time.perf_counter()
             returns = [e.ret for e in rollout.episodes]
+            episode_points = rollout.episode_points()
             mean_return = float(np.mean(returns))
-            search.report(point, mean_return)
+            search.report_episodes(episode_points, returns)
             eval_env, eval_design = _evaluate_due(search, evaluator, cfg, iteration)
             t3 = time.perf_counter()
             next_point = search.step()
             env_steps += rollout.env_steps
             design_steps += rollout.design_steps
             evaluation_steps += eval_env + eval_design
-            for e in rollout.episodes:
+            for e, p in zip(rollout.episodes, episode_points):
                 if best is None or e.ret > best.ret:
-                    best = Best(e.ret, e.design, point.name, iteration)
-            lower = sd.point_endpoints(rollout.point)[0]
+                    best = Best(e.ret, e.design, p.name, iteration)
             record = {
                 "iteration": iteration, "point": point.name, "next_point": next_point.name,
+                "skeleton_group": skeleton_group(local_point(point)).name,
+                "points": _point_shares(rollout, returns),
                 "total_steps": env_steps + design_steps + evaluation_steps, "env_steps": env_steps,
                 "design_steps": design_steps, "batch_env_steps": rollout.env_steps,
                 "batch_design_steps": rollout.design_steps, "evaluation_steps": eval_env + eval_design,
@@ -318,7 +366,8 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
                 "terminated_fraction": float(np.mean([e.terminated for e in rollout.episodes]))
                 if rollout.episodes else None,
                 "mean_design_nodes": float(np.mean([len(D) for D in rollout.built])),
-                "designs_symmetric": all(sd.is_symmetric(D, lower, atol=1e-6) for D in rollout.built),
+                "designs_symmetric": all(sd.is_symmetric(D, sd.point_endpoints(local_point(p))[0], atol=1e-6)
+                                         for D, p in zip(rollout.built, episode_points)),
                 "best_return": None if best is None else best.ret,
                 "policy_loss": stats.policy_loss, "value_loss": stats.value_loss, "approx_kl": stats.approx_kl,
                 "clip_fraction": stats.clip_fraction, "first_ratio_error": stats.first_ratio_error,
@@ -390,8 +439,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--n", type=parse_n, help="the design space's n (root slots), or several: 3,4,5 (one search "
                                           "and one policy across them)")
     p.add_argument("--K", type=int, help="midpoints per lattice edge (1, 3, 5)")
+    p.add_argument("--search", choices=sorted(PRESETS),
+                   help="the search's preset (default duel; docs/search.md); greedy takes --estimator")
     p.add_argument("--estimator", choices=_spellings(ESTIMATORS),
-                   help="how the search values a point (default trend; neighbors means neighbours)")
+                   help="search greedy: how the search values a point (neighbors means neighbours)")
     p.add_argument("--candidates", choices=_spellings(CANDIDATES),
                    help="what the search chooses from: neighbours (SARD; or neighbors), subgroups (the unstructured "
                         "ablation), points")
@@ -409,8 +460,8 @@ def _parser() -> argparse.ArgumentParser:
 
 
 #: The TrainConfig fields the command line sets with a flag of the same name.
-_FLAG_FIELDS = ("task", "timesteps", "seed", "symmetry", "n", "K", "estimator", "candidates", "design", "backend",
-                "workers", "ray_address")
+_FLAG_FIELDS = ("task", "timesteps", "seed", "symmetry", "search", "n", "K", "estimator", "candidates", "design",
+                "backend", "workers", "ray_address")
 
 
 def resume_config(saved: TrainConfig, requested: TrainConfig, timesteps: int | None) -> TrainConfig:

@@ -86,7 +86,7 @@ class BatchSampler(Protocol):
 
     replaced: list[int]
 
-    def collect(self, point: sd.Point, seed: int) -> RolloutBatch: ...
+    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch: ...
 
     def close(self) -> None: ...
 
@@ -107,13 +107,14 @@ class LocalSampler:
         self.worker = RolloutWorker(cfg, agent, 0, 1)
         self.replaced: list[int] = []
 
-    def collect(self, point: sd.Point, seed: int) -> RolloutBatch:
+    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch:
         """The iteration's batch (module docstring), sampled with one torch thread as every worker's is (the
-        learner's threads are for the update; on small per-tick batches more threads only contend)."""
+        learner's threads are for the update; on small per-tick batches more threads only contend); ``batch_size``
+        defaults to ``cfg.batch_size``."""
         threads = torch.get_num_threads()
         torch.set_num_threads(1)
         try:
-            return self.worker.collect(None, sd.point_to_dict(point), seed)
+            return self.worker.collect(None, sd.point_to_dict(point), seed, batch_size)
         finally:
             torch.set_num_threads(threads)
 
@@ -124,9 +125,9 @@ class LocalSampler:
 
 def _serve(conn: Connection) -> None:
     """A worker process's loop. A request is ``(request id, body)``, ``body`` the pickled message:
-    ``("init", cfg, agent, index, workers)``, ``("collect", weights, point, seed)``, ``("close",)`` or ``("exit",)``;
-    the reply is ``(request id, "ok", result)`` or ``(request id, "error", text)``. Ends when the learner's end of the
-    pipe closes."""
+    ``("init", cfg, agent, index, workers)``, ``("collect", weights, point, seed, batch_size)``, ``("close",)`` or
+    ``("exit",)``; the reply is ``(request id, "ok", result)`` or ``(request id, "error", text)``. Ends when the
+    learner's end of the pipe closes."""
     torch.set_num_threads(1)
     worker: RolloutWorker | None = None
     while True:
@@ -333,9 +334,9 @@ class ProcessSampler:
                         continue
                     pending = self._send(i, body)
 
-    def dispatch(self, point: sd.Point, seed: int) -> tuple[bytes, list[int | _Lost]]:
+    def dispatch(self, point: sd.Point, seed: int, batch_size: int | None = None) -> tuple[bytes, list[int | _Lost]]:
         """Pickle the weights once and send every worker its request; returns what :meth:`gather` needs."""
-        body = pickle.dumps(("collect", self.agent.state_dict(), sd.point_to_dict(point), seed))
+        body = pickle.dumps(("collect", self.agent.state_dict(), sd.point_to_dict(point), seed, batch_size))
         return body, [self._send(i, body) for i in range(self.workers)]
 
     def gather(self, body: bytes, pending: list[int | _Lost]) -> RolloutBatch:
@@ -343,9 +344,9 @@ class ProcessSampler:
         self.replaced = []
         return RolloutBatch.cat([self._wait(i, body, p) for i, p in enumerate(pending)])
 
-    def collect(self, point: sd.Point, seed: int) -> RolloutBatch:
+    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch:
         """The iteration's batch (:meth:`dispatch` then :meth:`gather`)."""
-        return self.gather(*self.dispatch(point, seed))
+        return self.gather(*self.dispatch(point, seed, batch_size))
 
     def close(self) -> None:
         """Close the workers' environments and hand the processes that acknowledged it back for reuse; a worker that

@@ -436,10 +436,12 @@ class SymmetrySearch:
         """The point of each of the next batch's ``n`` episodes (or environments), in order.
 
         The greedy rule, and the duel rule once its share is 0 (late in the run, or ``fixed``), give every slot the
-        current point. While the duel rule explores, ``round(share * n)`` slots, spread evenly, go to the challenger:
-        a neighbour of the current point, the least tried so far (uniformly at random among ties), kept until its
-        duel is decided. Calling it again in one iteration gives the same points. Each finished episode's return is
-        then :meth:`report_episodes` ed with its point.
+        current point. While the duel rule screens, the slots go in turn to the current point and each screened point
+        (equal shares when ``n`` is at least their number; else the current point gets the first slot and the others
+        take turns over the iterations). While it duels, ``round(share * n)`` slots, spread evenly, go to the
+        challenger: a neighbour of the current point, the least tried so far (uniformly at random among ties), kept
+        until its duel is decided. Calling it again in one iteration gives the same points. Each finished episode's
+        return is then :meth:`report_episodes` ed with its point.
 
         Parameters
         ----------
@@ -462,9 +464,13 @@ class SymmetrySearch:
         """
         n = check_int(n, "n", low=1)
         if self._screening():
-            pool = [self._current, *self._duel.screen]
-            self._assigned = tuple(pool)
-            return [pool[i % len(pool)] for i in range(n)]
+            pool, others = [self._current, *self._duel.screen], list(self._duel.screen)
+            if n >= len(pool):  # every screened point with the current one in every batch, in equal shares
+                slots = [pool[i % len(pool)] for i in range(n)]
+            else:  # fewer slots than points: the current point and the others in turn
+                slots = [self._current, *(others[(self._iteration * (n - 1) + j) % len(others)] for j in range(n - 1))]
+            self._assigned = tuple(dict.fromkeys(slots))
+            return slots
         k = 0
         if self.rule == "duel" and not self.fixed:
             k = int(math.floor(duel_share(self._iteration, self.horizon, self.share, self.explore_fraction) * n + 0.5))

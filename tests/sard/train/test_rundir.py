@@ -39,8 +39,9 @@ from sard.train import _TIMING_KEYS, train
 
 EXAMPLES = str(Path(__file__).resolve().parents[3] / "examples")
 #: Two iterations of tiny networks: small checkpoints, quick subprocesses.
+# search_horizon fixed: the runs extended here (--timesteps) plan the search as the longer run they are compared with
 SMALL = dict(num_envs=2, batch_size=120, minibatch_size=60, max_episode_steps=30, epochs=1, timesteps=240, gnn=(8,),
-             jsmlp=(8,))
+             jsmlp=(8,), search_horizon=4)
 
 
 def small(**overrides: object) -> TrainConfig:

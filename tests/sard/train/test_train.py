@@ -60,10 +60,10 @@ def _strip(record: dict) -> dict:
 
 def test_resume_repeats_the_uninterrupted_run(tmp_path: Path) -> None:
     full = train(tiny(), tmp_path / "full", progress=False)
-    first = train(tiny(timesteps=240), tmp_path / "cut", progress=False)
+    first = train(tiny(timesteps=240, search_horizon=2), tmp_path / "cut", progress=False)  # the full run's horizon
     assert len(first) == 1 and _strip(first[0]) == _strip(full[0])
     after_cut = load_checkpoint(tmp_path / "cut" / "checkpoint.pt")
-    resumed = train(tiny(), tmp_path / "cut", resume=True, progress=False)
+    resumed = train(tiny(search_horizon=2), tmp_path / "cut", resume=True, progress=False)
     assert [r["iteration"] for r in resumed] == [2]
     assert _strip(resumed[0]) == _strip(full[1])
     assert [r["iteration"] for r in read_metrics(tmp_path / "cut")] == [1, 2]
