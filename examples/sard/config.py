@@ -50,7 +50,7 @@ from typing import Any
 
 import symdesign as sd
 from symdesign.io import write_text_atomic
-from symdesign.search import CANDIDATES, ESTIMATORS, PRESETS, SPELLINGS
+from symdesign.search import CANDIDATES, DIRECTIONS, ESTIMATORS, PRESETS, SPELLINGS
 from symdesign.validation import check_int, check_real
 
 from . import robots, tasks
@@ -102,6 +102,9 @@ class TrainConfig:
         ``trend_window``, ``evaluate_every`` and ``evaluation_episodes`` below, which apply to it only. Left empty
         it is ``"greedy"`` if one of those settings is given (a configuration from before presets, e.g. the
         committed runs' ``config.toml``, means what it meant) and ``"duel"`` otherwise.
+    search_direction : str
+        ``"any"`` (the default) or ``"up"``: the ``"duel"`` rule's challengers only higher in the lattice (an
+        ablation: a prior toward more symmetry, which the paper avoids).
     search_horizon : int
         The iterations the search plans for (``"duel"``'s schedule); ``0`` (the default) is
         ``timesteps // batch_size`` when the run starts. A run extended later (``--timesteps``) keeps the horizon
@@ -171,6 +174,7 @@ class TrainConfig:
     seed: int = 0
     symmetry: str = "search"
     search: str = ""
+    search_direction: str = "any"
     search_horizon: int = 0
     K: int = 3
     epsilon: float = 0.01
@@ -213,6 +217,8 @@ class TrainConfig:
             object.__setattr__(self, "search", "greedy" if greedy else "duel")
         if self.search not in PRESETS:
             raise ValueError(f"TrainConfig.search must be one of {sorted(PRESETS)} (or empty), got {self.search!r}")
+        if self.search_direction != "any" and self.search != "duel":
+            raise ValueError(f"TrainConfig.search_direction applies to search = 'duel', not {self.search!r}")
         if greedy and self.search != "greedy":
             raise ValueError(f"TrainConfig.{greedy[0]} applies to search = 'greedy' (the epsilon-greedy rule with "
                              f"these settings); search = {self.search!r} fixes its own")
@@ -415,7 +421,8 @@ def config_differences(saved: TrainConfig, requested: TrainConfig, ignore: Seque
 def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
     """Every field of ``cfg`` checked alone (type, range) and in its canonical Python type; raises naming the field."""
     out: dict[str, Any] = {}
-    for name in ("task", "symmetry", "search", "estimator", "candidates", "design", "backend", "ray_address"):
+    for name in ("task", "symmetry", "search", "search_direction", "estimator", "candidates", "design", "backend",
+                 "ray_address"):
         if not isinstance(getattr(cfg, name), str):
             raise TypeError(f"TrainConfig.{name} must be a str, got {getattr(cfg, name)!r} of type "
                             f"{type(getattr(cfg, name)).__name__}")
@@ -428,6 +435,8 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
                              f"'neighbours'), got {getattr(cfg, name)!r}")
         out[name] = value
     out["trend_window"] = check_int(cfg.trend_window, "TrainConfig.trend_window", low=2)
+    if cfg.search_direction not in DIRECTIONS:
+        raise ValueError(f"TrainConfig.search_direction must be one of {DIRECTIONS}, got {cfg.search_direction!r}")
     out["search_horizon"] = check_int(cfg.search_horizon, "TrainConfig.search_horizon (0: timesteps // batch_size)",
                                       low=0, high=10**9)
     if cfg.backend not in ("local", "ray"):

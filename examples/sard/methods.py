@@ -6,7 +6,13 @@ A *method* is a name that maps to :class:`~sard.config.TrainConfig` fields (:dat
 ``"fixed:<point name>"`` for any point of the symmetry space):
 
 ============================  ====================================================================================
-``sard``                      SARD: the symmetry search over the space with ``K = 3`` midpoints per edge
+``sard``                      SARD: the symmetry search over the space with ``K = 3`` midpoints per edge, with
+                              the default search (``"duel"``, docs/search.md)
+``sard-trend``                SARD with the committed comparison's search (``search = "trend"``)
+``sard-paper``                SARD with section 4.2's rule as printed (``search = "paper"``)
+``sard-published``            SARD with the published code's rule, its evaluations counted (``"published"``)
+``sard-up``                   SARD with the default search moving only up the lattice (``search_direction =
+                              "up"``, an ablation)
 ``sard-k1``                   SARD with ``K = 1`` (subgroups only)
 ``sard-k5``                   SARD with ``K = 5``
 ``sard-unstructured``         the paper's unstructured ablation: every subgroup is a candidate at every step
@@ -23,7 +29,9 @@ A *method* is a name that maps to :class:`~sard.config.TrainConfig` fields (:dat
                               (:class:`sard.gait.GaitFitness`)
 ============================  ====================================================================================
 
-Every search method uses the configuration's ``estimator`` (default ``"trend"``, docs/search.md).
+The other search methods use the configuration's ``search`` (default ``"duel"``, docs/search.md). The committed
+comparison's ``sard`` runs (stages 1 to 2c) were trained before presets, with the rule ``"sard-trend"`` names: their
+``config.toml`` reads as ``search = "greedy"`` with ``estimator = "trend"``, the same settings.
 
 Examples
 --------
@@ -53,6 +61,10 @@ __all__ = ["METHODS", "NGE_METHODS", "UNAVAILABLE", "NGESettings", "RunSpec", "c
 #: The named methods and the TrainConfig fields each sets (``fixed:<name>`` is accepted on top of these).
 METHODS: dict[str, dict[str, Any]] = {
     "sard": {"symmetry": "search", "K": 3},
+    "sard-trend": {"symmetry": "search", "K": 3, "search": "trend"},
+    "sard-paper": {"symmetry": "search", "K": 3, "search": "paper"},
+    "sard-published": {"symmetry": "search", "K": 3, "search": "published"},
+    "sard-up": {"symmetry": "search", "K": 3, "search": "duel", "search_direction": "up"},
     "sard-k1": {"symmetry": "search", "K": 1},
     "sard-k5": {"symmetry": "search", "K": 5},
     "sard-unstructured": {"symmetry": "search", "K": 3, "candidates": "subgroups"},

@@ -89,3 +89,17 @@ def test_search_config_errors() -> None:
         TrainConfig(search="paper", estimator="ema")
     with pytest.raises(ValueError, match="search_horizon"):
         TrainConfig(search_horizon=-1)
+
+
+def test_the_search_methods() -> None:
+    from sard.methods import method_overrides
+
+    for method, preset in [("sard", "duel"), ("sard-trend", "trend"), ("sard-paper", "paper"),
+                           ("sard-published", "published"), ("sard-up", "duel")]:
+        search = make_search(TrainConfig(**method_overrides(method)))
+        assert search.preset == preset
+    assert make_search(TrainConfig(**method_overrides("sard-up"))).direction == "up"
+    import pytest
+
+    with pytest.raises(ValueError, match="search_direction applies to search = 'duel'"):
+        TrainConfig(search="trend", search_direction="up")
