@@ -14,7 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from symdesign.search import SearchRecord, SearchSummary, summarize
+import symdesign as sd
+from symdesign.search import SearchRecord, SearchSummary, skeleton_group, summarize
 
 from .methods import NGE_METHODS
 from .page import Block, Bold, Code, Paragraph, Table, to_markdown
@@ -22,7 +23,7 @@ from .report_runs import Run, at_budget, final_return, methods_and_tasks, relati
 from .stats import Comparison, curve_area, format_p, welch
 
 __all__ = ["TableCell", "budget_blocks", "comparison_blocks", "comparisons", "curve_areas", "search_summary",
-           "search_table", "summary_table", "table_blocks", "table_markdown"]
+           "search_table", "skeleton_budget", "summary_table", "table_blocks", "table_markdown"]
 
 
 @dataclass(frozen=True)
@@ -203,10 +204,42 @@ def search_summary(run: Run) -> SearchSummary:
     return summarize([SearchRecord(int(m["iteration"]), space.point(m["point"]), None) for m in run.metrics])
 
 
+def _skeleton(point: Any) -> Any:
+    """The skeleton group of a point of a run's space (a :class:`~symdesign.MultiPoint`'s local point's)."""
+    return skeleton_group(point.local if isinstance(point, sd.MultiPoint) else point)
+
+
+def skeleton_budget(run: Run) -> dict[int, float]:
+    """The share of a run's steps spent at each skeleton-group order (the order of the group whose orbits a point's
+    skeleton uses: a strict midpoint's upper group). A mixed batch's parts count at their own points (the metrics'
+    ``points``); a run's evaluation steps count at the iteration's point.
+
+    >>> from sard.config import TrainConfig
+    >>> m = [{"point": "H_4", "batch_env_steps": 30, "batch_design_steps": 10, "evaluation_steps": 0},
+    ...      {"point": "H_4->K_0@1/3", "batch_env_steps": 50, "batch_design_steps": 10, "evaluation_steps": 0,
+    ...       "points": {"H_4->K_0@1/3": [40, 4, 1.0], "H_4": [20, 2, 0.5]}}]
+    >>> skeleton_budget(Run(Path("."), "sard", "LocomotionFlat", 0, TrainConfig(), tuple(m), None))
+    {1: 0.6, 2: 0.4}
+    """
+    space = run.config.space()
+    steps: dict[int, float] = {}
+    for m in run.metrics:
+        parts = m.get("points") or {m["point"]: [m["batch_env_steps"] + m["batch_design_steps"], 0, None]}
+        parts = {**parts}
+        first = next(iter(parts))
+        parts[first] = [parts[first][0] + m.get("evaluation_steps", 0), *parts[first][1:]]
+        for name, (n, *_rest) in parts.items():
+            order = _skeleton(space.point(name)).order
+            steps[order] = steps.get(order, 0) + n
+    total = sum(steps.values())
+    return {o: steps[o] / total for o in sorted(steps)}
+
+
 def search_table(runs: Sequence[Run], root: Path) -> Table:
-    """Per searching run (``symmetry = "search"``): its estimator, points tried, iterations held per point (in
-    the order of first visit), switches, the iteration it settled at and its final point; run paths relative to
-    ``root``."""
+    """Per searching run (``symmetry = "search"``): its search (preset, or the estimator of the greedy rule), points
+    tried, iterations held per point (in the order of first visit), switches, the iteration it settled at, its final
+    point and that point's skeleton group, and the share of its steps at each skeleton-group order
+    (:func:`skeleton_budget`); run paths relative to ``root``."""
     rows = []
     for r in runs:
         if r.config.symmetry != "search":
@@ -215,7 +248,11 @@ def search_table(runs: Sequence[Run], root: Path) -> Table:
         held: list[Any] = []
         for k, (point, count) in enumerate(s.held):
             held += [", "] * (k > 0) + [Code(point.name), f" × {count}"]
-        rows.append((r.task, r.method, str(r.seed), Code(r.config.estimator), str(s.points), tuple(held),
-                     str(s.switches), str(s.settled_at), Code(s.final.name), Code(relative_path(r.path, root))))
-    return Table(("Task", "Method", "Seed", "Estimator", "Points tried", "Iterations held", "Switches",
-                  "Settled at iteration", "Final point", "Run"), tuple(rows))
+        rule = r.config.estimator if r.config.search == "greedy" else r.config.search
+        budget = ", ".join(f"{o}: {100 * v:.0f}%" for o, v in skeleton_budget(r).items())
+        rows.append((r.task, r.method, str(r.seed), Code(rule), str(s.points), tuple(held),
+                     str(s.switches), str(s.settled_at), Code(s.final.name),
+                     Code(_skeleton(s.final).name), budget, Code(relative_path(r.path, root))))
+    return Table(("Task", "Method", "Seed", "Search", "Points tried", "Iterations held", "Switches",
+                  "Settled at iteration", "Final point", "Its skeleton group", "Steps by skeleton order", "Run"),
+                 tuple(rows))

@@ -332,7 +332,8 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
             torch.manual_seed(_seed(cfg, iteration, 0))
             point = search.current
             t0 = time.perf_counter()
-            rollout = collect_mixed(sampler, search.assign(cfg.num_envs), cfg, _seed(cfg, iteration, 1))
+            assigned = search.assign(cfg.num_envs)
+            rollout = collect_mixed(sampler, assigned, cfg, _seed(cfg, iteration, 1))
             t1 = time.perf_counter()
             values, boot = rollout_values(agent, rollout)
             adv, ret = gae(rollout.rewards, values, rollout.next_index, rollout.terminated, rollout.bootstrap_index,
@@ -340,7 +341,9 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
             stats = ppo_update(agent, optimiser, rollout, adv, ret, cfg)
             t2 = time.perf_counter()
             returns = [e.ret for e in rollout.episodes]
-            episode_points = rollout.episode_points()
+            local_points = rollout.episode_points()  # as the maps take them; the search's own points below
+            by_local = {local_point(p): p for p in assigned}
+            episode_points = [by_local[p] for p in local_points]
             mean_return = float(np.mean(returns))
             search.report_episodes(episode_points, returns)
             eval_env, eval_design = _evaluate_due(search, evaluator, cfg, iteration)
@@ -367,8 +370,8 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
                 "terminated_fraction": float(np.mean([e.terminated for e in rollout.episodes]))
                 if rollout.episodes else None,
                 "mean_design_nodes": float(np.mean([len(D) for D in rollout.built])),
-                "designs_symmetric": all(sd.is_symmetric(D, sd.point_endpoints(local_point(p))[0], atol=1e-6)
-                                         for D, p in zip(rollout.built, episode_points)),
+                "designs_symmetric": all(sd.is_symmetric(D, sd.point_endpoints(p)[0], atol=1e-6)
+                                         for D, p in zip(rollout.built, local_points)),
                 "best_return": None if best is None else best.ret,
                 "policy_loss": stats.policy_loss, "value_loss": stats.value_loss, "approx_kl": stats.approx_kl,
                 "clip_fraction": stats.clip_fraction, "first_ratio_error": stats.first_ratio_error,

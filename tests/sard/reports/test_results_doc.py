@@ -219,3 +219,24 @@ def test_the_planar_conclusions_are_those_of_the_committed_runs():
     assert set(held) == {("Locomotion2D", 1), ("Locomotion2D", 2), ("Swimmer", 1)}
     assert all(s.points == 12 and s.final.name == "H_2->K_0@1/3" and 12 <= s.settled_at <= 14 for s in held.values())
     assert "six\nof the nine SARD runs visited all 17, switching 17 to 20 times" in doc
+
+
+def test_the_skeleton_groups_the_search_runs_trained():
+    """docs/results.md: by skeleton group the ten final points are H_{2,0} five times, H_{1,0} twice, K_3 twice and
+    H_1 once; 2-3% of each run's steps on a trivial skeleton, 13% to 90% on order 4 or 8."""
+    from collections import Counter
+
+    from sard.report_tables import skeleton_budget
+    from symdesign.search import skeleton_group
+
+    searching = [r for r in load_runs([RESULTS / "runs"]) if r.config.symmetry == "search"]
+    assert len(searching) == 10
+    finals = Counter(skeleton_group(search_summary(r).final).name for r in searching)
+    assert finals == {"H_{2,0}": 5, "H_{1,0}": 2, "K_3": 2, "H_1": 1}
+    budgets = [skeleton_budget(r) for r in searching]
+    assert all(abs(sum(b.values()) - 1) < 1e-12 for b in budgets)
+    assert all(0.015 <= b[1] < 0.035 for b in budgets)
+    high = [b.get(4, 0) + b.get(8, 0) for b in budgets]
+    assert round(min(high), 2) == 0.13 and round(max(high), 2) == 0.90
+    doc = (ROOT / "docs" / "results.md").read_text()
+    assert "`H_{2,0}` five times, `H_{1,0}` twice, `K_3` twice and `H_1` once" in doc
