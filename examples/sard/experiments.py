@@ -40,7 +40,11 @@ the report counts each cell's seeds (``n = 3/5``), so a close comparison gets fi
 training every cell again. A run whose ``metrics.jsonl`` already reaches its budget is
 skipped (a ``sard-nge`` run: whose NGE checkpoint does); one with a checkpoint short of it resumes
 (``resume=True``); the rest start fresh. Each run directory also
-holds ``experiment.json`` (method, task, seed), which :mod:`sard.report` reads to group runs.
+holds ``experiment.json`` (method, task, seed), which :mod:`sard.report` reads to group runs. Each run takes its
+directory's lock (:class:`sard.rundir.RunDir`) before it reads or writes anything there, ``experiment.json``
+included: a grid run onto a directory another run holds fails at once with a
+:class:`~sard.rundir.RunLockedError` naming the holder and leaves the holder's files as they are (NGE runs too,
+whose stale temporary files a killed run left are removed when the lock is taken).
 
 **On a cluster.** :func:`run_grid` takes any ``concurrent.futures.Executor`` (as the NGE adapter does): a Dask
 ``Client(...).get_executor()``, :class:`sard.ray_backend.RayExecutor` (``--ray`` on the command line, ``--ray-address``
@@ -80,7 +84,7 @@ from .config import TrainConfig, config_differences, load_toml, save_toml
 from .gait import CountingGaitFitness
 from .methods import NGE_METHODS, NGESettings, RunSpec, canonical_methods, method_overrides, slug
 from .report import write_report
-from .rundir import read_metrics
+from .rundir import DiskFullError, RunDir, latest_checkpoint, read_metrics
 from .tasks import TASKS
 
 __all__ = ["Grid", "MoreSeeds", "load_grid", "main", "run_grid", "run_one", "run_state"]
@@ -275,38 +279,48 @@ def run_state(out: str | os.PathLike, timesteps: int, method: str = "") -> str:
             return "new"
         history = json.loads((out / "checkpoint.json").read_text())["history"]
         return "done" if history and history[-1]["env_steps"] >= timesteps else "partial"
-    if not (out / "checkpoint.pt").exists():
+    if not ((out / "checkpoint.pt").exists() or (out / "checkpoint.prev").exists()):
         return "new"
     records = read_metrics(out / "metrics.jsonl")  # a torn last line (a run killed mid-write) is dropped
     return "done" if records and records[-1]["total_steps"] >= timesteps else "partial"
 
 
 def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
-    """Train one run unless it is finished: start it, or resume it from its checkpoint.
+    """Train one run unless it is finished: start it, or resume it from its checkpoint; all of it holding the run
+    directory's lock (module docstring).
 
     Returns
     -------
     dict
         ``method``, ``task``, ``seed``, ``out`` (str), ``action`` (``"skipped"``, ``"resumed"`` or ``"trained"``)
         and ``seconds``.
+
+    Raises
+    ------
+    sard.rundir.RunLockedError
+        If another run holds the run directory (nothing in it is touched).
     """
     if spec.method in NGE_METHODS:
-        return _run_nge(spec, progress)
-    from .train import load_checkpoint, train
+        if len(spec.config.ns) > 1:  # refused before anything is created
+            raise ValueError(f"{spec.method} evolves designs of one n; got n = {spec.config.n} (TrainConfig.n): the "
+                             f"population shares one Dih_n")
+        with RunDir.open(spec.out):
+            return _run_nge(spec, progress)
+    from .train import train
 
-    state = run_state(spec.out, spec.config.timesteps)
-    if state != "new":
-        saved = TrainConfig.from_dict(load_checkpoint(spec.out / "checkpoint.pt")["config"])
-        diff = config_differences(saved, spec.config)
-        if diff:
-            raise ValueError(f"run directory {os.fspath(spec.out)!r} holds a run with another configuration "
-                             f"({'; '.join(diff)}); remove it or change the grid's out")
     t0 = time.perf_counter()
-    if state != "done":
-        spec.out.mkdir(parents=True, exist_ok=True)
-        write_text_atomic(spec.out / "experiment.json", json.dumps(
-            {"method": spec.method, "task": spec.task, "seed": spec.seed}, indent=1) + "\n")
-        train(spec.config, spec.out, resume=state == "partial", progress=progress)
+    with RunDir.open(spec.out) as run:
+        state = run_state(spec.out, spec.config.timesteps)
+        if state != "new":
+            saved = TrainConfig.from_dict(latest_checkpoint(spec.out)[0]["config"])
+            diff = config_differences(saved, spec.config)
+            if diff:
+                raise ValueError(f"run directory {os.fspath(spec.out)!r} holds a run with another configuration "
+                                 f"({'; '.join(diff)}); remove it or change the grid's out")
+        if state != "done":
+            write_text_atomic(spec.out / "experiment.json", json.dumps(
+                {"method": spec.method, "task": spec.task, "seed": spec.seed}, indent=1) + "\n")
+            train(spec.config, run, resume=state == "partial", progress=progress)
     action = {"done": "skipped", "partial": "resumed", "new": "trained"}[state]
     return {"method": spec.method, "task": spec.task, "seed": spec.seed, "out": os.fspath(spec.out), "action": action,
             "seconds": time.perf_counter() - t0}
@@ -349,7 +363,7 @@ def _nge_files(out: Path, evo: Any, cfg: TrainConfig, s: NGESettings) -> None:
 
 
 def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
-    """:func:`run_one` for a ``sard-nge`` run (module docstring)."""
+    """:func:`run_one` for a ``sard-nge`` run (module docstring), its run directory's lock held by the caller."""
     import math
 
     import symdesign as sd
@@ -358,9 +372,6 @@ def _run_nge(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
     from .train import make_search
 
     cfg, s, out = spec.config, spec.nge, spec.out
-    if len(cfg.ns) > 1:
-        raise ValueError(f"{spec.method} evolves designs of one n; got n = {cfg.n} (TrainConfig.n): the population "
-                         f"shares one Dih_n")
     state = run_state(out, cfg.timesteps, spec.method)
     experiment = {"method": spec.method, "task": spec.task, "seed": spec.seed, "nge": asdict(s)}
     if state != "new":
@@ -480,7 +491,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             executor = RayExecutor(args.ray_address)
         run_grid(grid, workers=args.workers, executor=executor)
-    except (ValueError, FileNotFoundError, TypeError) as exc:
+    except (ValueError, FileNotFoundError, FileExistsError, TypeError, DiskFullError) as exc:  # RunLockedError too
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if not args.no_report:
