@@ -240,3 +240,22 @@ def test_the_skeleton_groups_the_search_runs_trained():
     assert round(min(high), 2) == 0.13 and round(max(high), 2) == 0.90
     doc = (ROOT / "docs" / "results.md").read_text()
     assert "`H_{2,0}` five times, `H_{1,0}` twice, `K_3` twice and `H_1` once" in doc
+
+
+def test_the_stage3_plan_is_the_grid_files():
+    """docs/results.md's pre-registered stage 3: its arms and seeds are the two grid files'."""
+    from sard.experiments import load_grid
+
+    cells = {}
+    for name in ("stage3-locomotion.toml", "stage3-pointnav.toml"):
+        for run in load_grid(ROOT / "benchmarks" / "paper" / name).runs():
+            cells.setdefault((run.task, run.method), set()).add(run.seed)
+            assert run.config.timesteps == 1_179_648
+    ten, five = set(range(10)), set(range(5))
+    assert cells == {("LocomotionFlat", "transform2act"): ten, ("LocomotionFlat", "fixed:H_{2,0}"): ten,
+                     ("LocomotionFlat", "sard-trend"): five, ("LocomotionFlat", "sard"): ten,
+                     ("LocomotionFlat", "sard-paper"): five, ("LocomotionFlat", "sard-up"): five,
+                     ("PointNav", "transform2act"): five, ("PointNav", "fixed:H_{2,0}"): five,
+                     ("PointNav", "sard"): five}
+    doc = (ROOT / "docs" / "results.md").read_text()
+    assert "## Stage 3: the plan (pre-registered)" in doc and "B > A, D > A and D > C" in doc
