@@ -31,7 +31,7 @@ import symdesign as sd
 from symdesign.distributions import as_plain
 from symdesign.validation import check_int
 
-__all__ = ["AttributeLayout", "NodeMap", "from_t2a"]
+__all__ = ["AttributeLayout", "MalformedBodies", "NodeMap", "Parsed", "from_t2a", "int_array", "parse_bodies"]
 
 _KINDS = ("names", "body_ind", "parents")
 
@@ -81,9 +81,15 @@ class AttributeLayout:
         return len(self.scalars) + len(self.vector)
 
 
-def _int_array(values: Any, name: str) -> np.ndarray:
+def int_array(values: Any, name: str) -> np.ndarray:
     """``values`` as a 1-D int64 array: integers, or floats with integral finite values; anything else (bools,
-    text, complex, 1.9, NaN) raises naming ``name``."""
+    text, complex, 1.9, NaN) raises naming ``name``.
+
+    Examples
+    --------
+    >>> int_array([0, 1.0, 2], "body_ind").tolist()
+    [0, 1, 2]
+    """
     if isinstance(values, torch.Tensor):
         values = values.detach().cpu().numpy()
     if isinstance(values, (str, bytes)):
@@ -140,7 +146,7 @@ class NodeMap:
 
     def __init__(self, rows: Sequence[int] | np.ndarray, num_rows: int) -> None:
         self.num_rows = check_int(num_rows, "num_rows", low=0)
-        rows = _int_array(rows, "rows")
+        rows = int_array(rows, "rows")
         if len(rows) and (rows.min() < 0 or rows.max() >= self.num_rows):
             raise ValueError(f"rows must lie in [0, {self.num_rows}), got values from {rows.min()} to {rows.max()}")
         if len(np.unique(rows)) != len(rows):
@@ -226,8 +232,14 @@ class NodeMap:
 
 
 # ------------------------------------------------------------------------------------------ parsing
-class _Bad(Exception):
-    """A malformed body list; the caller prefixes the state's index."""
+class MalformedBodies(Exception):
+    """A malformed body list; the caller prefixes the state's index and raises a ``ValueError``.
+
+    Examples
+    --------
+    >>> str(MalformedBodies("has no bodies"))
+    'has no bodies'
+    """
 
 
 class Parsed(NamedTuple):
@@ -241,16 +253,16 @@ def _address_from_name(name: str, body: int, n: int) -> tuple[int, ...]:
     """Transform2Act's body name to a design address: the last digit is the leg (1-based), each digit before it
     the 1-based child index one level further down (``"21"``: the second child of leg 1, address ``(0, 1)``)."""
     if not name or not name.isdigit() or not name.isascii() or "0" in name:
-        raise _Bad(f"body {body} has name {name!r}, not a Transform2Act limb name (digits 1-9)")
+        raise MalformedBodies(f"body {body} has name {name!r}, not a Transform2Act limb name (digits 1-9)")
     if int(name[-1]) > n:
-        raise _Bad(f"body {body} ({name!r}) is on leg {name[-1]} but the group has n = {n} legs")
+        raise MalformedBodies(f"body {body} ({name!r}) is on leg {name[-1]} but the group has n = {n} legs")
     return tuple(int(c) - 1 for c in reversed(name))
 
 
 def _name_of_index(v: int, base: int, body: int) -> str:
     if v < 0:
-        raise _Bad(f"has body_ind {v} at body {body}: body_ind values must be >= 0 (strip padding such as -1: "
-                   f"pass the first num_nodes entries)")
+        raise MalformedBodies(f"has body_ind {v} at body {body}: body_ind values must be >= 0 (strip padding such as "
+                              f"-1: pass the first num_nodes entries)")
     digits = ""
     while v:
         v, d = divmod(v, base)
@@ -260,39 +272,45 @@ def _name_of_index(v: int, base: int, body: int) -> str:
 
 def _addresses_from_parents(parents: tuple[int, ...]) -> list[tuple[int, ...]]:
     if parents[0] != -1:
-        raise _Bad(f"must start with the torso (parent -1), got parents {list(parents[:3])}...")
+        raise MalformedBodies(f"must start with the torso (parent -1), got parents {list(parents[:3])}...")
     addr: list[tuple[int, ...]] = [()]
     count = [0] * len(parents)
     for i, p in enumerate(parents[1:], start=1):
         if not 0 <= p < i:
-            raise _Bad(f"body {i} has parent {p}: parents must come before their children")
+            raise MalformedBodies(f"body {i} has parent {p}: parents must come before their children")
         addr.append(addr[p] + (count[p],))
         count[p] += 1
     return addr
 
 
 @lru_cache(maxsize=16384)
-def _parse(kind: str, key: tuple, index_base: int, n: int, check: bool) -> Parsed:
-    """The design of one body list (a tuple of names or ints), cached: minibatches repeat a few skeletons."""
+def parse_bodies(kind: str, key: tuple, index_base: int, n: int, check: bool) -> Parsed:
+    """The design of one body list (a tuple of names or ints), cached: minibatches repeat a few skeletons.
+
+    Examples
+    --------
+    >>> parse_bodies("names", ("0", "1", "2", "3", "4"), 10, 4, True).order.tolist()
+    [1, 2, 3, 4]
+    """
     if not key:
-        raise _Bad("has no bodies (body 0, the torso, comes first)")
+        raise MalformedBodies("has no bodies (body 0, the torso, comes first)")
     if kind == "parents":
         addrs = _addresses_from_parents(key)
     else:
         names = [_name_of_index(v, index_base, b) for b, v in enumerate(key)] if kind == "body_ind" else list(key)
         if names[0] != "0":
-            raise _Bad(f"must start with the torso (body '0'), got {names[0]!r}")
+            raise MalformedBodies(f"must start with the torso (body '0'), got {names[0]!r}")
         addrs = [()] + [_address_from_name(nm, b, n) for b, nm in enumerate(names[1:], start=1)]
     where: dict[tuple[int, ...], int] = {}
     for b, a in enumerate(addrs):
         if a in where:
-            raise _Bad(f"has two bodies at address {a} (bodies {where[a]} and {b}): duplicate names")
+            raise MalformedBodies(f"has two bodies at address {a} (bodies {where[a]} and {b}): duplicate names")
         where[a] = b
     legs = sorted(a[0] for a in addrs if len(a) == 1)
     if any(a[0] >= n for a in addrs[1:]):
-        raise _Bad(f"has {max(legs) + 1} legs but the group has n = {n}")
+        raise MalformedBodies(f"has {max(legs) + 1} legs but the group has n = {n}")
     if check and legs != list(range(n)):
-        raise _Bad(
+        raise MalformedBodies(
             f"has legs {[j + 1 for j in legs]} but the group has n = {n}: the torso's children must be the n legs "
             f"(Transform2Act renames legs after deleting one, losing their slots: keep root slots, "
             f"min_body_depth >= 1)")
@@ -302,7 +320,7 @@ def _parse(kind: str, key: tuple, index_base: int, n: int, check: bool) -> Parse
     for a in sorted(addrs[1:], key=lambda a: (len(a), a)):  # breadth first: parents before children
         if len(a) > 1:
             if a[:-1] not in D or len(D.children(a[:-1])) != a[-1]:
-                raise _Bad(f"has a body at address {a} with no parent or a missing sibling before it")
+                raise MalformedBodies(f"has a body at address {a} with no parent or a missing sibling before it")
             D.add_child(a[:-1])
     order = np.array([where[a] for a in D.nodes], dtype=np.int64)
     order.flags.writeable = False
@@ -319,7 +337,7 @@ def _state_key(state: Any, kind: str, name: str) -> tuple:
         if bad:
             raise TypeError(f"{name} must hold body names as str ('0', '1', '21', ...), got {bad[0]!r}")
         return key
-    return tuple(_int_array(state, name).tolist())
+    return tuple(int_array(state, name).tolist())
 
 
 def parse_states(states: Sequence[Any], group: sd.FiniteGroup, kind: str = "names", index_base: int = 5,
@@ -346,8 +364,8 @@ def parse_states(states: Sequence[Any], group: sd.FiniteGroup, kind: str = "name
     for i, state in enumerate(states):
         key = _state_key(state, kind, f"{name}[{i}]")
         try:
-            out.append(_parse(kind, key, index_base, group.n, bool(check)))
-        except _Bad as err:
+            out.append(parse_bodies(kind, key, index_base, group.n, bool(check)))
+        except MalformedBodies as err:
             raise ValueError(f"{name}[{i}] {err}") from None
     return out
 

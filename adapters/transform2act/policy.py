@@ -43,7 +43,7 @@ import symdesign as sd
 from symdesign.distributions import SymmetricCategorical
 from symdesign.maps import BatchEntry
 
-from .bodies import AttributeLayout, NodeMap, Parsed, _Bad, _int_array, _parse
+from .bodies import AttributeLayout, MalformedBodies, NodeMap, Parsed, int_array, parse_bodies
 from .wrapper import AsymmetricDesignError, SymmetricAttributes, check_symmetric
 
 __all__ = ["ConditionedValue", "T2APolicy", "T2AStage", "conditioned_dim", "t2a_stages"]
@@ -385,8 +385,8 @@ class T2APolicy(torch.nn.Module):
         if p is None:
             name = f"x[{i}][{b}] (body_ind)"
             try:
-                p = _parse("body_ind", tuple(_int_array(v, name).tolist()), self.index_base, self.group.n, True)
-            except _Bad as err:
+                p = parse_bodies("body_ind", tuple(int_array(v, name).tolist()), self.index_base, self.group.n, True)
+            except MalformedBodies as err:
                 raise ValueError(f"{name} {err}") from None
             if key is not None:
                 if len(self._parsed) > 65536:

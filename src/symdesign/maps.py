@@ -39,7 +39,7 @@ from .design import DesignGraph
 from .groups import is_subgroup
 from .lattice import Midpoint, Point, point_endpoints
 from .orbit_plan import BatchEntry, OrbitPlan, OrbitTable
-from .skeleton_orbits import Orbits, SkeletonClosureError, _check_design, image_table, orbits, orbits_of_skeleton
+from .skeleton_orbits import Orbits, SkeletonClosureError, check_design, image_table, orbits, orbits_of_skeleton
 
 __all__ = [
     "BatchEntry",
@@ -103,7 +103,7 @@ class DesignBatch:
         entries = []
         for i, (d, p) in enumerate(zip(designs, points)):
             lo, hi, t = point_endpoints(p)
-            _check_design(d, lo.group, f"designs[{i}]")
+            check_design(d, lo.group, f"designs[{i}]")
             entries.append(BatchEntry(d.skeleton_key, lo, hi, t))
         self._init(entries)
 
@@ -458,7 +458,7 @@ def _batch_for(design: DesignGraph | DesignBatch | Sequence[DesignGraph], point:
         return design
     if isinstance(design, DesignGraph):
         lo, hi, t = point_endpoints(point)
-        _check_design(design, lo.group)
+        check_design(design, lo.group)
         return _single(BatchEntry(design.skeleton_key, lo, hi, t))
     return DesignBatch(design, point)
 

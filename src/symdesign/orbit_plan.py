@@ -23,7 +23,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .groups import FiniteSubgroup
-from .skeleton_orbits import Orbits, _frozen, _orbits_cached
+from .skeleton_orbits import Orbits, frozen, orbits_cached
 
 __all__ = ["BatchEntry", "OrbitPlan", "OrbitTable"]
 
@@ -58,7 +58,7 @@ class BatchEntry(NamedTuple):
         >>> sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial).entries[0].lower_orbits().n_orbits
         2
         """
-        return _orbits_cached(self.skeleton_key, self.lower)
+        return orbits_cached(self.skeleton_key, self.lower)
 
     def upper_orbits(self) -> Orbits:
         """The orbits of the upper group on the skeleton (cached); the lower group's at a subgroup point.
@@ -69,7 +69,7 @@ class BatchEntry(NamedTuple):
         >>> sd.DesignBatch([sd.DesignGraph(2)], sd.Dihedral(2).trivial).entries[0].upper_orbits().sizes
         array([1, 1])
         """
-        return _orbits_cached(self.skeleton_key, self.upper)
+        return orbits_cached(self.skeleton_key, self.upper)
 
 
 class OrbitTable(NamedTuple):
@@ -117,7 +117,7 @@ class _Shape(NamedTuple):
 
 @lru_cache(maxsize=4096)
 def _shapes(skeleton_key: tuple, subgroup: FiniteSubgroup) -> tuple[_Shape, ...]:
-    orb = _orbits_cached(skeleton_key, subgroup)
+    orb = orbits_cached(skeleton_key, subgroup)
     N = len(orb.rep)
     if not N:
         return ()
@@ -247,8 +247,8 @@ class OrbitPlan:
         self.n_orbits = len(self.orbit_reps)
         owner = np.repeat(np.arange(len(entries)), np.diff(offsets))
         fixed = np.repeat([b.fixed_dim for b in blocks], counts).astype(np.intp)
-        self.table = OrbitTable(_frozen(self.orbit_reps), _frozen(sizes), _frozen(fixed),
-                                _frozen(owner[self.orbit_reps]))
+        self.table = OrbitTable(frozen(self.orbit_reps), frozen(sizes), frozen(fixed),
+                                frozen(owner[self.orbit_reps]))
         self._cache: dict[Any, Any] = {}
         self._local = threading.local()
 

@@ -22,7 +22,8 @@ import numpy as np
 from .design import Address, DesignGraph
 from .groups import FiniteSubgroup, is_subgroup
 
-__all__ = ["Orbits", "SkeletonClosureError", "image_table", "orbits", "orbits_of_skeleton"]
+__all__ = ["Orbits", "SkeletonClosureError", "check_design", "frozen", "image_table", "orbits", "orbits_cached",
+           "orbits_of_skeleton"]
 
 
 class SkeletonClosureError(ValueError):
@@ -92,12 +93,12 @@ class Orbits:
         return np.split(order, np.cumsum(self.sizes)[:-1]) if self.n_orbits else []
 
 
-def _frozen(a: np.ndarray) -> np.ndarray:
+def frozen(a: np.ndarray) -> np.ndarray:
     """A read-only C-contiguous view or copy of ``a``.
 
     Examples
     --------
-    >>> _frozen(np.arange(3)).flags.writeable
+    >>> frozen(np.arange(3)).flags.writeable
     False
     """
     a = np.ascontiguousarray(a)
@@ -163,21 +164,21 @@ def orbits_of_skeleton(skeleton_key: tuple, subgroup: FiniteSubgroup) -> Orbits:
     hit = images[:, rep] == np.arange(N)[None, :]  # g with g rep(v) = v
     C = M[np.argmax(hit, axis=0)] if N else np.zeros((0, 2, 2))
     return Orbits(
-        subgroup, _frozen(images), _frozen(rep), _frozen(orbit_id.reshape(-1)), _frozen(reps), _frozen(sizes),
-        _frozen(B), _frozen(C),
+        subgroup, frozen(images), frozen(rep), frozen(orbit_id.reshape(-1)), frozen(reps), frozen(sizes),
+        frozen(B), frozen(C),
     )
 
 
-_orbits_cached = lru_cache(maxsize=4096)(orbits_of_skeleton)
+orbits_cached = lru_cache(maxsize=4096)(orbits_of_skeleton)
 
 
-def _check_design(design: object, group: Any, name: str = "design") -> DesignGraph:
+def check_design(design: object, group: Any, name: str = "design") -> DesignGraph:
     """``design`` if it is a :class:`~symdesign.design.DesignGraph` with ``group.n`` root slots.
 
     Examples
     --------
     >>> import symdesign as sd
-    >>> _check_design(sd.DesignGraph(3), sd.Dihedral(4))
+    >>> check_design(sd.DesignGraph(3), sd.Dihedral(4))
     Traceback (most recent call last):
     ...
     ValueError: design has n = 3 root slots but the point lives in Dih_4
@@ -204,5 +205,5 @@ def orbits(design: DesignGraph, subgroup: FiniteSubgroup) -> Orbits:
     """
     if not is_subgroup(subgroup):
         raise TypeError(f"subgroup must be a Subgroup, got {type(subgroup).__name__}")
-    _check_design(design, subgroup.group)
-    return _orbits_cached(design.skeleton_key, subgroup)
+    check_design(design, subgroup.group)
+    return orbits_cached(design.skeleton_key, subgroup)

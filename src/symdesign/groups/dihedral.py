@@ -31,7 +31,7 @@ from typing import Any, Literal
 import numpy as np
 
 from ..validation import check_int
-from .number_theory import _is_prime, check_n, divisors, prime_factors
+from .number_theory import check_n, divisors, is_prime, prime_factors
 from .protocols import register_group_family, register_subgroup_type
 
 __all__ = ["MAX_PERMUTATION_TABLE", "Dihedral", "GroupElement", "Layout", "Subgroup"]
@@ -751,7 +751,7 @@ class Subgroup:
             return False
         ratio = self.order // o.order
         if o.kind == self.kind:
-            return _is_prime(ratio)  # C(d) < C(d/p) or D(d, i) < D(d/p, i mod d/p), p prime
+            return is_prime(ratio)  # C(d) < C(d/p) or D(d, i) < D(d/p, i mod d/p), p prime
         return ratio == 2  # cyclic C(d) below dihedral D(d, i)
 
     @property

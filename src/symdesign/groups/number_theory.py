@@ -12,7 +12,7 @@ import math
 
 from ..validation import check_int
 
-__all__ = ["MAX_N", "check_n", "divisors", "prime_factors"]
+__all__ = ["MAX_N", "check_n", "divisors", "is_prime", "prime_factors"]
 
 #: The largest supported number of root slots ``n`` (of groups, designs, and of :func:`divisors` and
 #: :func:`prime_factors`): every object of the library stays linear in ``n`` (``Dih_n`` has ``sum_{d | n} (1 + d)``
@@ -80,12 +80,12 @@ def prime_factors(n: int) -> tuple[int, ...]:
     return tuple(out)
 
 
-def _is_prime(p: int) -> bool:
+def is_prime(p: int) -> bool:
     """Whether ``p`` is prime (trial division).
 
     Examples
     --------
-    >>> [p for p in range(10) if _is_prime(p)]
+    >>> [p for p in range(10) if is_prime(p)]
     [2, 3, 5, 7]
     """
     return p >= 2 and all(p % q for q in range(2, math.isqrt(p) + 1))

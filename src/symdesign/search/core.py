@@ -54,12 +54,12 @@ from .records import SearchRecord, SearchSummary, summarize
 from .state import (
     FORMAT,
     LEGACY_FORMAT,
-    _field,
-    _load_evaluation,
-    _load_history,
-    _load_pending,
-    _load_stats,
-    _load_window,
+    load_evaluation,
+    load_field,
+    load_history,
+    load_pending,
+    load_stats,
+    load_window,
 )
 
 __all__ = ["RULES", "UNVISITED", "SymmetrySearch"]
@@ -857,30 +857,31 @@ class SymmetrySearch:
             saved = {**PRESETS["greedy"], "preset": "greedy", **state["settings"]} if legacy else state["settings"]
             settings = {key: saved[key] for key in self._settings()}
             parse = self.space.point
-            start, current = _field("start", parse, state["start"]), _field("current", parse, state["current"])
+            start, current = load_field("start", parse, state["start"]), load_field("current", parse, state["current"])
             iteration = check_int(state["iteration"], "state_dict['iteration']", low=0)
             rng = rng_from_state(state["rng"], "state_dict['rng']")
-            stats = _field("stats", lambda d: {parse(name): _load_stats(s, f"state_dict['stats'][{name!r}]", iteration)
-                                               for name, s in d.items()}, state["stats"])
-            evaluations = _field("evaluations", lambda d: {
-                parse(name): _load_evaluation(s, f"state_dict['evaluations'][{name!r}]", iteration)
+            stats = load_field("stats", lambda d: {
+                parse(name): load_stats(s, f"state_dict['stats'][{name!r}]", iteration) for name, s in d.items()},
+                state["stats"])
+            evaluations = load_field("evaluations", lambda d: {
+                parse(name): load_evaluation(s, f"state_dict['evaluations'][{name!r}]", iteration)
                 for name, s in d.items()}, state["evaluations"])
-            history = _field("history", _load_history, state["history"], parse, start, current, iteration)
-            window = _field("window", _load_window, state["window"], parse, iteration)
+            history = load_field("history", load_history, state["history"], parse, start, current, iteration)
+            window = load_field("window", load_window, state["window"], parse, iteration)
             if legacy:
                 assigned, pending, duel = None, {}, Duel()
             else:
-                assigned = _field("assigned", lambda a: None if a is None else tuple(parse(name) for name in a),
+                assigned = load_field("assigned", lambda a: None if a is None else tuple(parse(name) for name in a),
                                   state["assigned"])
-                pending = _field("pending", _load_pending, state["pending"], parse)
-                duel = _field("duel", Duel.from_dict, state["duel"], parse)
+                pending = load_field("pending", load_pending, state["pending"], parse)
+                duel = load_field("duel", Duel.from_dict, state["duel"], parse)
                 allowed = assigned if assigned is not None else (current,)
                 if assigned is not None and current not in assigned:
                     raise ValueError("state_dict['assigned'] must hold state_dict['current']")
                 if any(p not in allowed for p in pending):
                     raise ValueError("state_dict['pending'] holds a point that state_dict['assigned'] does not")
             probe = SymmetrySearch(self.space)
-            _field("settings", probe._configure, settings)
+            load_field("settings", probe._configure, settings)
             if len(window) > probe.trend_window:
                 raise ValueError(f"state_dict['window'] holds {len(window)} rows, more than trend_window = "
                                  f"{probe.trend_window}")

@@ -5,7 +5,7 @@ names it (``state_dict['history'][3] ...``).
 
 Examples
 --------
->>> _load_stats({"count": 2, "latest": 1.0, "ema": 0.19, "ema_iteration": 0.1}, "s", 1)
+>>> load_stats({"count": 2, "latest": 1.0, "ema": 0.19, "ema_iteration": 0.1}, "s", 1)
 (2, 1.0, 0.19, 0.1)
 """
 
@@ -21,7 +21,8 @@ from .records import SearchRecord
 if TYPE_CHECKING:
     from ..lattice import Point
 
-__all__ = ["FORMAT", "LEGACY_FORMAT"]
+__all__ = ["FORMAT", "LEGACY_FORMAT", "load_evaluation", "load_field", "load_history", "load_pending", "load_stats",
+           "load_window"]
 
 #: The format tag of a search's ``state_dict``.
 FORMAT = "symdesign.SymmetrySearch/3"
@@ -30,13 +31,13 @@ FORMAT = "symdesign.SymmetrySearch/3"
 LEGACY_FORMAT = "symdesign.SymmetrySearch/2"
 
 
-def _field(key: str, load: Any, *args: Any) -> Any:
+def load_field(key: str, load: Any, *args: Any) -> Any:
     """``load(*args)`` for the field ``state_dict[key]``: any malformed value is a ``ValueError`` or ``TypeError``
     naming the field (a missing key inside it too).
 
     Examples
     --------
-    >>> _field("iteration", int, "x")
+    >>> load_field("iteration", int, "x")
     Traceback (most recent call last):
     ...
     ValueError: state_dict['iteration'] is malformed: invalid literal for int() with base 10: 'x'
@@ -51,12 +52,12 @@ def _field(key: str, load: Any, *args: Any) -> Any:
         raise ValueError(f"state_dict[{key!r}] is malformed: {type(err).__name__}: {err}") from None
 
 
-def _load_stats(s: Mapping[str, Any], name: str, iteration: int) -> ReportStats:
+def load_stats(s: Mapping[str, Any], name: str, iteration: int) -> ReportStats:
     """One point's training statistics from a state dict.
 
     Examples
     --------
-    >>> _load_stats({"count": 1, "latest": 2.0, "ema": 0.2, "ema_iteration": 0.0}, "s", 0)
+    >>> load_stats({"count": 1, "latest": 2.0, "ema": 0.2, "ema_iteration": 0.0}, "s", 0)
     (1, 2.0, 0.2, 0.0)
     """
     return (check_int(s["count"], f"{name}['count']", low=1), check_real(s["latest"], f"{name}['latest']"),
@@ -64,12 +65,12 @@ def _load_stats(s: Mapping[str, Any], name: str, iteration: int) -> ReportStats:
             check_real(s["ema_iteration"], f"{name}['ema_iteration']", low=0, high=iteration))
 
 
-def _load_evaluation(s: Mapping[str, Any], name: str, iteration: int) -> EvaluationStats:
+def load_evaluation(s: Mapping[str, Any], name: str, iteration: int) -> EvaluationStats:
     """One point's evaluation statistics from a state dict.
 
     Examples
     --------
-    >>> _load_evaluation({"count": 1, "latest": 2.0, "ema": 0.2, "iteration": 0}, "e", 0)
+    >>> load_evaluation({"count": 1, "latest": 2.0, "ema": 0.2, "iteration": 0}, "e", 0)
     (1, 2.0, 0.2, 0)
     """
     return (check_int(s["count"], f"{name}['count']", low=1), check_real(s["latest"], f"{name}['latest']"),
@@ -77,7 +78,7 @@ def _load_evaluation(s: Mapping[str, Any], name: str, iteration: int) -> Evaluat
                                                               high=iteration))
 
 
-def _load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, current: Point,
+def load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, current: Point,
                   iteration: int) -> list[SearchRecord]:
     """The history from its state-dict rows: iterations ``0, 1, ..., iteration``, from ``start`` to ``current``.
 
@@ -86,7 +87,7 @@ def _load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, curre
     >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
     >>> S = SymmetrySpace(Dihedral(4), K=1); H = S.group.trivial
-    >>> _load_history([[0, "H_4", None]], S.point, H, H, 0)
+    >>> load_history([[0, "H_4", None]], S.point, H, H, 0)
     [SearchRecord(iteration=0, point=H_4, value=None)]
     """
     if not isinstance(rows, (list, tuple)) or not rows:
@@ -109,14 +110,14 @@ def _load_history(rows: Sequence[Sequence[Any]], parse: Any, start: Point, curre
     return history
 
 
-def _load_window(rows: Sequence[Sequence[Any]], parse: Any, iteration: int) -> list[tuple[int, Point, float]]:
+def load_window(rows: Sequence[Sequence[Any]], parse: Any, iteration: int) -> list[tuple[int, Point, float]]:
     """The trend window from its state-dict rows: iterations non-decreasing, none after ``iteration``.
 
     Examples
     --------
     >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
-    >>> _load_window([[0, "H_4", 1.5]], SymmetrySpace(Dihedral(4), K=1).point, 0)
+    >>> load_window([[0, "H_4", 1.5]], SymmetrySpace(Dihedral(4), K=1).point, 0)
     [(0, H_4, 1.5)]
     """
     if not isinstance(rows, (list, tuple)):
@@ -131,14 +132,14 @@ def _load_window(rows: Sequence[Sequence[Any]], parse: Any, iteration: int) -> l
     return window
 
 
-def _load_pending(data: Mapping[str, Any], parse: Any) -> dict[Point, tuple[int, float, float]]:
+def load_pending(data: Mapping[str, Any], parse: Any) -> dict[Point, tuple[int, float, float]]:
     """This iteration's episode reports per point, ``[count, sum, sum of squares]``, from a state dict.
 
     Examples
     --------
     >>> from symdesign.groups import Dihedral
     >>> from symdesign.lattice import SymmetrySpace
-    >>> _load_pending({"H_4": [2, 3.0, 5.0]}, SymmetrySpace(Dihedral(4), K=1).point)
+    >>> load_pending({"H_4": [2, 3.0, 5.0]}, SymmetrySpace(Dihedral(4), K=1).point)
     {H_4: (2, 3.0, 5.0)}
     """
     if not isinstance(data, Mapping):
