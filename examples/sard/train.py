@@ -181,9 +181,12 @@ def collect_mixed(sampler: BatchSampler, points: Sequence[sd.Point], cfg: TrainC
         shares[p] = shares.get(p, 0) + 1
     if len(shares) == 1:
         return sampler.collect(local_point(points[0]), seed=seed)
-    parts = [sampler.collect(local_point(p), seed=seed + j,
-                             batch_size=max(1, round(cfg.batch_size * k / len(points))))
-             for j, (p, k) in enumerate(shares.items())]
+    parts, replaced = [], []
+    for j, (p, k) in enumerate(shares.items()):
+        parts.append(sampler.collect(local_point(p), seed=seed + j,
+                                     batch_size=max(1, round(cfg.batch_size * k / len(points)))))
+        replaced += sampler.replaced
+    sampler.replaced = replaced  # the workers replaced during the whole (mixed) batch, as the metrics report them
     return RolloutBatch.mixed(parts)
 
 

@@ -159,11 +159,12 @@ def test_a_worker_lost_again_and_again_is_an_error_not_a_retry_loop() -> None:
 
 
 def test_a_run_survives_a_killed_worker_process_and_logs_it(tmp_path: Path, monkeypatch, caplog) -> None:
-    local = train(TrainConfig(**TINY, workers=2), tmp_path / "plain", progress=False)
+    one_point = dict(TINY, workers=2, search="trend")  # one dispatch per iteration: the second is iteration 2's
+    local = train(TrainConfig(**one_point), tmp_path / "plain", progress=False)
     dispatch, calls = ProcessSampler.dispatch, []
 
-    def kill_in_the_second_iteration(self, point, seed):
-        out = dispatch(self, point, seed)
+    def kill_in_the_second_iteration(self, point, seed, batch_size=None):
+        out = dispatch(self, point, seed, batch_size)
         calls.append(seed)
         if len(calls) == 2:
             os.kill(self.processes[1].process.pid, signal.SIGKILL)
@@ -171,7 +172,7 @@ def test_a_run_survives_a_killed_worker_process_and_logs_it(tmp_path: Path, monk
 
     monkeypatch.setattr(ProcessSampler, "dispatch", kill_in_the_second_iteration)
     with caplog.at_level("WARNING", logger="sard.workers"):
-        killed = train(TrainConfig(**TINY, workers=2), tmp_path / "killed", progress=False)
+        killed = train(TrainConfig(**one_point), tmp_path / "killed", progress=False)
     assert [r["workers_replaced"] for r in killed] == [[], [1]]
     assert "rollout worker 1" in caplog.text and "replaced it and resampled its share" in caplog.text
     assert strip([{**r, "workers_replaced": []} for r in killed]) == strip(local)  # the same run
@@ -303,11 +304,12 @@ def test_a_ray_run_equals_the_local_run_and_survives_a_killed_actor(ray_cluster,
                                                                     caplog) -> None:
     from sard.ray_backend import RaySampler
 
-    local = train(TrainConfig(**TINY, workers=2), tmp_path / "local", progress=False)
+    one_point = dict(TINY, workers=2, search="trend")  # one dispatch per iteration: the second is iteration 2's
+    local = train(TrainConfig(**one_point), tmp_path / "local", progress=False)
     dispatch, calls = RaySampler.dispatch, []
 
-    def kill_in_the_second_iteration(self, point, seed):
-        out = dispatch(self, point, seed)
+    def kill_in_the_second_iteration(self, point, seed, batch_size=None):
+        out = dispatch(self, point, seed, batch_size)
         calls.append(seed)
         if len(calls) == 2:
             ray_cluster.kill(self.actors[1])
@@ -315,7 +317,7 @@ def test_a_ray_run_equals_the_local_run_and_survives_a_killed_actor(ray_cluster,
 
     monkeypatch.setattr(RaySampler, "dispatch", kill_in_the_second_iteration)
     with caplog.at_level("WARNING", logger="sard.ray_backend"):
-        remote = train(TrainConfig(**TINY, workers=2, backend="ray"), tmp_path / "ray", progress=False)
+        remote = train(TrainConfig(**one_point, backend="ray"), tmp_path / "ray", progress=False)
     assert [r["workers_replaced"] for r in remote] == [[], [1]]
     assert "rollout worker 1 died" in caplog.text
     assert remote[-1]["total_steps"] >= TINY["timesteps"]
