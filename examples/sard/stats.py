@@ -28,7 +28,7 @@ from scipy import stats as _scipy_stats
 
 from symdesign.validation import check_real
 
-__all__ = ["Comparison", "curve_area", "format_p", "welch"]
+__all__ = ["Comparison", "curve_area", "format_p", "hedges_g", "holm", "one_sided_p", "paired_t", "welch"]
 
 
 @dataclass(frozen=True)
@@ -130,6 +130,103 @@ def welch(a: Sequence[float], b: Sequence[float], confidence: float = 0.95) -> C
     p = float(2.0 * _scipy_stats.t.sf(abs(t), df))
     half = float(_scipy_stats.t.ppf(0.5 + confidence / 2.0, df)) * se
     return Comparison(ma, mb, diff, diff - half, diff + half, t, float(df), p, xs.size, ys.size, confidence)
+
+
+def one_sided_p(c: Comparison, direction: str = "greater") -> float:
+    """The one-sided p-value of a :func:`welch` (or :func:`paired_t`) comparison: of ``mean_a > mean_b``
+    (``direction="greater"``) or ``mean_a < mean_b`` (``"less"``); NaN where no test was possible.
+
+    Examples
+    --------
+    >>> c = welch([3.0, 4.0, 5.0, 6.0], [1.0, 2.0, 3.0])
+    >>> round(one_sided_p(c), 4), round(one_sided_p(c, "less"), 4), round(c.p / 2, 4)
+    (0.0173, 0.9827, 0.0173)
+    """
+    if direction not in ("greater", "less"):
+        raise ValueError(f"direction must be 'greater' or 'less', got {direction!r}")
+    if math.isnan(c.t):
+        return float("nan")
+    t = c.t if direction == "greater" else -c.t
+    if math.isinf(t):
+        return 0.0 if t > 0 else 1.0
+    if c.t == 0.0 and c.low == c.high:  # no variance and no difference
+        return 1.0
+    return float(_scipy_stats.t.sf(t, c.df))
+
+
+def holm(pvalues: Sequence[float]) -> list[float]:
+    """Holm's step-down adjustment of a family of p-values (each in [0, 1]), in their order: the ``k``-th smallest
+    is multiplied by ``m - k + 1``, then made non-decreasing and capped at 1. A NaN p-value stays NaN and does not
+    count in ``m``.
+
+    Examples
+    --------
+    >>> holm([0.01, 0.04, 0.03])
+    [0.03, 0.06, 0.06]
+    >>> holm([0.2, float("nan")])
+    [0.2, nan]
+    """
+    ps = [float(p) for p in pvalues]
+    for i, p in enumerate(ps):
+        if not math.isnan(p) and not 0.0 <= p <= 1.0:
+            raise ValueError(f"pvalues[{i}] must be a probability in [0, 1] or NaN, got {p}")
+    order = sorted((p, i) for i, p in enumerate(ps) if not math.isnan(p))
+    m = len(order)
+    out = list(ps)
+    running = 0.0
+    for k, (p, i) in enumerate(order):
+        running = max(running, min(1.0, (m - k) * p))
+        out[i] = round(running, 12)
+    return out
+
+
+def paired_t(a: Sequence[float], b: Sequence[float], confidence: float = 0.95) -> Comparison:
+    """The paired t-test of ``a[i] - b[i]`` over matched seeds (equal lengths): a :class:`Comparison` whose ``t``,
+    ``df = n - 1``, two-sided ``p`` and interval are those of the mean difference.
+
+    Examples
+    --------
+    >>> c = paired_t([2.0, 4.0, 6.0], [1.0, 2.0, 4.0])
+    >>> round(c.diff, 3), c.df, round(c.p, 4)
+    (1.667, 2.0, 0.0377)
+    """
+    check_real(confidence, "confidence", low=0.0, high=1.0, low_open=True, high_open=True)
+    xs, ys = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if xs.ndim != 1 or xs.shape != ys.shape or xs.size == 0:
+        raise ValueError(f"paired_t: a and b must hold as many values (one per seed), got {xs.size} and {ys.size}")
+    d = xs - ys
+    ma, mb, diff = float(xs.mean()), float(ys.mean()), float(d.mean())
+    nan = float("nan")
+    if d.size < 2 or not np.isfinite(d).all():
+        return Comparison(ma, mb, diff, nan, nan, nan, nan, nan, xs.size, ys.size, confidence)
+    se = float(d.std(ddof=1)) / math.sqrt(d.size)
+    df = float(d.size - 1)
+    if se == 0.0:
+        return Comparison(ma, mb, diff, diff, diff, math.copysign(math.inf, diff) if diff else 0.0, df,
+                          0.0 if diff else 1.0, xs.size, ys.size, confidence)
+    t = diff / se
+    half = float(_scipy_stats.t.ppf(0.5 + confidence / 2.0, df)) * se
+    return Comparison(ma, mb, diff, diff - half, diff + half, t, df, float(2.0 * _scipy_stats.t.sf(abs(t), df)),
+                      xs.size, ys.size, confidence)
+
+
+def hedges_g(a: Sequence[float], b: Sequence[float]) -> float:
+    """Hedges' g: the difference of the means over the pooled standard deviation, bias-corrected
+    (``J = 1 - 3 / (4 (n_a + n_b) - 9)``); NaN with fewer than 2 values a side or no variance.
+
+    Examples
+    --------
+    >>> round(hedges_g([3.0, 4.0, 5.0, 6.0], [1.0, 2.0, 3.0]), 3)
+    1.779
+    """
+    xs, ys = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    na, nb = xs.size, ys.size
+    if min(na, nb) < 2:
+        return float("nan")
+    pooled = ((na - 1) * xs.var(ddof=1) + (nb - 1) * ys.var(ddof=1)) / (na + nb - 2)
+    if pooled == 0.0:
+        return float("nan")
+    return float((xs.mean() - ys.mean()) / math.sqrt(pooled) * (1.0 - 3.0 / (4.0 * (na + nb) - 9.0)))
 
 
 def curve_area(steps: Sequence[float], returns: Sequence[float], start: float | None = None,

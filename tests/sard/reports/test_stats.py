@@ -99,3 +99,38 @@ def test_format_p():
 def test_format_p_errors():
     with pytest.raises(ValueError, match="p must be a probability in \\[0, 1\\] or NaN, got 1.5"):
         format_p(1.5)
+
+
+def test_one_sided_p_holm_paired_t_and_hedges_g_against_scipy():
+    """The tests stage 3 pre-registered (docs/results.md): one-sided Welch, Holm, the paired t-test, Hedges' g."""
+    import numpy as np
+    from scipy import stats as scipy_stats
+
+    from sard.stats import hedges_g, holm, one_sided_p, paired_t, welch
+
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        a, b = rng.normal(1.0, 1.0, 5), rng.normal(0.0, 2.0, 7)
+        ref = scipy_stats.ttest_ind(a, b, equal_var=False, alternative="greater")
+        assert abs(one_sided_p(welch(a, b)) - ref.pvalue) < 1e-12
+        assert abs(one_sided_p(welch(a, b), "less") - (1 - ref.pvalue)) < 1e-12
+        c, d = rng.normal(0.5, 1.0, 6), rng.normal(0.0, 1.0, 6)
+        ref = scipy_stats.ttest_rel(c, d)
+        got = paired_t(c, d)
+        assert abs(got.t - ref.statistic) < 1e-12 and abs(got.p - ref.pvalue) < 1e-12
+    assert holm([0.01, 0.04, 0.03]) == [0.03, 0.06, 0.06]
+    assert holm([0.5, 0.6]) == [1.0, 1.0]
+    assert np.isnan(hedges_g([1.0], [2.0, 3.0])) and np.isnan(one_sided_p(welch([1.0], [2.0])))
+
+
+def test_one_sided_p_holm_paired_t_errors():
+    import pytest
+
+    from sard.stats import holm, one_sided_p, paired_t, welch
+
+    with pytest.raises(ValueError, match="direction must be 'greater' or 'less'"):
+        one_sided_p(welch([1.0, 2.0], [3.0, 4.0]), "up")
+    with pytest.raises(ValueError, match=r"pvalues\[1\] must be a probability"):
+        holm([0.1, 1.5])
+    with pytest.raises(ValueError, match="paired_t: a and b must hold as many values"):
+        paired_t([1.0, 2.0], [1.0])
