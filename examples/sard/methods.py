@@ -185,6 +185,8 @@ def method_of(cfg: TrainConfig) -> str:
     ('transform2act', 'sard-k5')
     >>> method_of(TrainConfig(symmetry="none", design="ant")), method_of(TrainConfig(candidates="subgroups"))
     ('handcrafted-ant', 'sard-unstructured')
+    >>> method_of(TrainConfig.from_dict({"estimator": "trend"}))  # a committed run of stages 1 to 2c
+    'sard-trend'
     """
     if cfg.design == "ant":
         return "handcrafted-ant"
@@ -194,11 +196,16 @@ def method_of(cfg: TrainConfig) -> str:
         return cfg.symmetry
     if cfg.symmetry == "none":
         return "transform2act"
+    search = cfg.search
+    if search == "greedy" and cfg.estimator == "trend" and cfg.epsilon == 0.01 and cfg.trend_window == 100:
+        search = "trend"  # a configuration from before presets with the "trend" preset's settings
     for name, fields in METHODS.items():
-        if fields["symmetry"] == "search" and fields["K"] == cfg.K and fields.get("candidates", "neighbours") == \
-                cfg.candidates:
+        if fields["symmetry"] == "search" and fields["K"] == cfg.K and \
+                fields.get("candidates", "neighbours") == cfg.candidates and fields.get("search", "duel") == search \
+                and fields.get("search_direction", "any") == cfg.search_direction:
             return name
-    return f"search-K{cfg.K}" + ("" if cfg.candidates == "neighbours" else f"-{cfg.candidates}")
+    return f"search-K{cfg.K}" + ("" if cfg.candidates == "neighbours" else f"-{cfg.candidates}") + \
+        ("" if search == "duel" else f"-{search}")
 
 
 def slug(method: str) -> str:

@@ -158,7 +158,6 @@ def make_search(cfg: TrainConfig) -> SymmetrySearch:
     return SymmetrySearch(cfg.space(), seed=cfg.seed, start=fixed, preset=cfg.search,
                           candidates="neighbours" if fixed is not None else cfg.candidates, fixed=fixed is not None,
                           horizon=cfg.search_horizon or max(1, cfg.timesteps // cfg.batch_size),
-                          screen=0.0 if isinstance(cfg.space(), sd.MultiSymmetrySpace) else None,
                           direction=cfg.search_direction if cfg.search == "duel" else None, **greedy)
 
 

@@ -212,6 +212,8 @@ class SymmetrySearch:
             if candidates not in (NEIGHBOURS, "subgroups"):
                 raise ValueError(f"unstructured=True means candidates='subgroups'; got candidates={candidates!r}")
             candidates = "subgroups"
+        if screen is None and not hasattr(space, "lattice"):
+            screen = 0.0  # a MultiSymmetrySpace has no one lattice to screen: the duel starts at once there
         name, settings = preset_settings(preset, {
             "epsilon": epsilon, "estimator": estimator, "ema_decay": ema_decay, "trend_window": trend_window,
             "evaluate_every": evaluate_every, "evaluation_episodes": evaluation_episodes, "unvisited": unvisited,
