@@ -23,7 +23,14 @@ from .lattice import Point, point_endpoints
 from .maps import project_vectors, symmetrize_scalars
 from .validation import check_real, check_real_array
 
-__all__ = ["is_symmetric", "stabilizer", "symmetric_elements", "symmetrize"]
+__all__ = ["MAX_CHECKS", "is_symmetric", "stabilizer", "symmetric_elements", "symmetrize"]
+
+#: The most ``(element, node)`` pairs one call may check: ``len(group) * len(design)`` for
+#: :func:`symmetric_elements` and :func:`stabilizer`, ``len(H) * len(design)`` for :func:`is_symmetric` and
+#: :func:`symmetrize` (``H`` the point's upper group). Each pair is
+#: ``O(1)`` work (about 3 seconds at the bound on a 2-core machine; ``stabilizer(DesignGraph(3000))`` checks
+#: 18 million); a larger call is refused up front with a ``ValueError`` naming the design, the group and this bound.
+MAX_CHECKS = 2**25
 
 
 def _attrs(design: DesignGraph, values: Any, default: np.ndarray, name: str) -> np.ndarray:
@@ -69,6 +76,14 @@ def _group_for(design: DesignGraph, group: FiniteGroup | None, layout: str) -> F
     return group
 
 
+def _check_work(design: DesignGraph, elements: int, group: FiniteGroup) -> None:
+    """Refuse a call that would check more than :data:`MAX_CHECKS` ``(element, node)`` pairs, naming the design."""
+    if elements * len(design) > MAX_CHECKS:
+        raise ValueError(f"design has {len(design)} nodes and the call needs {elements} elements of {group.name}: "
+                         f"{elements * len(design)} (element, node) pairs, beyond symdesign.detect.MAX_CHECKS = "
+                         f"{MAX_CHECKS}")
+
+
 #: Entries per block of slot-permutation rows (or image rows) held at once: the checks use ``O(N + n)`` memory.
 _BLOCK = 2**18
 
@@ -83,11 +98,13 @@ class _Checker:
     """Which elements of ``group`` a design is symmetric under, each element checked once, on demand, in
     blocks (never a ``len(G) x N`` table): ``O(N)`` work per element, ``O(N + n)`` memory per block."""
 
-    def __init__(self, design: DesignGraph, group: FiniteGroup, vectors: Any, scalars: Any, atol: object) -> None:
+    def __init__(self, design: DesignGraph, group: FiniteGroup, vectors: Any, scalars: Any, atol: object,
+                 elements: int | None = None) -> None:
         if not isinstance(design, DesignGraph):
             raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
         if design.n != group.n:
             raise ValueError(f"design has n = {design.n} root slots but the group is {group.name}")
+        _check_work(design, len(group) if elements is None else elements, group)
         self.atol = check_real(atol, "atol", finite=False)
         if self.atol < 0:
             raise ValueError(f"atol must be a float >= 0, got {atol!r}")
@@ -151,7 +168,8 @@ def symmetric_elements(
 ) -> tuple[Any, ...]:
     """The elements ``g`` of ``group`` (default ``design.group``, else ``Dihedral(design.n, layout)``) under which the
     design is symmetric
-    (``vectors``/``scalars`` default to the design's own attributes).
+    (``vectors``/``scalars`` default to the design's own attributes). At most :data:`MAX_CHECKS` pairs
+    ``len(group) * len(design)``.
 
     Examples
     --------
@@ -171,7 +189,8 @@ def is_symmetric(
 ) -> bool:
     """Whether the design is ``H``-symmetric: skeleton closed under ``H`` and attributes related by ``M``.
 
-    For a midpoint ``(G, G', t)`` this asks for ``G``-symmetry, which Theorem 3 guarantees.
+    For a midpoint ``(G, G', t)`` this asks for ``G``-symmetry, which Theorem 3 guarantees. At most
+    :data:`MAX_CHECKS` pairs ``len(H) * len(design)``.
 
     Examples
     --------
@@ -186,7 +205,8 @@ def is_symmetric(
     if own is not None and own != lo.group:
         raise ValueError(f"H is a point of {_describe(lo.group)} but the design's group (design.group) is "
                          f"{_describe(own)}: another slot layout has other M(g)")
-    return bool(_Checker(design, lo.group, vectors, scalars, atol).passes(lo.element_indices, stop_early=True).all())
+    check = _Checker(design, lo.group, vectors, scalars, atol, elements=len(lo.element_indices))
+    return bool(check.passes(lo.element_indices, stop_early=True).all())
 
 
 def stabilizer(
@@ -199,7 +219,7 @@ def stabilizer(
     The symmetric elements of an exactly symmetric design form a subgroup, which is returned. With a tolerance
     they may not (approximate equality is not transitive); then the largest subgroup all of whose elements pass
     is returned (ties: the first in ``group.subgroups()`` order, reversed). Both are the first subgroup, from the
-    largest down, all of whose elements pass.
+    largest down, all of whose elements pass. At most :data:`MAX_CHECKS` pairs ``len(group) * len(design)``.
 
     Examples
     --------
@@ -228,7 +248,8 @@ def symmetrize(design: DesignGraph, point: Point, scalar_mode: str = "representa
     orbit takes the subtree of its representative slot (the smallest), nodes keeping their own attributes where
     they exist and taking the representative's (moved by ``M``) where they are new. Then the attribute maps are
     applied: :func:`~symdesign.project_vectors` and :func:`~symdesign.symmetrize_scalars` (``scalar_mode``).
-    A design that is already symmetric comes back unchanged.
+    A design that is already symmetric comes back unchanged. At most :data:`MAX_CHECKS` pairs
+    ``len(G') * len(design)``.
 
     Examples
     --------
@@ -253,6 +274,7 @@ def symmetrize(design: DesignGraph, point: Point, scalar_mode: str = "representa
     if design.n != group.n:
         raise ValueError(f"design has n = {design.n} root slots but the point lives in {group.name}")
     elems = np.asarray(hi.element_indices, dtype=np.intp)
+    _check_work(design, len(elems), group)
     M = group.matrices(design.vector_dim)
     rep, mover = _representatives(group, elems)
     out = design.copy()

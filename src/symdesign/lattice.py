@@ -16,19 +16,92 @@ from functools import cache, cached_property
 
 import networkx as nx
 
-from .groups import Dihedral, FiniteGroup, FiniteSubgroup, group_from_key, is_subgroup
+from .groups import Dihedral, FiniteGroup, FiniteSubgroup, check_n, divisors, group_from_key, is_subgroup, prime_factors
 from .validation import check_int
 
 __all__ = [
+    "MAX_K",
+    "MAX_POINTS",
     "Lattice",
     "Midpoint",
     "Point",
     "SymmetrySpace",
+    "check_K",
+    "check_points",
+    "dihedral_space_size",
     "effective_order",
     "point_endpoints",
     "point_from_dict",
     "point_to_dict",
 ]
+
+#: The largest number of steps ``K`` per covering pair of a :class:`SymmetrySpace` (the search moves one step per
+#: iteration, so a larger ``K`` only slows it down; the library's own runs use ``K <= 5``). A larger ``K`` is refused
+#: up front with a ``ValueError`` naming ``K`` and this bound.
+MAX_K = 2**10
+
+#: The most points a :class:`SymmetrySpace` (or a :class:`~symdesign.MultiSymmetrySpace`, over all its ``n``) may
+#: have: ``len(subgroups) + (K - 1) * len(covering pairs)``. Every ``n <= MAX_N`` fits at ``K = 3`` (the largest,
+#: ``Dih_65520``, has 3,265,640 points); a larger space is refused up front (before any point is built) with a
+#: ``ValueError`` naming ``K`` (or ``ns``), the count and this bound.
+MAX_POINTS = 2**22
+
+
+def check_K(K: object, name: str = "K") -> int:
+    """``K`` as an int in ``[1, MAX_K]`` (steps per covering pair).
+
+    Examples
+    --------
+    >>> check_K(3)
+    3
+    >>> check_K(10**9)
+    Traceback (most recent call last):
+    ...
+    ValueError: K must be an int <= 1024 (symdesign.lattice.MAX_K), got 1000000000
+    """
+    K = check_int(K, name, low=1)
+    if K > MAX_K:
+        raise ValueError(f"{name} must be an int <= {MAX_K} (symdesign.lattice.MAX_K), got {K}")
+    return K
+
+
+def check_points(count: int, what: str) -> int:
+    """``count`` if a space of that many points is within :data:`MAX_POINTS`, else a ``ValueError`` that says
+    ``what`` gives it.
+
+    Examples
+    --------
+    >>> check_points(40, "K = 3")
+    40
+    >>> check_points(2**23, "K = 1000")
+    Traceback (most recent call last):
+    ...
+    ValueError: K = 1000 gives a space of 8388608 points, beyond symdesign.lattice.MAX_POINTS = 4194304
+    """
+    if count > MAX_POINTS:
+        raise ValueError(f"{what} gives a space of {count} points, beyond symdesign.lattice.MAX_POINTS = {MAX_POINTS}")
+    return count
+
+
+def dihedral_space_size(n: int, K: int) -> int:
+    """The number of points of ``SymmetrySpace(Dihedral(n), K)``, in closed form, without building it:
+    ``sum_{d | n} (1 + d)`` subgroups plus ``K - 1`` points on each of the ``sum_{d | n} (w(d) (1 + d) + d)``
+    covering pairs (``w(d)`` the number of distinct primes of ``d``; :meth:`~symdesign.Dihedral.covering_pairs`).
+
+    Examples
+    --------
+    >>> dihedral_space_size(4, 3) == len(SymmetrySpace(Dihedral(4), K=3).points)
+    True
+    >>> dihedral_space_size(65520, 3)
+    3265640
+    """
+    n, K = check_n(n), check_K(K)
+    subgroups = pairs = 0
+    for d in divisors(n):
+        w = len(prime_factors(d))
+        subgroups += 1 + d
+        pairs += w * (1 + d) + d
+    return subgroups + (K - 1) * pairs
 
 
 class Lattice:
@@ -363,7 +436,8 @@ class SymmetrySpace:
     group : FiniteGroup
         The group (``Dih_n``, or another :class:`~symdesign.groups.FiniteGroup`).
     K : int
-        Steps per covering pair, ``K >= 1``; ``K = 1`` is the plain lattice.
+        Steps per covering pair, in ``[1, MAX_K]``; ``K = 1`` is the plain lattice. The space may have at most
+        :data:`MAX_POINTS` points.
 
     Examples
     --------
@@ -377,8 +451,13 @@ class SymmetrySpace:
 
     def __init__(self, group: FiniteGroup, K: int = 3) -> None:
         self.group = _check_group(group)
-        self.K = check_int(K, "K", low=1)
+        self.K = check_K(K)
+        if isinstance(group, Dihedral):  # in closed form, before the lattice is built
+            check_points(dihedral_space_size(group.n, self.K), f"K = {self.K} on {group.name}")
         self.lattice = Lattice.of(group)
+        if not isinstance(group, Dihedral):
+            count = len(group.subgroups()) + (self.K - 1) * len(self.lattice.edges)
+            check_points(count, f"K = {self.K} on {group.name}")
 
     def __repr__(self) -> str:
         return f"SymmetrySpace({self.group!r}, K={self.K})"

@@ -28,6 +28,7 @@ Examples
 from __future__ import annotations
 
 import re
+from collections import Counter
 from collections.abc import Sequence
 from fractions import Fraction
 from functools import cached_property
@@ -36,11 +37,12 @@ from typing import Any
 import networkx as nx
 import numpy as np
 
-from .groups import Dihedral, Layout, Subgroup, group_from_key, is_subgroup
-from .lattice import Midpoint, Point, SymmetrySpace, point_endpoints
+from .groups import Dihedral, Layout, Subgroup, check_n, group_from_key, is_subgroup
+from .lattice import Midpoint, Point, SymmetrySpace, check_K, check_points, dihedral_space_size, point_endpoints
 from .validation import check_int
 
 __all__ = [
+    "MAX_NS",
     "UNION_FAMILY",
     "DihedralUnion",
     "MultiPoint",
@@ -54,6 +56,11 @@ __all__ = [
 UNION_FAMILY = "dihedral_union"
 
 MatrixSetKey = tuple[str, int, Fraction]
+
+#: The most groups ``Dih_n`` one :class:`MultiSymmetrySpace` (or :class:`DihedralUnion`) joins (the paper joins 3).
+#: Longer ``ns`` are refused up front with a ``ValueError`` naming ``ns`` and this bound; the space's total number of
+#: points is bounded too (:data:`symdesign.lattice.MAX_POINTS`).
+MAX_NS = 64
 
 
 def matrix_set_key(H: Subgroup) -> MatrixSetKey:
@@ -170,13 +177,15 @@ class MultiPoint:
 
 
 def _check_ns(ns: object) -> tuple[int, ...]:
-    """Validate ``ns``: a non-empty list or tuple of distinct ints ``>= 1``."""
+    """Validate ``ns``: a non-empty list or tuple of at most :data:`MAX_NS` distinct ints in ``[1, MAX_N]``."""
     if not isinstance(ns, (list, tuple)):
         raise TypeError(f"ns must be a tuple or list of ints such as (3, 4, 5), got {type(ns).__name__}")
     if not ns:
         raise ValueError("ns must name at least one n, got an empty sequence")
-    out = tuple(check_int(n, f"ns[{i}]", low=1) for i, n in enumerate(ns))
-    repeated = sorted({n for n in out if out.count(n) > 1})
+    if len(ns) > MAX_NS:
+        raise ValueError(f"ns must name at most {MAX_NS} groups (symdesign.multispace.MAX_NS), got {len(ns)}")
+    out = tuple(check_n(n, f"ns[{i}]") for i, n in enumerate(ns))
+    repeated = sorted(n for n, count in Counter(out).items() if count > 1)
     if repeated:
         raise ValueError(f"ns must not repeat an n, got {list(ns)} (repeated: {repeated})")
     return out
@@ -330,7 +339,8 @@ class MultiSymmetrySpace(SymmetrySpace):
     ns : tuple of int
         Distinct ``n >= 1`` (default ``(3, 4, 5)``, the paper's); the search starts at ``Dih_{ns[0]}``'s trivial group.
     K : int
-        Steps per covering pair inside each lattice, ``K >= 1``.
+        Steps per covering pair inside each lattice, in ``[1, MAX_K]``; all ``n`` together may have at most
+        :data:`~symdesign.lattice.MAX_POINTS` points (checked in closed form before any lattice is built).
     layout : {"plus", "cross"}
         The slot layout of every ``n`` (the module docstring's layout rule).
 
@@ -355,7 +365,9 @@ class MultiSymmetrySpace(SymmetrySpace):
 
     def __init__(self, ns: Sequence[int] = (3, 4, 5), K: int = 3, layout: Layout = "plus") -> None:
         self.group = DihedralUnion(ns, layout)
-        self.K = check_int(K, "K", low=1)
+        self.K = check_K(K)
+        check_points(sum(dihedral_space_size(n, self.K) for n in self.group.ns), f"ns = {_short(self.group.ns)} "
+                     f"at K = {self.K}")
         self.spaces = {G.n: SymmetrySpace(G, self.K) for G in self.group.groups}
 
     @property
@@ -548,6 +560,11 @@ class MultiSymmetrySpace(SymmetrySpace):
             lines.append(f"  {ids[a]} -> {ids[b]} [{style}];")
         lines.append("}")
         return "\n".join(lines)
+
+
+def _short(ns: tuple[int, ...]) -> str:
+    """``ns`` for a message, elided past 8 entries."""
+    return str(list(ns)) if len(ns) <= 8 else f"[{', '.join(map(str, ns[:4]))}, ..., {ns[-1]}] ({len(ns)} groups)"
 
 
 def _describe(key: MatrixSetKey) -> str:

@@ -18,7 +18,10 @@ from hypothesis import strategies as st
 
 import symdesign as sd
 from symdesign.design import MAX_ATTRIBUTE_DIM, MAX_DEPTH
+from symdesign.detect import MAX_CHECKS
 from symdesign.groups import MAX_N
+from symdesign.lattice import MAX_K, MAX_POINTS, dihedral_space_size
+from symdesign.multispace import MAX_NS
 
 
 def _chain(depth: int, n: int = 2, vector_dim: int = 2) -> sd.DesignGraph:
@@ -88,6 +91,53 @@ def test_stabilizer_is_unchanged_on_small_designs():
     assert sd.stabilizer(D).order == 1 or sd.stabilizer(D) <= G.subgroup("H_{2,0}")
     E = sd.symmetrize(D, G.subgroup("H_2"))
     assert sd.stabilizer(E) >= G.subgroup("H_2")
+
+
+# ------------------------------------------------------------------------- issue 29: bounded spaces and checks
+def _state_with_space(space: sd.SymmetrySpace, **edit: object) -> dict:
+    state = sd.SymmetrySearch(space, screen=0).state_dict()
+    state["space"] = {**state["space"], **edit}
+    return state
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: sd.SymmetrySpace(sd.Dihedral(4), K=10**9).points, rf"K must be an int <= {MAX_K} .*MAX_K"),
+    (lambda: sd.SymmetrySpace(sd.Dihedral(4), K=MAX_K + 1), rf"K must be an int <= {MAX_K}"),
+    (lambda: sd.SymmetrySpace(sd.Dihedral(65520), K=MAX_K), rf"K = {MAX_K} on Dih_65520 .*MAX_POINTS = {MAX_POINTS}"),
+    (lambda: sd.MultiSymmetrySpace(list(range(1, 2001))), rf"ns must name at most {MAX_NS} groups .*got 2000"),
+    (lambda: sd.MultiSymmetrySpace(list(range(MAX_N - MAX_NS + 1, MAX_N + 1))), r"ns = \[.*\] \(64 groups\) at K = 3 "
+     rf"gives a space of \d+ points, beyond symdesign.lattice.MAX_POINTS = {MAX_POINTS}"),
+    (lambda: sd.MultiSymmetrySpace((3, 4, 2**61)), rf"ns\[2\] must be an int <= {MAX_N}"),
+    (lambda: sd.MultiSymmetrySpace((3, 4), K=10**9), rf"K must be an int <= {MAX_K}"),
+    (lambda: sd.SymmetrySearch.from_state_dict(_state_with_space(sd.SymmetrySpace(sd.Dihedral(4)), K=10**9)),
+     rf"K must be an int <= {MAX_K}"),
+    (lambda: sd.SymmetrySearch(sd.SymmetrySpace(sd.Dihedral(4))).load_state_dict(
+        _state_with_space(sd.SymmetrySpace(sd.Dihedral(4)), K=10**9)), "not this search's"),
+    (lambda: sd.SymmetrySearch.from_state_dict(_state_with_space(
+        sd.MultiSymmetrySpace((3, 4, 5)), group={"family": "dihedral_union", "ns": list(range(1, 2001)),
+                                                 "layout": "plus"})), rf"ns must name at most {MAX_NS}"),
+    (lambda: sd.stabilizer(sd.DesignGraph(20000)), r"design has 20000 nodes .*40000 elements of Dih_20000.*MAX_CHECKS"),
+    (lambda: sd.symmetric_elements(sd.DesignGraph(20000)), rf"800000000 \(element, node\) pairs.*= {MAX_CHECKS}"),
+    (lambda: sd.is_symmetric(sd.DesignGraph(20000), sd.Dihedral(20000).whole), "design has 20000 nodes"),
+    (lambda: sd.symmetrize(sd.DesignGraph(20000), sd.Dihedral(20000).whole), "design has 20000 nodes"),
+])
+def test_unbounded_spaces_and_checks_are_refused_up_front_naming_the_bound(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_the_bounds_keep_every_supported_n_at_the_default_K_and_small_checks():
+    assert max(dihedral_space_size(n, 3) for n in (65520, 65536, 55440, 60060)) <= MAX_POINTS
+    for n in (1, 2, 3, 4, 6, 12, 30, 360):
+        for K in (1, 2, 3, 5):
+            assert dihedral_space_size(n, K) == len(sd.SymmetrySpace(sd.Dihedral(n), K).points)
+    assert len(sd.SymmetrySpace(sd.Dihedral(4), K=MAX_K).points) == dihedral_space_size(4, MAX_K)
+    S = sd.MultiSymmetrySpace(tuple(range(1, MAX_NS + 1)), K=1)
+    assert len(S.points) == sum(dihedral_space_size(n, 1) for n in S.ns)
+    D = sd.DesignGraph(20000)  # a subgroup of a large group is still checked (2 x 20000 pairs)
+    assert sd.is_symmetric(D, sd.Dihedral(20000).subgroup("K_0"))
+    C = sd.Cyclic(5)  # another FiniteGroup: counted from its own lattice
+    assert len(sd.SymmetrySpace(C, K=3).points) == len(C.subgroups()) + 2 * len(sd.Lattice.of(C).edges)
 
 
 # --------------------------------------------------------------------------------------- 6. deep designs
