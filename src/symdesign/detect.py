@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 
 from .design import DesignGraph, DesignNode
-from .groups import Dihedral, FiniteGroup, FiniteSubgroup
-from .lattice import Point, point_endpoints
+from .groups import Dihedral, FiniteGroup, FiniteSubgroup, is_subgroup
+from .lattice import Midpoint, Point, point_endpoints
 from .maps import project_vectors, symmetrize_scalars
 from .validation import check_real, check_real_array
 
@@ -31,6 +31,9 @@ __all__ = ["MAX_CHECKS", "is_symmetric", "stabilizer", "symmetric_elements", "sy
 #: ``O(1)`` work (about 3 seconds at the bound on a 2-core machine; ``stabilizer(DesignGraph(3000))`` checks
 #: 18 million); a larger call is refused up front with a ``ValueError`` naming the design, the group and this bound.
 MAX_CHECKS = 2**25
+
+#: The ``scalar_mode`` values of :func:`symmetrize` (those of :func:`~symdesign.symmetrize_scalars`).
+SCALAR_MODES = ("representative", "mean")
 
 
 def _attrs(design: DesignGraph, values: Any, default: np.ndarray, name: str) -> np.ndarray:
@@ -200,6 +203,8 @@ def is_symmetric(
     >>> is_symmetric(D, G.subgroup("H_2"), vectors=z), is_symmetric(D, G.subgroup("H_1"), vectors=z)
     (True, False)
     """
+    if not (isinstance(H, Midpoint) or is_subgroup(H)):
+        raise TypeError(f"H must be a Subgroup or a Midpoint, got {H!r} of type {type(H).__name__}")
     lo, _, _ = point_endpoints(H)
     own = _own_group(design) if isinstance(design, DesignGraph) else None
     if own is not None and own != lo.group:
@@ -266,9 +271,15 @@ def symmetrize(design: DesignGraph, point: Point, scalar_mode: str = "representa
            [ 0.5, -1. ]])
     >>> stabilizer(E).name
     'H_1'
+    >>> symmetrize(D, G.whole, scalar_mode="median")
+    Traceback (most recent call last):
+    ...
+    ValueError: scalar_mode must be one of ('representative', 'mean'), got 'median'
     """
     if not isinstance(design, DesignGraph):
         raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
+    if scalar_mode not in SCALAR_MODES:
+        raise ValueError(f"scalar_mode must be one of {SCALAR_MODES}, got {scalar_mode!r}")
     _, hi, _ = point_endpoints(point)
     group = hi.group
     if design.n != group.n:

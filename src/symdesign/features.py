@@ -28,7 +28,14 @@ def point_feature_dim(group: FiniteGroup) -> int:
     >>> import symdesign as sd
     >>> point_feature_dim(sd.Dihedral(4))      # Dih_4 has 10 subgroups
     21
+    >>> point_feature_dim(4)
+    Traceback (most recent call last):
+    ...
+    TypeError: group must be a Dihedral (or another symdesign.FiniteGroup), got 4 of type int
     """
+    if not isinstance(group, FiniteGroup):
+        raise TypeError(f"group must be a Dihedral (or another symdesign.FiniteGroup), got {group!r} of type "
+                        f"{type(group).__name__}")
     return 2 * len(group.subgroups()) + 1
 
 

@@ -97,11 +97,16 @@ class DesignBatch:
             raise ValueError("designs must hold at least one design")
         if isinstance(points, Midpoint) or is_subgroup(points):
             points = [points] * len(designs)
+        if isinstance(points, (str, bytes)) or not isinstance(points, Sequence):
+            raise TypeError(f"points must be a point (a Subgroup or a Midpoint) or a sequence of points, one per "
+                            f"design, got {points!r} of type {type(points).__name__}")
         points = list(points)
         if len(points) != len(designs):
             raise ValueError(f"points must hold one point per design: {len(points)} points for {len(designs)} designs")
         entries = []
         for i, (d, p) in enumerate(zip(designs, points)):
+            if not (isinstance(p, Midpoint) or is_subgroup(p)):
+                raise TypeError(f"points[{i}] must be a Subgroup or a Midpoint, got {type(p).__name__}")
             lo, hi, t = point_endpoints(p)
             check_design(d, lo.group, f"designs[{i}]")
             entries.append(BatchEntry(d.skeleton_key, lo, hi, t))
@@ -343,7 +348,10 @@ def _check_values(x: Any, num_nodes: int, name: str, check_finite: bool) -> Any:
     if _kind(x) == "numpy":
         x = np.asarray(x)
         if not np.issubdtype(x.dtype, np.floating):
-            x = x.astype(np.float64)
+            try:
+                x = x.astype(np.float64)
+            except (TypeError, ValueError) as err:
+                raise TypeError(f"{name} must be an array of real numbers, got dtype {x.dtype} ({err})") from None
     elif not x.is_floating_point():
         x = x.double()
     if x.ndim < 2 or x.shape[-2] != num_nodes:

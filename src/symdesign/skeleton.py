@@ -17,6 +17,7 @@ from enum import IntEnum
 import numpy as np
 
 from .design import MAX_DEPTH, DesignGraph
+from .validation import check_flag, check_int
 
 __all__ = ["SkeletonAction", "apply_skeleton_actions", "skeleton_action_mask"]
 
@@ -74,7 +75,16 @@ def skeleton_action_mask(
     >>> D = DesignGraph(2); skeleton_action_mask(D, max_depth=1).astype(int)
     array([[1, 0, 0],
            [1, 0, 0]])
+    >>> skeleton_action_mask(D, max_depth="3")
+    Traceback (most recent call last):
+    ...
+    TypeError: max_depth must be an int, got '3' of type str
     """
+    if not isinstance(design, DesignGraph):
+        raise TypeError(f"design must be a DesignGraph, got {type(design).__name__}")
+    max_depth = None if max_depth is None else check_int(max_depth, "max_depth", low=0)
+    max_children = None if max_children is None else check_int(max_children, "max_children", low=0)
+    check_flag(delete_root_slots, "delete_root_slots")
     walk = design._walk()
     mask = np.ones((len(walk), 3), dtype=bool)
     for i, (a, node) in enumerate(walk):

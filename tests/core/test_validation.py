@@ -431,3 +431,106 @@ def test_rng_from_state_errors():
     state["state"]["inc"] = 3.402823669209385e38
     with pytest.raises(ValueError, match=r"rng is not a valid PCG64 state \(OverflowError"):
         rng_from_state(state)
+
+
+# ------------------------------------------------------------- issue 29: core errors name the argument
+def test_subgroup_generated_errors():
+    G = sd.Dihedral(6)
+    for bad in (5, None, 1.5, "rho"):
+        with pytest.raises(TypeError, match="elements must be an iterable of GroupElements of Dihedral\\(6\\)"):
+            G.subgroup_generated(bad)
+    with pytest.raises(TypeError, match=r"elements\[1\] must be a GroupElement"):
+        G.subgroup_generated([G.rotation(2), float("nan")])
+    with pytest.raises(ValueError, match=r"elements\[0\] belongs to Dihedral\(4\)"):
+        G.subgroup_generated([sd.Dihedral(4).rotation(1)])
+    assert G.subgroup_generated(iter([G.rotation(2), G.reflection(1)])).name == "H_{2,1}"
+    assert G.subgroup_generated([]) == G.trivial
+
+
+def test_epsilon_greedy_errors():
+    from symdesign.search.estimators import epsilon_greedy
+
+    rng = np.random.default_rng(0)
+    with pytest.raises(ValueError, match=r"values\[0\] must be a finite real number, got nan"):
+        epsilon_greedy(rng, [math.nan, 1.0], 0.1)
+    with pytest.raises(ValueError, match=r"values\[1\] must be a finite"):
+        epsilon_greedy(rng, [1.0, math.nan], 0.1)
+    with pytest.raises(TypeError, match=r"values\[0\] must be a real number, got True"):
+        epsilon_greedy(rng, [True, 1.0], 0.1)
+    for bad in (5, 1.5, "ab"):
+        with pytest.raises(TypeError, match="values must be a list or tuple"):
+            epsilon_greedy(rng, bad, 0.1)
+    with pytest.raises(ValueError, match="values must be non-empty"):
+        epsilon_greedy(rng, [], 0.1)
+    with pytest.raises(TypeError, match="rng must be a numpy.random.Generator, got int"):
+        epsilon_greedy(5, [1.0], 0.1)
+    for bad, kind in (("x", TypeError), (None, TypeError), (1.5, ValueError), (-0.1, ValueError)):
+        with pytest.raises(kind, match="epsilon must"):
+            epsilon_greedy(rng, [1.0], bad)
+    a, b = np.random.default_rng(3), np.random.default_rng(3)  # valid inputs: the same picks as the greedy rule
+    from symdesign.search.estimators import greedy_pool
+    for values in ([1.0, None, 2.0], [-math.inf, 3.0, 3.0], (np.float64(2.0), 1.0)):
+        explore = b.random() < 0.3
+        pool = tuple(range(len(values))) if explore else greedy_pool(values)
+        assert epsilon_greedy(a, values, 0.3) == pool[int(b.integers(len(pool)))]
+
+
+def test_point_feature_dim_errors():
+    for bad in (4, None, [], "Dih_4"):
+        with pytest.raises(TypeError, match="group must be a Dihedral"):
+            sd.point_feature_dim(bad)
+    assert sd.point_feature_dim(sd.Dihedral(4)) == 21
+
+
+def test_skeleton_action_mask_errors():
+    D = sd.DesignGraph(2)
+    with pytest.raises(TypeError, match="design must be a DesignGraph, got int"):
+        sd.skeleton_action_mask(5)
+    for bad in ("3", [], True, 1.5):
+        with pytest.raises(TypeError, match="max_depth must be an int"):
+            sd.skeleton_action_mask(D, max_depth=bad)
+        with pytest.raises(TypeError, match="max_children must be an int"):
+            sd.skeleton_action_mask(D, max_children=bad)
+    with pytest.raises(ValueError, match="max_depth must be an int >= 0, got -1"):
+        sd.skeleton_action_mask(D, max_depth=-1)
+    with pytest.raises(TypeError, match="delete_root_slots must be a bool"):
+        sd.skeleton_action_mask(D, delete_root_slots="yes")
+    with pytest.raises(TypeError, match="max_depth must be an int"):
+        sd.apply_skeleton_actions(D, [0, 0], max_depth="3")
+    assert sd.skeleton_action_mask(D, max_depth=np.int64(2), max_children=0)[:, 1].tolist() == [False, False]
+
+
+def test_is_symmetric_errors():
+    D = sd.DesignGraph(4)
+    for bad in (5, None, "K_0", [sd.Dihedral(4).whole]):
+        with pytest.raises(TypeError, match="H must be a Subgroup or a Midpoint"):
+            sd.is_symmetric(D, bad)
+
+
+def test_symmetrize_errors():
+    G = sd.Dihedral(4)
+    D = sd.DesignGraph(4)  # no scalars: a bad scalar_mode is refused all the same
+    for bad in ("median", 5, None):
+        with pytest.raises(ValueError, match="scalar_mode must be one of \\('representative', 'mean'\\)"):
+            sd.symmetrize(D, G.whole, scalar_mode=bad)
+    assert sd.symmetrize(D, G.whole, scalar_mode="mean") == D
+
+
+def test_design_batch_errors():
+    G = sd.Dihedral(4)
+    D = sd.DesignGraph(4)
+    for bad in (5, None, 1.5, "K_0"):
+        with pytest.raises(TypeError, match="points must be a point .* or a sequence of points"):
+            sd.DesignBatch([D], bad)
+    with pytest.raises(TypeError, match=r"points\[1\] must be a Subgroup or a Midpoint, got str"):
+        sd.DesignBatch([D, D], (G.whole, "K_0"))
+
+
+def test_project_vectors_errors():
+    G = sd.Dihedral(4)
+    D = sd.DesignGraph(4, vector_dim=2)
+    for bad in ("x", {}, [["a", "b"]] * 4):
+        with pytest.raises(TypeError, match="z must be an array of real numbers"):
+            sd.project_vectors(D, G.whole, bad)
+    with pytest.raises(TypeError, match="s must be an array of real numbers"):
+        sd.symmetrize_scalars(sd.DesignGraph(4, scalar_dim=1), G.whole, [["a"]] * 4)

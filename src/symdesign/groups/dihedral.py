@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from functools import cached_property
 from typing import Any, Literal
 
@@ -543,11 +543,22 @@ class Dihedral:
         >>> G = Dihedral(6)
         >>> G.subgroup_generated([G.rotation(2), G.reflection(1)]).name
         'H_{2,1}'
+        >>> G.subgroup_generated(5)
+        Traceback (most recent call last):
+        ...
+        TypeError: elements must be an iterable of GroupElements of Dihedral(6), got 5 of type int
         """
+        if isinstance(elements, (str, bytes)) or not isinstance(elements, Iterable):
+            raise TypeError(f"elements must be an iterable of GroupElements of {self!r}, got {elements!r} of type "
+                            f"{type(elements).__name__}")
         d = self.n
         refl = None
-        for g in elements:  # type: ignore[attr-defined]
-            self.index(g)
+        for j, g in enumerate(elements):
+            if not isinstance(g, GroupElement):
+                raise TypeError(f"elements[{j}] must be a GroupElement of {self!r}, got {g!r} of type "
+                                f"{type(g).__name__}")
+            if g.group is not self:
+                raise ValueError(f"elements[{j}] belongs to {g.group!r}, not to {self!r}")
             if g.s == 0:
                 d = math.gcd(d, g.k)
             elif refl is None:

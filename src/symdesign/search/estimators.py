@@ -48,6 +48,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..validation import check_real
+
 if TYPE_CHECKING:
     from ..lattice import Point, SymmetrySpace
 
@@ -443,9 +445,21 @@ def epsilon_greedy(rng: np.random.Generator, values: Sequence[float | None], eps
     --------
     >>> epsilon_greedy(np.random.default_rng(0), [1.0, 5.0, 2.0], epsilon=0.0)
     1
+    >>> epsilon_greedy(np.random.default_rng(0), [float("nan"), 1.0], epsilon=0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: values[0] must be a finite real number, got nan
     """
+    if not isinstance(rng, np.random.Generator):
+        raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
+    if isinstance(values, (str, bytes)) or not isinstance(values, Sequence):
+        raise TypeError(f"values must be a list or tuple of numbers or None, got {type(values).__name__}")
     if not values:
         raise ValueError("values must be non-empty")
+    for i, v in enumerate(values):
+        if v is not None:
+            check_real(v, f"values[{i}]", finite=False)  # -inf and inf order; NaN would empty the greedy pool
+    epsilon = check_real(epsilon, "epsilon", low=0.0, high=1.0)
     explore = rng.random() < epsilon
     pool = tuple(range(len(values))) if explore else greedy_pool(values)
     return pool[int(rng.integers(len(pool)))]
