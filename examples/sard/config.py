@@ -113,7 +113,8 @@ class TrainConfig:
         The symmetry space (``K`` midpoints per lattice edge) and the greedy rule's exploration rate.
     estimator : str
         ``search = "greedy"``: how the search values a point (:data:`symdesign.search.ESTIMATORS`,
-        docs/search.md). The default ``"trend"`` costs no extra env steps and compares points on the common training
+        docs/search.md); empty (the default) is ``"trend"``, and a name given selects ``search = "greedy"`` when
+        ``search`` is empty. ``"trend"`` costs no extra env steps and compares points on the common training
         trend, so a point valued while the policy was worse is not left behind; ``"latest"`` and ``"ema"`` are the
         paper's text; ``"neighbours"`` evaluates every candidate with fresh episodes (:mod:`sard.evaluation`),
         counted in the budget.
@@ -178,7 +179,7 @@ class TrainConfig:
     search_horizon: int = 0
     K: int = 3
     epsilon: float = 0.01
-    estimator: str = "trend"
+    estimator: str = ""
     candidates: str = "neighbours"
     trend_window: int = 100
     evaluate_every: int = 1
@@ -430,6 +431,9 @@ def _checked_fields(cfg: TrainConfig) -> dict[str, Any]:
         raise ValueError(f"TrainConfig.task: unknown task {cfg.task!r}; the tasks are {sorted(tasks.TASKS)}")
     for name, choices in (("estimator", ESTIMATORS), ("candidates", CANDIDATES)):
         value = SPELLINGS.get(getattr(cfg, name), getattr(cfg, name))  # "neighbors" is "neighbours", stored so
+        if name == "estimator" and value == "":  # not set: the greedy rule's default, "trend"
+            out[name] = value
+            continue
         if value not in choices:
             raise ValueError(f"TrainConfig.{name} must be one of {choices} ('neighbors' is accepted for "
                              f"'neighbours'), got {getattr(cfg, name)!r}")

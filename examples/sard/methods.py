@@ -197,7 +197,7 @@ def method_of(cfg: TrainConfig) -> str:
     if cfg.symmetry == "none":
         return "transform2act"
     search = cfg.search
-    if search == "greedy" and cfg.estimator == "trend" and cfg.epsilon == 0.01 and cfg.trend_window == 100:
+    if search == "greedy" and cfg.estimator in ("", "trend") and cfg.epsilon == 0.01 and cfg.trend_window == 100:
         search = "trend"  # a configuration from before presets with the "trend" preset's settings
     for name, fields in METHODS.items():
         if fields["symmetry"] == "search" and fields["K"] == cfg.K and \

@@ -212,7 +212,8 @@ def _skeleton(point: Any) -> Any:
 def skeleton_budget(run: Run) -> dict[int, float]:
     """The share of a run's steps spent at each skeleton-group order (the order of the group whose orbits a point's
     skeleton uses: a strict midpoint's upper group). A mixed batch's parts count at their own points (the metrics'
-    ``points``); a run's evaluation steps count at the iteration's point.
+    ``points``); a run's evaluation steps count at the iteration's point. A run whose metrics count no steps (NGE's)
+    is shared by iterations.
 
     >>> from sard.config import TrainConfig
     >>> m = [{"point": "H_4", "batch_env_steps": 30, "batch_design_steps": 10, "evaluation_steps": 0},
@@ -224,7 +225,8 @@ def skeleton_budget(run: Run) -> dict[int, float]:
     space = run.config.space()
     steps: dict[int, float] = {}
     for m in run.metrics:
-        parts = m.get("points") or {m["point"]: [m["batch_env_steps"] + m["batch_design_steps"], 0, None]}
+        own = m["batch_env_steps"] + m["batch_design_steps"] if "batch_env_steps" in m else 1  # NGE: iterations
+        parts = m.get("points") or {m["point"]: [own, 0, None]}
         parts = {**parts}
         first = next(iter(parts))
         parts[first] = [parts[first][0] + m.get("evaluation_steps", 0), *parts[first][1:]]
@@ -248,7 +250,7 @@ def search_table(runs: Sequence[Run], root: Path) -> Table:
         held: list[Any] = []
         for k, (point, count) in enumerate(s.held):
             held += [", "] * (k > 0) + [Code(point.name), f" × {count}"]
-        rule = r.config.estimator if r.config.search == "greedy" else r.config.search
+        rule = (r.config.estimator or "trend") if r.config.search == "greedy" else r.config.search
         budget = ", ".join(f"{o}: {100 * v:.0f}%" for o, v in skeleton_budget(r).items())
         rows.append((r.task, r.method, str(r.seed), Code(rule), str(s.points), tuple(held),
                      str(s.switches), str(s.settled_at), Code(s.final.name),

@@ -155,9 +155,12 @@ def make_search(cfg: TrainConfig) -> SymmetrySearch:
     """
     fixed = cfg.symmetry_point()
     greedy = {name: getattr(cfg, name) for name in GREEDY_FIELDS} if cfg.search == "greedy" else {}
+    if greedy:
+        greedy["estimator"] = cfg.estimator or "trend"  # the greedy rule's default estimator
     return SymmetrySearch(cfg.space(), seed=cfg.seed, start=fixed, preset=cfg.search,
                           candidates="neighbours" if fixed is not None else cfg.candidates, fixed=fixed is not None,
-                          horizon=cfg.search_horizon or max(1, cfg.timesteps // cfg.batch_size),
+                          horizon=(cfg.search_horizon or max(1, cfg.timesteps // cfg.batch_size))
+                          if cfg.search == "duel" else None,  # only the duel rule has a schedule
                           direction=cfg.search_direction if cfg.search == "duel" else None, **greedy)
 
 

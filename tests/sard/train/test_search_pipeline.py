@@ -26,7 +26,8 @@ def _strip(records: list[dict]) -> list[dict]:
 
 
 def test_the_config_sets_the_search() -> None:
-    assert TrainConfig().estimator == "trend"
+    assert TrainConfig().estimator == "" and TrainConfig().search == "duel"  # "": the greedy rule's "trend"
+    assert TrainConfig(estimator="trend").search == "greedy"  # naming an estimator selects the greedy rule
     search = make_search(tiny(estimator="neighbours", evaluate_every=2, evaluation_episodes=3, trend_window=7))
     assert (search.estimator, search.evaluate_every, search.evaluation_episodes, search.trend_window) == \
         ("neighbours", 2, 3, 7)
@@ -86,8 +87,10 @@ def test_resume_accepts_the_starting_command_and_names_a_real_difference(tmp_pat
     assert main([*start, "--resume", "--seed", "7"]) == 2
     err = capsys.readouterr().err
     assert "seed: saved 0, given 7" in err and "may change" in err
-    assert main(["--out", str(out), "--resume", "--estimator", "latest", "--no-progress"]) == 2
-    assert "estimator: saved 'trend', given 'latest'" in capsys.readouterr().err
+    assert main(["--out", str(out), "--resume", "--search", "paper", "--no-progress"]) == 2
+    assert "search: saved 'duel', given 'paper'" in capsys.readouterr().err
+    assert main(["--out", str(out), "--resume", "--estimator", "latest", "--no-progress"]) == 2  # not the duel's
+    assert "TrainConfig.estimator applies to search = 'greedy'" in capsys.readouterr().err
     assert main(["--out", str(out), "--resume", "--preset", "paper", "--no-progress"]) == 2
     assert "batch_size: saved 240, given 50000" in capsys.readouterr().err
 
