@@ -15,9 +15,7 @@ Examples
 
 from __future__ import annotations
 
-import math
-import numbers
-from collections.abc import Hashable, Mapping, Sequence
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -25,17 +23,12 @@ import numpy as np
 from ..lattice import Midpoint, Point, SymmetrySpace
 from ..multispace import space_from_key
 from ..validation import check_flag, check_int, check_real, check_seed, rng_from_state, rng_state
+from .batch import BatchRule
 from .duel import (
     CHALLENGERS,
     DIRECTIONS,
     Duel,
-    duel_decision,
-    duel_share,
     height,
-    paired_difference,
-    screen_points,
-    skeleton_challengers,
-    split_assignment,
 )
 from .estimators import (
     CANDIDATE_RULES,
@@ -50,7 +43,7 @@ from .estimators import (
     trend_slope,
 )
 from .presets import PRESETS, preset_settings
-from .records import SearchRecord, SearchSummary, summarize
+from .records import SearchRecord, SearchSummary, check_reward, sorted_points, summarize
 from .state import (
     FORMAT,
     LEGACY_FORMAT,
@@ -76,43 +69,9 @@ _SETTING_ATTRIBUTES = ("preset", "rule", "epsilon", "estimator", "ema_decay", "f
                        "direction", "challengers", "screen", "screen_reach")
 
 
-def _check_reward(mean_reward: object, name: str = "mean_reward") -> float:
-    """Validate a reported mean return: a finite real number (a 0-d array or tensor is accepted).
-
-    Examples
-    --------
-    >>> _check_reward(np.float32(1.5))
-    1.5
-    """
-    if isinstance(mean_reward, (bool, np.bool_, str, bytes)):
-        raise TypeError(f"{name} must be a real number, got {mean_reward!r}")
-    if not isinstance(mean_reward, numbers.Real) and tuple(getattr(mean_reward, "shape", (None,))) != ():
-        raise TypeError(f"{name} must be a real number, got {type(mean_reward).__name__}")
-    try:
-        r = float(mean_reward)  # type: ignore[arg-type]
-    except (TypeError, ValueError) as err:
-        raise TypeError(f"{name} must be a real number, got {type(mean_reward).__name__}") from err
-    if not math.isfinite(r):
-        raise ValueError(f"{name} must be finite, got {r}")
-    return r
-
-
-def _sorted_points(points: Sequence[Point] | frozenset[Point]) -> tuple[Point, ...]:
-    """The points in the deterministic candidate order: by :attr:`name`.
-
-    Examples
-    --------
-    >>> from symdesign.groups import Dihedral
-    >>> G = Dihedral(2)
-    >>> _sorted_points([G.whole, G.trivial])
-    (H_2, H_{1,0})
-    """
-    return tuple(sorted(points, key=lambda p: p.name))
-
-
-
-class SymmetrySearch:
-    """Epsilon-greedy local search over a K-midpoint symmetry space (the paper's Algorithm 2, section 4.2).
+class SymmetrySearch(BatchRule):
+    """The search over a K-midpoint symmetry space (the paper's Algorithm 2, section 4.2), by a named preset: the
+    default duel rule, or the epsilon-greedy rule of the paper, the published code and the committed runs.
 
     Parameters
     ----------
@@ -145,12 +104,44 @@ class SymmetrySearch:
     evaluation_episodes : int
         ``"neighbours"``: how many complete episodes of the current policy the learner runs per candidate (``>= 1``);
         the search only passes it on.
+    preset : str, optional
+        A name in :data:`~symdesign.search.presets.PRESETS` (``"duel"``, ``"paper"``, ``"published"``,
+        ``"trend"``, ``"greedy"``): the settings start from it and the arguments given override them. ``None``:
+        ``"duel"``, or ``"greedy"`` when a setting of the epsilon-greedy rule (``epsilon``, ``estimator``, ...) is
+        given. Every setting below that is ``None`` comes from the preset.
+    unvisited : {"optimistic", "zero"}
+        The greedy rule: an unvisited candidate beats every visited one, or is worth 0 (the paper's start).
+    bias_correction : bool
+        The greedy rule: whether the EMAs are divided by ``1 - d ** count`` (the published code's are not).
+    subgroups_until : int
+        The greedy rule: before this iteration only whole subgroups (the lattice's neighbours) are candidates.
+    horizon : int
+        The duel rule: the iterations the run plans for; its phases are fractions of it.
+    share, explore_fraction : float
+        The duel rule: the challenger's share of a batch at iteration 0 (in ``[0, 1)``), falling linearly to 0 at
+        ``explore_fraction * horizon``.
+    z, carryover : float
+        The duel rule: a move needs ``D - z se > 0`` for ``D = mean_B - carryover * mean_A``
+        (:func:`~symdesign.search.duel.paired_difference`).
+    max_duel, min_episodes : int
+        The duel rule: a challenger undecided after ``max_duel`` iterations is dropped; no decision before each side
+        has ``min_episodes`` returns.
+    direction : {"any", "up"}
+        The duel rule (and the candidates): any neighbour, or only those higher in the lattice (an ablation).
+    challengers : {"neighbours", "skeletons"}
+        The duel rule: the K-space neighbours, or the nearest point of each neighbouring skeleton group.
+    screen, screen_reach : float, int
+        The duel rule: screen every subgroup within lattice distance ``screen_reach`` of the start for the first
+        ``screen * horizon`` iterations (``0`` for a :class:`~symdesign.MultiSymmetrySpace` unless given).
 
     Attributes
     ----------
     space : SymmetrySpace
-    epsilon, estimator, ema_decay, candidate_rule, fixed, trend_window, evaluate_every, evaluation_episodes
-        The settings above (``candidate_rule`` is the ``candidates`` argument).
+    preset, rule, epsilon, estimator, ema_decay, candidate_rule, fixed, trend_window, evaluate_every, \
+    evaluation_episodes, unvisited, bias_correction, subgroups_until, horizon, share, explore_fraction, z, \
+    carryover, max_duel, min_episodes, direction, challengers, screen, screen_reach
+        The settings above (``candidate_rule`` is the ``candidates`` argument; ``rule`` is ``"greedy"`` or
+        ``"duel"``).
 
     Notes
     -----
@@ -405,7 +396,7 @@ class SymmetrySearch:
             points = CANDIDATE_RULES[self.candidate_rule](self.space, current)
         if self.direction == "up":
             points = [p for p in points if p == current or height(p) > height(current)]
-        return _sorted_points(points)
+        return sorted_points(points)
 
     def report(self, point: Point, mean_reward: float) -> None:
         """Record the mean return of the complete episodes of a training batch collected under ``point``.
@@ -425,7 +416,7 @@ class SymmetrySearch:
         >>> s.report(s.current, 2.5); s.report(s.current, 1.0); s.value(s.current)
         1.0
         """
-        self._record(self.space.check_point(point, "point"), _check_reward(mean_reward))
+        self._record(self.space.check_point(point, "point"), check_reward(mean_reward))
 
     def _record(self, point: Point, r: float) -> None:
         count, _, m, mt = self._stats.get(point, (0, 0.0, 0.0, 0.0))
@@ -433,140 +424,6 @@ class SymmetrySearch:
         self._stats[point] = (count + 1, r, ema_update(m, r, d), ema_update(mt, float(self._iteration), d))
         self._window = [*self._window, (self._iteration, point, r)][-self.trend_window:]
         self._slope = trend_slope(self._window)
-
-    def assign(self, n: int) -> list[Point]:
-        """The point of each of the next batch's ``n`` episodes (or environments), in order.
-
-        The greedy rule, and the duel rule once its share is 0 (late in the run, or ``fixed``), give every slot the
-        current point. While the duel rule screens, the slots go in turn to the current point and each screened point
-        (equal shares when ``n`` is at least their number; else the current point gets the first slot and the others
-        take turns over the iterations). While it duels, ``round(share * n)`` slots, spread evenly, go to the
-        challenger: a neighbour of the current point, the least tried so far (uniformly at random among ties), kept
-        until its duel is decided. Calling it again in one iteration gives the same points. Each finished episode's
-        return is then :meth:`report_episodes` ed with its point.
-
-        Parameters
-        ----------
-        n : int
-            How many episodes or environments, ``>= 1``.
-
-        Examples
-        --------
-        >>> from symdesign.groups import Dihedral
-        >>> from symdesign.lattice import SymmetrySpace
-        >>> S = SymmetrySpace(Dihedral(4), K=1)
-        >>> s = SymmetrySearch(S, seed=0, screen_reach=1)      # the "duel" preset screens first
-        >>> [p.name for p in s.assign(6)]
-        ['H_4', 'H_2', 'K_0', 'K_1', 'K_2', 'K_3']
-        >>> s = SymmetrySearch(S, seed=0, screen=0)            # no screening: a duel from the start
-        >>> [p.name for p in s.assign(10)]
-        ['H_4', 'H_4', 'H_4', 'H_4', 'K_3', 'H_4', 'H_4', 'H_4', 'H_4', 'K_3']
-        >>> SymmetrySearch(SymmetrySpace(Dihedral(4), K=1), preset="trend").assign(3)
-        [H_4, H_4, H_4]
-        """
-        n = check_int(n, "n", low=1)
-        if self._screening():
-            pool, others = [self._current, *self._duel.screen], list(self._duel.screen)
-            if n >= len(pool):  # every screened point with the current one in every batch, in equal shares
-                slots = [pool[i % len(pool)] for i in range(n)]
-            else:  # fewer slots than points: the current point and the others in turn
-                slots = [self._current, *(others[(self._iteration * (n - 1) + j) % len(others)] for j in range(n - 1))]
-            self._assigned = tuple(dict.fromkeys(slots))
-            return slots
-        k = 0
-        if self.rule == "duel" and not self.fixed:
-            k = int(math.floor(duel_share(self._iteration, self.horizon, self.share, self.explore_fraction) * n + 0.5))
-            k = min(k, n - 1)
-            if k == 0:
-                if self._duel.challenger is not None:
-                    self._duel.drop()
-            elif self._duel.challenger is None:
-                if self._duel.pick(self._challengers(), self._rng) is None:
-                    k = 0
-        challenger = self._duel.challenger
-        slots = [challenger if taken else self._current for taken in split_assignment(n, k)]
-        self._assigned = tuple(dict.fromkeys([self._current, *([challenger] if k else [])]))
-        return slots  # type: ignore[return-value]
-
-    def _screen_end(self) -> int:
-        """The first iteration after the screening phase (0: no screening)."""
-        if self.rule != "duel" or self.fixed or not self.screen_reach:
-            return 0
-        return int(math.floor(self.screen * self.horizon + 0.5))
-
-    def _screening(self) -> bool:
-        """Whether this iteration screens (the duel rule's first ``screen * horizon`` iterations); the first call
-        of a run fills the screen."""
-        if self._iteration >= self._screen_end():
-            return False
-        if self._iteration == 0 and not self._duel.screen:
-            self._duel.screen = {p: [] for p in screen_points(self.space, self._current, self.screen_reach)}
-        return bool(self._duel.screen)
-
-    def _challengers(self) -> list[Point]:
-        """The duel's possible challengers now (see ``challengers`` and ``direction``), sorted by name."""
-        if self.challengers == "neighbours":
-            return [p for p in self.candidates() if p != self._current]
-        points = skeleton_challengers(self.space, self._current)
-        if self.direction == "up":
-            points = [p for p in points if height(p) > height(self._current)]
-        return list(_sorted_points(points))
-
-    def report_episodes(self, points: Sequence[Point], returns: Sequence[float]) -> None:
-        """Record the returns of finished episodes, each with the point it was assigned (:meth:`assign`).
-
-        May be called several times in an iteration (e.g. once per worker); :meth:`step` settles them: each point's
-        mean return is recorded as :meth:`report` would, and the duel rule compares the two sides. Without a call of
-        :meth:`assign` in this iteration only the current point may be reported.
-
-        Parameters
-        ----------
-        points : sequence of Subgroup or Midpoint
-            Each episode's point; every one must have been assigned in this iteration.
-        returns : sequence of float
-            Each episode's return, finite, as many as ``points``.
-
-        Examples
-        --------
-        >>> from symdesign.groups import Dihedral
-        >>> from symdesign.lattice import SymmetrySpace
-        >>> G = Dihedral(4); s = SymmetrySearch(SymmetrySpace(G, K=1), preset="paper")
-        >>> s.report_episodes([G.trivial, G.trivial], [1.0, 2.0]); _ = s.step(); s.value(G.trivial)
-        1.5
-        >>> s.report_episodes([G.subgroup("K_0")], [1.0])
-        Traceback (most recent call last):
-        ...
-        ValueError: points[0] = K_0 was not assigned in iteration 1 (assigned: H_4); report the points assign() gave
-        """
-        if isinstance(points, (str, bytes)) or not isinstance(points, (Sequence, np.ndarray)):
-            raise TypeError(f"points must be a sequence of points, got {type(points).__name__}")
-        if isinstance(returns, (str, bytes)) or not hasattr(returns, "__len__"):
-            raise TypeError(f"returns must be a sequence of numbers, got {type(returns).__name__}")
-        if len(points) != len(returns):
-            raise ValueError(f"points and returns must have one entry per episode; got {len(points)} points and "
-                             f"{len(returns)} returns")
-        assigned = self._assigned if self._assigned is not None else (self._current,)
-        values = np.asarray(returns) if not isinstance(returns, np.ndarray) else returns
-        if values.dtype.kind not in "iuf" or values.shape != (len(points),):  # bools, strings, objects: one by one
-            values = np.array([_check_reward(r, f"returns[{i}]") for i, r in enumerate(returns)], dtype=float)
-        values = values.astype(float)
-        bad = np.flatnonzero(~np.isfinite(values))
-        if len(bad):
-            raise ValueError(f"returns[{bad[0]}] must be finite, got {values[bad[0]]}")
-        index = {p: k for k, p in enumerate(assigned)}
-        side = np.empty(len(points), dtype=np.int64)
-        for i, p in enumerate(points):
-            k = index.get(p) if isinstance(p, Hashable) else None
-            if k is None:
-                p = self.space.check_point(p, f"points[{i}]")
-                raise ValueError(f"points[{i}] = {p.name} was not assigned in iteration {self._iteration} (assigned: "
-                                 f"{', '.join(q.name for q in assigned)}); report the points assign() gave")
-            side[i] = k
-        for k, p in enumerate(assigned):
-            r = values[side == k]
-            if len(r):
-                n, total, squares = self._pending.get(p, (0, 0.0, 0.0))
-                self._pending[p] = (n + len(r), total + float(r.sum()), squares + float(r @ r))
 
     def evaluation_due(self) -> tuple[Point, ...]:
         """The candidates the learner must evaluate now (``"neighbours"``, an estimator that evaluates), before
@@ -614,7 +471,7 @@ class SymmetrySearch:
             evaluating = " or ".join(f"estimator={name!r}" for name, r in ESTIMATOR_REGISTRY.items() if r.evaluates)
             raise ValueError(f"report_evaluation needs {evaluating}, not {self.estimator!r}")
         point = self.space.check_point(point, "point")
-        r = _check_reward(mean_reward)
+        r = check_reward(mean_reward)
         count, _, m, _ = self._evaluations.get(point, (0, 0.0, 0.0, 0))
         self._evaluations[point] = (count + 1, r, ema_update(m, r, self.ema_decay), self._iteration)
 
@@ -665,7 +522,7 @@ class SymmetrySearch:
         K_0
         """
         valued = self._evaluations if self._rule.evaluates else self._stats
-        visited = _sorted_points(list(valued))
+        visited = sorted_points(list(valued))
         if not visited:
             return None
         return max(visited, key=lambda p: self.value(p))  # max keeps the first of equal values
@@ -706,52 +563,6 @@ class SymmetrySearch:
         self._iteration += 1
         self._history.append(SearchRecord(self._iteration, self._current, value))
         return self._current
-
-    def _settle(self) -> None:
-        """Record this iteration's episode reports: each point's mean return, and the duel's row."""
-        for p in _sorted_points(list(self._pending)):
-            n, total, _ = self._pending[p]
-            self._record(p, total / n)
-        challenger = self._duel.challenger
-        empty = (0, 0.0, 0.0)
-        if self.rule == "duel" and challenger is not None:
-            self._duel.add(*self._pending.get(self._current, empty), *self._pending.get(challenger, empty))
-        if self._duel.screen and self._iteration < self._screen_end():
-            for p, rows in self._duel.screen.items():
-                rows.append((*self._pending.get(self._current, empty), *self._pending.get(p, empty)))
-        self._pending, self._assigned = {}, None
-
-    def _duel_step(self) -> tuple[Point, float | None]:
-        """The duel rule's step: move to the challenger, drop it, or go on (see :mod:`symdesign.search.duel`)."""
-        duel = self._duel
-        if duel.screen and self._iteration + 1 >= self._screen_end():
-            return self._screen_step()
-        if duel.challenger is None:
-            return self._current, self.value(self._current)
-        difference = paired_difference(duel.rows, self.carryover)
-        enough = min(sum(r[0] for r in duel.rows), sum(r[3] for r in duel.rows)) >= self.min_episodes
-        decision = duel_decision(difference if enough else None, self.z, len(duel.rows), self.max_duel)
-        if decision == "move":
-            winner = duel.challenger
-            duel.reset()
-            return winner, difference[0]  # type: ignore[index]
-        if decision == "drop":
-            duel.drop()
-        return self._current, self.value(self._current)
-
-    def _screen_step(self) -> tuple[Point, float | None]:
-        """The end of screening: move to the screened point of the highest lower confidence bound over the current
-        point in the screen's second half, if that bound is above 0."""
-        best: tuple[float, float, Point] | None = None
-        for p in _sorted_points(list(self._duel.screen)):
-            rows = self._duel.screen[p]
-            difference = paired_difference(rows[len(rows) // 2:], self.carryover)
-            if difference is not None and (best is None or difference[0] - self.z * difference[1] > best[0]):
-                best = (difference[0] - self.z * difference[1], difference[0], p)
-        self._duel.reset()
-        if best is not None and best[0] > 0:
-            return best[2], best[1]
-        return self._current, self.value(self._current)
 
     # ------------------------------------------------------------------------------------------------------------
     # checkpoints

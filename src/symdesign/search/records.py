@@ -10,14 +10,18 @@ Examples
 
 from __future__ import annotations
 
+import math
+import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 if TYPE_CHECKING:
     from ..lattice import Point
 
-__all__ = ["SearchRecord", "SearchSummary", "summarize"]
+__all__ = ["SearchRecord", "SearchSummary", "check_reward", "sorted_points", "summarize"]
 
 
 @dataclass(frozen=True)
@@ -99,3 +103,37 @@ def summarize(history: Sequence[SearchRecord]) -> SearchSummary:
     changes = [i for i in range(1, len(points)) if points[i] != points[i - 1]]
     settled = history[changes[-1]].iteration if changes else history[0].iteration
     return SearchSummary(len(held), tuple(held.items()), len(changes), settled, points[-1])
+
+
+def check_reward(mean_reward: object, name: str = "mean_reward") -> float:
+    """Validate a reported mean return: a finite real number (a 0-d array or tensor is accepted).
+
+    Examples
+    --------
+    >>> check_reward(np.float32(1.5))
+    1.5
+    """
+    if isinstance(mean_reward, (bool, np.bool_, str, bytes)):
+        raise TypeError(f"{name} must be a real number, got {mean_reward!r}")
+    if not isinstance(mean_reward, numbers.Real) and tuple(getattr(mean_reward, "shape", (None,))) != ():
+        raise TypeError(f"{name} must be a real number, got {type(mean_reward).__name__}")
+    try:
+        r = float(mean_reward)  # type: ignore[arg-type]
+    except (TypeError, ValueError) as err:
+        raise TypeError(f"{name} must be a real number, got {type(mean_reward).__name__}") from err
+    if not math.isfinite(r):
+        raise ValueError(f"{name} must be finite, got {r}")
+    return r
+
+
+def sorted_points(points: Sequence[Point] | frozenset[Point]) -> tuple[Point, ...]:
+    """The points in the deterministic candidate order: by :attr:`name`.
+
+    Examples
+    --------
+    >>> from symdesign.groups import Dihedral
+    >>> G = Dihedral(2)
+    >>> sorted_points([G.whole, G.trivial])
+    (H_2, H_{1,0})
+    """
+    return tuple(sorted(points, key=lambda p: p.name))
