@@ -72,7 +72,7 @@ def test_both_spellings_of_neighbours_name_one_rule() -> None:
 
     us, uk = TrainConfig(estimator="neighbors", candidates="neighbors"), TrainConfig(estimator="neighbours")
     assert (us.estimator, us.candidates) == ("neighbours", "neighbours") and us == uk
-    assert method_of(us) == method_of(uk) == "sard"
+    assert method_of(us) == method_of(uk) == "search-K3-greedy"  # naming an estimator selects the greedy rule
     assert TrainConfig.from_dict({"candidates": "neighbors"}).candidates == "neighbours"
 
 
