@@ -236,7 +236,13 @@ class Duel:
         return self.challenger
 
     def add(self, na: int, sa: float, qa: float, nb: int, sb: float, qb: float) -> None:
-        """Append one iteration's row (see :data:`DuelRow`)."""
+        """Append one iteration's row (see :data:`DuelRow`).
+
+        Examples
+        --------
+        >>> duel = Duel(); duel.add(2, 1.0, 0.5, 1, 2.0, 4.0); duel.rows
+        [(2, 1.0, 0.5, 1, 2.0, 4.0)]
+        """
         self.rows.append((int(na), float(sa), float(qa), int(nb), float(sb), float(qb)))
 
     def drop(self) -> None:
