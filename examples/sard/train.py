@@ -324,7 +324,7 @@ def _train_in(cfg: TrainConfig, run: rundir.RunDir, resume: bool, progress: bool
         evaluation_steps = state["evaluation_steps"]
         best = None if state["best"] is None else Best.from_dict(state["best"])
     sampler = make_sampler(cfg, agent)
-    evaluator = Evaluator(cfg, agent, cfg.evaluation_episodes) if search.estimator == "neighbours" and \
+    evaluator = Evaluator(cfg, agent, search.evaluation_episodes) if search.estimator == "neighbours" and \
         not search.fixed else None
     writer = _open_tensorboard(out)
     own_bar = not isinstance(progress, Progress)
