@@ -90,6 +90,8 @@ def _train_chunks(cfg: TrainConfig, out: Path, deadline: float, bar: Progress) -
 
     rate: float | None = None  # steps per second of wall time, chunk overhead included
     chunk = 4 * cfg.batch_size
+    if not cfg.search_horizon:  # the search plans for the whole budget, not the first chunk's
+        cfg = TrainConfig.from_dict({**cfg.to_dict(), "search_horizon": max(1, cfg.timesteps // cfg.batch_size)})
     while True:
         done = _steps_done(out)
         if done >= cfg.timesteps:
