@@ -150,8 +150,10 @@ def test_close_after_a_death_leaves_no_stale_reply_for_the_next_sampler() -> Non
 
 
 def test_a_worker_lost_again_and_again_is_an_error_not_a_retry_loop() -> None:
-    cfg = TrainConfig(**TINY, worker_timeout=0.001)  # no worker can answer in a millisecond
-    with pytest.raises(RuntimeError, match=r"rollout worker 0 was lost 4 times in one batch .*"
+    cfg = TrainConfig(**TINY, worker_timeout=0.001)  # no new worker can answer in a millisecond
+    # either worker may be the one lost four times first: a process reused from an earlier test can answer its init
+    # in time, so which index gives up is a race (both are the same error)
+    with pytest.raises(RuntimeError, match=r"rollout worker [01] was lost 4 times in one batch .*"
                                            r"TrainConfig.worker_timeout.*giving up"):
         ProcessSampler(cfg, make_agent(cfg), workers=2)
     with pytest.raises(ValueError, match=r"TrainConfig.worker_timeout \(seconds\) must lie in \(0.0, 1000000.0\]"):
