@@ -83,12 +83,12 @@ class Recorder:
     def __getattr__(self, name: str) -> Any:
         return getattr(self.inner, name)
 
-    def collect(self, point: sd.Point, seed: int) -> Any:
+    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> Any:
         procs = getattr(self.inner, "processes", None)
         pids = [p.process.pid for p in procs] if procs else None
         cpu0 = _cpu_seconds(pids) if pids else time.process_time()
         t0 = time.perf_counter()
-        batch = self.inner.collect(point, seed)
+        batch = self.inner.collect(point, seed, batch_size=batch_size)
         self.log["sample_wall"].append(time.perf_counter() - t0)
         self.log["sample_cpu"].append((_cpu_seconds(pids) if pids else time.process_time()) - cpu0)
         self.log["episodes"].append([(e.design, e.length) for e in batch.episodes])
@@ -100,13 +100,26 @@ def run_training(cfg: TrainConfig) -> dict[str, Any]:
     seconds, the update's seconds, env steps; the run's env steps per wall second; every episode (design,
     length)."""
     log: dict[str, list] = {"sample_wall": [], "sample_cpu": [], "episodes": []}
-    original = train_module.make_sampler
+    original, mixed = train_module.make_sampler, getattr(train_module, "collect_mixed", None)  # None: before #27
+
+    def collect_mixed(sampler: Any, points: Any, cfg: TrainConfig, seed: int) -> Any:
+        # a mixed batch is one sampler call per point: its calls are folded into one entry per batch
+        first = len(log["sample_wall"])
+        batch = mixed(sampler, points, cfg, seed)
+        for key in log:
+            log[key][first:] = [sum(log[key][first:], [] if key == "episodes" else 0.0)]
+        return batch
+
     train_module.make_sampler = lambda c, agent: Recorder(original(c, agent), log)
+    if mixed is not None:
+        train_module.collect_mixed = collect_mixed
     try:
         with tempfile.TemporaryDirectory() as out:
             records = train(cfg, out, progress=False)
     finally:
         train_module.make_sampler = original
+        if mixed is not None:
+            train_module.collect_mixed = mixed
     env_steps = [r["batch_env_steps"] for r in records]
     return {
         "workers": cfg.workers, "iterations": len(records), "env_steps": env_steps,
