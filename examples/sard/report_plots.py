@@ -18,8 +18,9 @@ import symdesign as sd
 
 from .config import TrainConfig
 from .report_runs import Run, methods_and_tasks
+from .report_tables import point_skeleton
 
-__all__ = ["plot_curves", "plot_overview", "plot_symmetry"]
+__all__ = ["plot_curves", "plot_overview", "plot_plan", "plot_symmetry"]
 
 
 def _figure(ncols: int = 1, nrows: int = 1, size: tuple[float, float] = (7.0, 4.5)) -> tuple[Any, Any]:
@@ -209,3 +210,42 @@ def plot_overview(runs: Sequence[Run], path: str | os.PathLike, stills: dict[str
             axes[i, 2].text(0.5, 0.5, "no render", ha="center", va="center")
     _savefig(fig, Path(path), dpi=100)
     return Path(path)
+
+
+def _order_colours(orders: Sequence[int]) -> dict[int, Any]:
+    import matplotlib
+
+    cmap = matplotlib.colormaps["plasma"]
+    ranked = sorted(set(orders))
+    return {o: cmap(k / max(len(ranked) - 1, 1)) for k, o in enumerate(ranked)}
+
+
+def plot_plan(runs: Sequence[Run], task: str, stem: str | os.PathLike, points: int = 60) -> list[Path]:
+    """The plan's figure for ``task`` to ``<stem>.png`` and ``<stem>.svg``: left, per arm the curve mean with its
+    95% band (:func:`sard.report_plots.plot_curves`' curves); right, each searching run's learning curve, every
+    iteration's segment coloured by the order of the skeleton group it trained at (a mixed batch at its first
+    point, the one the search holds)."""
+    from matplotlib.collections import LineCollection
+
+    chosen = _task_runs(runs, task)
+    fig, axes = _figure(ncols=2)
+    _draw_curves(axes[0, 0], chosen, points)
+    axes[0, 0].set_title(f"{task}: mean across seeds, 95% interval")
+    ax = axes[0, 1]
+    search = [r for r in chosen if r.config.symmetry == "search"]
+    orders = {id(r): [point_skeleton(r.config.space().point(m["point"])).order for m in r.metrics] for r in search}
+    colours = _order_colours([o for v in orders.values() for o in v] or [1])
+    for r in search:
+        x = np.array([m["total_steps"] for m in r.metrics], dtype=float)
+        y = np.array([m["mean_return"] for m in r.metrics], dtype=float)
+        segments = np.stack([np.c_[x[:-1], y[:-1]], np.c_[x[1:], y[1:]]], axis=1)
+        ax.add_collection(LineCollection(segments, colors=[colours[o] for o in orders[id(r)][1:]], linewidths=1.0))
+    for order, colour in colours.items():
+        ax.plot([], [], color=colour, label=f"skeleton group order {order}")
+    if search:
+        ax.autoscale()
+        ax.legend(fontsize=8)
+    ax.set_title(f"{task}: each searching run, coloured by skeleton-group order")
+    ax.set_xlabel("steps (control + design)")
+    ax.set_ylabel("mean episode return")
+    return _save(fig, Path(stem))

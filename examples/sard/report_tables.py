@@ -22,7 +22,8 @@ from .page import Block, Bold, Code, Paragraph, Table, to_markdown
 from .report_runs import Run, at_budget, final_return, methods_and_tasks, relative_path
 from .stats import Comparison, curve_area, format_p, welch
 
-__all__ = ["TableCell", "budget_blocks", "comparison_blocks", "comparisons", "curve_areas", "search_summary",
+__all__ = ["TableCell", "budget_blocks", "comparison_blocks", "comparisons", "curve_areas", "point_skeleton",
+           "search_summary",
            "search_table", "skeleton_budget", "summary_table", "table_blocks", "table_markdown"]
 
 
@@ -204,8 +205,15 @@ def search_summary(run: Run) -> SearchSummary:
     return summarize([SearchRecord(int(m["iteration"]), space.point(m["point"]), None) for m in run.metrics])
 
 
-def _skeleton(point: Any) -> Any:
-    """The skeleton group of a point of a run's space (a :class:`~symdesign.MultiPoint`'s local point's)."""
+def point_skeleton(point: Any) -> Any:
+    """The skeleton group of a point of a run's space (a :class:`~symdesign.MultiPoint`'s local point's): the group
+    whose orbits its skeleton uses (:func:`symdesign.search.skeleton_group`).
+
+    >>> import symdesign as sd
+    >>> space = sd.SymmetrySpace(sd.Dihedral(4))
+    >>> point_skeleton(space.point("H_4")).name, point_skeleton(space.point("H_4->K_0@1/3")).name
+    ('H_4', 'K_0')
+    """
     return skeleton_group(point.local if isinstance(point, sd.MultiPoint) else point)
 
 
@@ -231,7 +239,7 @@ def skeleton_budget(run: Run) -> dict[int, float]:
         first = next(iter(parts))
         parts[first] = [parts[first][0] + m.get("evaluation_steps", 0), *parts[first][1:]]
         for name, (n, *_rest) in parts.items():
-            order = _skeleton(space.point(name)).order
+            order = point_skeleton(space.point(name)).order
             steps[order] = steps.get(order, 0) + n
     total = sum(steps.values())
     return {o: steps[o] / total for o in sorted(steps)}
@@ -254,7 +262,7 @@ def search_table(runs: Sequence[Run], root: Path) -> Table:
         budget = ", ".join(f"{o}: {100 * v:.0f}%" for o, v in skeleton_budget(r).items())
         rows.append((r.task, r.method, str(r.seed), Code(rule), str(s.points), tuple(held),
                      str(s.switches), str(s.settled_at), Code(s.final.name),
-                     Code(_skeleton(s.final).name), budget, Code(relative_path(r.path, root))))
+                     Code(point_skeleton(s.final).name), budget, Code(relative_path(r.path, root))))
     return Table(("Task", "Method", "Seed", "Search", "Points tried", "Iterations held", "Switches",
                   "Settled at iteration", "Final point", "Its skeleton group", "Steps by skeleton order", "Run"),
                  tuple(rows))

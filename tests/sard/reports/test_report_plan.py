@@ -1,0 +1,114 @@
+"""The pre-registered analysis (sard.report_plan, sard.report_plots.plot_plan) over the committed stage-2c runs, and
+stage 3's script (benchmarks/paper/stage3.py) against its committed plan."""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import sys
+from pathlib import Path
+
+import pytest
+
+from sard.experiments import load_grid
+from sard.page import to_markdown
+from sard.report import load_runs
+from sard.report_plan import PlannedTest, arm_budget_table, last_mean, measure_values, plan_blocks, planned_results
+from sard.report_plots import plot_plan
+from sard.report_tables import curve_areas, point_skeleton, skeleton_budget
+from sard.stats import holm, one_sided_p, paired_t, welch
+
+ROOT = Path(__file__).resolve().parents[3]
+PAPER = ROOT / "benchmarks" / "paper"
+LOCO = "LocomotionFlat"
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return load_runs([PAPER / "comparison" / "runs"])  # stage 2c's; their searching arm is named "sard" there
+
+
+def _values(runs, method, measure):
+    chosen = sorted((r for r in runs if r.task == LOCO and r.method == method), key=lambda r: r.seed)
+    if measure == "area":
+        areas = curve_areas([r for r in runs if r.task == LOCO])
+        return {r.seed: areas[r.path] for r in chosen}
+    return {r.seed: sum(m["mean_return"] for m in r.metrics[-5:]) / 5 for r in chosen}
+
+
+def test_planned_results(runs):
+    tests = [PlannedTest(LOCO, "fixed:H_{2,0}", "transform2act", primary=True),
+             PlannedTest(LOCO, "sard", "transform2act", primary=True),
+             PlannedTest(LOCO, "sard", "fixed:H_{2,0}", measure="last5")]
+    results = planned_results(runs, tests)
+    ps = []
+    for res, t in zip(results, tests):
+        a, b = _values(runs, t.a, t.measure), _values(runs, t.b, t.measure)
+        c = welch(list(a.values()), list(b.values()))
+        assert res.welch == c and res.p == one_sided_p(c)
+        common = sorted(set(a) & set(b))
+        assert res.paired == paired_t([a[s] for s in common], [b[s] for s in common])
+        ps.append(res.p)
+    assert [r.p_holm for r in results[:2]] == holm(ps[:2]) and math.isnan(results[2].p_holm)
+    assert results[2].verdict() == "exploratory"
+    assert results[0].verdict() in ("fixed:H_{2,0} > transform2act", "not shown")
+    assert results[0].welch.n_a == 5 and results[0].welch.n_b == 3  # the committed stage-2c seeds
+
+
+def test_planned_results_errors(runs):
+    with pytest.raises(ValueError, match="arm 'sard-paper' has no run there"):
+        planned_results(runs, [PlannedTest(LOCO, "sard-paper", "transform2act")])
+    with pytest.raises(ValueError, match="PlannedTest.measure must be one of"):
+        PlannedTest(LOCO, "sard", "transform2act", measure="final")
+    with pytest.raises(ValueError, match="k must be >= 1"):
+        last_mean(runs[0], 0)
+    with pytest.raises(ValueError, match="measure must be one of"):
+        measure_values(runs, LOCO, "sard", "best")
+
+
+def test_arm_budget_table_averages_the_runs_skeleton_budgets(runs):
+    table = arm_budget_table(runs)
+    search = [r for r in runs if r.task == LOCO and r.method == "sard"]
+    row = next(row for row in table.rows if row[:2] == (LOCO, "sard"))
+    assert row[2] == str(len(search))
+    orders = sorted({o for r in search for o in skeleton_budget(r)})
+    means = [sum(skeleton_budget(r).get(o, 0.0) for r in search) / len(search) for o in orders]
+    assert row[4] == ", ".join(f"{o}: {100 * v:.0f}%" for o, v in zip(orders, means))
+    finals = [point_skeleton(r.config.space().point(r.metrics[-1]["point"])).name for r in search]
+    assert sum(int(part.rsplit("× ", 1)[1]) for part in row[3].split(", ")) == len(finals)
+
+
+def test_plan_blocks_and_plot_plan_write_the_tables_and_the_figure(runs, tmp_path):
+    text = to_markdown(plan_blocks(runs, [PlannedTest(LOCO, "fixed:H_{2,0}", "transform2act", primary=True)]))
+    assert "`fixed:H_{2,0} > transform2act`" in text and "Mean share of steps by skeleton order" in text
+    paths = plot_plan(runs, LOCO, tmp_path / "plan")
+    assert [p.suffix for p in paths] == [".png", ".svg"]
+    assert paths[0].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and b"<svg" in paths[1].read_bytes()[:400]
+
+
+def _stage3():
+    sys.path.insert(0, str(PAPER))  # the script imports run.py beside it
+    spec = importlib.util.spec_from_file_location("stage3", PAPER / "stage3.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_stage3_script_tests_the_plan_on_the_committed_grids():
+    stage3 = _stage3()
+    primary = [(t.task, t.a, t.b, t.measure) for t in stage3.TESTS if t.primary]
+    A, B, C, D = (stage3.ARMS[k] for k in "ABCD")
+    assert primary == [(LOCO, B, A, "area"), (LOCO, D, A, "area"), (LOCO, D, C, "area")]  # B > A, D > A, D > C
+    runs = {(s.task, s.method) for path in stage3.GRIDS for s in load_grid(path).runs()}
+    assert {stage3.ARMS[k] for k in "ABCDEF"} == {m for _, m in runs}
+    for t in stage3.TESTS:  # every planned test compares two arms that the grids run
+        assert {(t.task, t.a), (t.task, t.b)} <= runs, t
+    assert len(set(stage3.TESTS)) == len(stage3.TESTS)
+
+
+def test_the_stage3_script_refuses_an_incomplete_stage(tmp_path, capsys, monkeypatch):
+    stage3 = _stage3()
+    monkeypatch.setattr(stage3, "unfinished", lambda grids: ["LocomotionFlat sard 9"])
+    assert stage3.main(["--out", str(tmp_path / "out")]) == 1
+    assert "stage 3 is not complete" in capsys.readouterr().err and not (tmp_path / "out").exists()
+    assert stage3.main(["--partial", str(tmp_path), "--doc", "docs/results.md"]) == 2
