@@ -46,6 +46,7 @@ Actions: ``Box(-1, 1, (N,))``, ``ctrl[i]`` for node ``D.nodes[i]`` (scaled by it
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 from typing import Any, ClassVar
 
@@ -67,6 +68,10 @@ __all__ = ["DIVERGED_QVEL", "SardEnv", "TaskConfig"]
 #: Joint speed (rad/s or m/s) beyond which a simulation counts as diverged (see :meth:`SardEnv.advance`); a damped
 #: walker stays far below it (random actions: about 20).
 DIVERGED_QVEL = 100.0
+
+#: The warnings after which MuJoCo resets a diverged state (bad qpos, qvel, qacc), as indices of ``MjData.warning``.
+_DIVERGENCE = np.array([mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                        mujoco.mjtWarning.mjWARN_BADQACC], dtype=np.intp)
 
 
 @dataclass(frozen=True)
@@ -190,7 +195,8 @@ class SardEnv(gymnasium.Env):
         self.n = design.n if isinstance(design, sd.DesignGraph) else None
         self.arena = self.make_arena()
         self._crop_points = crop_offsets(*config.crop, self.arena.resolution) if self.uses_crop else np.zeros((0, 2))
-        self._buffers: ObservationBuffers | None = None
+        self._buffers: ObservationBuffers | None = None  # built by _observe, once per design
+        self._spaces: dict[int, tuple[spaces.Dict, spaces.Box]] = {}  # (observation, action) by number of limbs
         self._renderer = None
         self.heights: np.ndarray | None = None
         self.design: sd.DesignGraph | None = None
@@ -231,13 +237,14 @@ class SardEnv(gymnasium.Env):
             return
         self.robot = robot
         self.design = design.copy()
-        self.model, self.data = robot.model, data
+        self._buffers = None
         N = len(design)
-        self.observation_space = observation_space(N, self.task_dim + len(self._crop_points))
-        self.action_space = spaces.Box(-1.0, 1.0, (N,), np.float32)
+        if N not in self._spaces:  # the spaces depend on the number of limbs only: made once per size
+            self._spaces[N] = (observation_space(N, self.task_dim + len(self._crop_points)),
+                               spaces.Box(-1.0, 1.0, (N,), np.float32))
+        self.observation_space, self.action_space = self._spaces[N]
         self._edges = edge_index(design)
-        self._buffers = ObservationBuffers(1, N)
-        self._buffers.set_design(0, robot, design)
+        self.model, self.data = robot.model, data
         self._box = self.model.body("box").id if self.arena.box_size else -1
         self._box_qpos = int(self.model.jnt_qposadr[self.model.joint("box_root").id]) if self.arena.box_size else -1
         self._goal_mocap = int(self.model.body_mocapid[self.model.body("goal").id]) if self.arena.goal else -1
@@ -360,8 +367,7 @@ class SardEnv(gymnasium.Env):
 
     def _divergence_warnings(self) -> tuple[int, ...]:
         """MuJoCo's counters of the warnings after which it resets a diverged state (bad qpos, qvel, qacc)."""
-        w, kinds = self.data.warning, mujoco.mjtWarning
-        return tuple(int(w[k].number) for k in (kinds.mjWARN_BADQPOS, kinds.mjWARN_BADQVEL, kinds.mjWARN_BADQACC))
+        return tuple(self.data.warning.number[_DIVERGENCE].tolist())
 
     def step_outcome(self, before: np.ndarray, action: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
         """Reward (the sum of the terms), termination and info after the physics of one step."""
@@ -379,29 +385,32 @@ class SardEnv(gymnasium.Env):
         """The terminations of :attr:`terminations` after a step, by name (``fallen``, ``torso_contact``,
         ``rotation``, ``outside``); a rule not applied or switched off is ``False``."""
         c, rules = self.config, self.terminations
-        out = dict(fallen=False, torso_contact=False, rotation=False, outside=False)
-        if "fall" in rules and c.fall_fraction is not None:
-            out["fallen"] = torso[2] - self.ground_height(*torso[:2]) <= c.fall_fraction * self.robot.init_height
-        if "torso_contact" in rules and c.torso_contact:
-            out["torso_contact"] = self.torso_touches_ground()
+        fallen = contact = rotation = outside = False
+        if c.fall_fraction is not None and "fall" in rules:
+            ground = self.ground_height(torso[0], torso[1])
+            fallen = bool(torso[2] - ground <= c.fall_fraction * self.robot.init_height)
+        if c.torso_contact and "torso_contact" in rules:
+            contact = self.torso_touches_ground()
         if c.rotation_limit is not None:
             a = self.robot.angmom_adr
-            self._angmom_sum += float(np.linalg.norm(self.data.sensordata[a : a + 3]))
+            L = self.data.sensordata[a : a + 3]
+            self._angmom_sum += math.sqrt(float(L.dot(L)))  # np.linalg.norm's arithmetic: sqrt(x . x)
             self._angmom_count += 1
             if "rotation" in rules:
-                out["rotation"] = round(self._angmom_sum / self._angmom_count, 2) >= c.rotation_limit
-        if "edge" in rules and c.edge_margin is not None:
+                rotation = round(self._angmom_sum / self._angmom_count, 2) >= c.rotation_limit
+        if c.edge_margin is not None and "edge" in rules:
             _, _, y0, y1 = self.arena.bounds
-            out["outside"] = min(torso[1] - y0, y1 - torso[1]) <= c.edge_margin
-        return {k: bool(v) for k, v in out.items()}
+            outside = bool(min(torso[1] - y0, y1 - torso[1]) <= c.edge_margin)
+        return {"fallen": fallen, "torso_contact": contact, "rotation": rotation, "outside": outside}
 
     def torso_touches_ground(self) -> bool:
         """Whether a contact of the last step joins the torso geom and the ground (the geom named ``"floor"``)."""
         n = self.data.ncon
         if not n or self._floor < 0:
             return False
-        pairs = self.data.contact.geom[:n]
-        return bool(((pairs == self.robot.torso_geom).any(axis=1) & (pairs == self._floor).any(axis=1)).any())
+        torso, floor = self.robot.torso_geom, self._floor  # two distinct geoms: a pair holds both, either way round
+        return any((g1 == torso and g2 == floor) or (g1 == floor and g2 == torso)
+                   for g1, g2 in self.data.contact.geom[:n].tolist())  # Python: numpy is slower on a few rows
 
     def global_features(self, torso: np.ndarray) -> np.ndarray:
         """``"global"`` from the batched torso part (orientation and velocities)."""
@@ -412,6 +421,9 @@ class SardEnv(gymnasium.Env):
         return np.concatenate(parts)
 
     def _observe(self) -> dict[str, np.ndarray]:
+        if self._buffers is None:
+            self._buffers = ObservationBuffers(1, len(self.design))
+            self._buffers.set_design(0, self.robot, self.design)
         self._buffers.gather(0, self.robot, self.data)
         nodes, torso = self._buffers.assemble()
         return {

@@ -98,6 +98,7 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
         self._edges = np.full((self.num_envs, 2, self.max_nodes), -1, dtype=np.int64)
         self._global = np.zeros((self.num_envs, gdim))
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
+        self._gathered = np.zeros(self.num_envs, dtype=bool)  # whether an env's rows in the buffers are filled
         for b in range(self.num_envs):
             self._load(b)
 
@@ -117,7 +118,8 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
               options: dict[str, Any] | None = None) -> tuple[dict, dict]:
         """Reset sub-environments. ``seed``: an int (sub-environment ``b`` gets ``seed + b``) or one per env;
         ``options``: ``"designs"`` (one design per env, or ``None`` to keep it) and ``"reset_mask"`` (bool per env,
-        which to reset; default all)."""
+        which to reset; default all). Only the reset sub-environments are observed again; the others' rows
+        repeat their last observation (their state has not changed since)."""
         options = {} if options is None else dict(options)
         mask = np.asarray(options.pop("reset_mask", np.ones(self.num_envs, dtype=bool)), dtype=bool)
         designs = options.pop("designs", [None] * self.num_envs)
@@ -140,7 +142,8 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
             if designs[b] is not None:
                 self._load(b)
             self._autoreset[b] = False
-        return self._observe(), {}
+        # only the reset ones are gathered again: the others' state is as their last gathered rows hold it
+        return self._observe(mask | ~self._gathered), {}
 
     def step(self, actions: Any, active: np.ndarray | None = None,
              ) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray, dict]:
@@ -177,6 +180,7 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
     def _observe(self, active: np.ndarray | None = None) -> dict[str, np.ndarray]:
         buffers = self._buffers
         envs = range(self.num_envs) if active is None else np.flatnonzero(active).tolist()
+        self._gathered[envs] = True
         for b in envs:
             buffers.gather(b, self.envs[b].robot, self.envs[b].data)
         nodes, torso = buffers.assemble()

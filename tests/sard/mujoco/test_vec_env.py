@@ -82,3 +82,64 @@ def test_bad_inputs(quad_design):
         venv.step(np.zeros((3, 8)))
     with pytest.raises(ValueError, match="unknown reset options"):
         venv.reset(options={"design": quad_design})
+
+
+@pytest.mark.parametrize("task", ["LocomotionVariable", "Patrol", "ManipulateBox"])
+def test_bit_for_bit_the_single_envs(task, quad_design, random_design):
+    """The vectorised env's outputs equal stepping its designs' single envs one by one, bit for bit: partial resets
+    (which gather only the reset environments), design swaps, idle environments, episodes that terminate and that
+    are truncated, NEXT_STEP autoresets and diverged (unstable) steps."""
+    designs = [quad_design, random_design(4, seed=5), random_design(4, seed=6)]
+    config = sard_env.TaskConfig(max_episode_steps=6, ctrl_cost=1e-3, rotation_limit=2.0)  # rotation: terminations
+    params = tasks.LocomotionVariableParams(x_range=(-3.0, 17.0), half_width=6.0) if task == "LocomotionVariable" \
+        else None  # a smaller terrain, drawn faster
+    venv = vec_env.SardVectorEnv(task, designs, max_nodes=12, config=config, params=params)
+    singles = [tasks.make_task(task, D, config=config, params=params) for D in designs]
+    rng = np.random.default_rng(0)
+    obs, _ = venv.reset(seed=3)
+    refs = [env.reset(seed=3 + b)[0] for b, env in enumerate(singles)]
+    autoreset = np.zeros(3, dtype=bool)
+    seen = {"terminated": 0, "truncated": 0, "unstable": 0, "partial": 0}
+
+    def check(obs, refs):
+        for b, ref in enumerate(refs):
+            N = len(singles[b].design)
+            assert np.array_equal(obs["nodes"][b, : N + 1], ref["nodes"]) and not obs["nodes"][b, N + 1 :].any()
+            assert np.array_equal(obs["global"][b], ref["global"])
+            assert np.array_equal(obs["edge_index"][b, :, :N], ref["edge_index"])
+
+    check(obs, refs)
+    for t in range(40):
+        actions = rng.uniform(-1.5, 1.5, venv.action_space.shape)
+        if t == 6:
+            actions[1, 0] = 1e9  # a huge control is clamped by MuJoCo; a huge speed below makes the step unstable
+            singles[1].data.qvel[-1] = venv.envs[1].data.qvel[-1] = 1e3
+        active = rng.uniform(size=3) < 0.8
+        obs, rewards, terminated, truncated, info = venv.step(actions, active=active)
+        for b, env in enumerate(singles):
+            if not active[b]:
+                assert rewards[b] == 0 and not terminated[b] and not truncated[b]
+                continue
+            if autoreset[b]:
+                env.reset_state()
+                refs[b], autoreset[b] = env._observe(), False
+                assert rewards[b] == 0 and not terminated[b] and not truncated[b]
+                continue
+            refs[b], r, te, tr, ref_info = env.step(actions[b, : len(env.design)])
+            assert rewards[b] == r and terminated[b] == te and truncated[b] == tr
+            assert sorted(k for k in info if not k.startswith("_") and info[f"_{k}"][b]) == sorted(ref_info)
+            assert all(info[k][b] == v for k, v in ref_info.items())
+            autoreset[b] = te or tr
+            seen["terminated"] += te
+            seen["truncated"] += tr and not te
+            seen["unstable"] += ref_info["unstable"]
+        check(obs, refs)
+        done = autoreset & (rng.uniform(size=3) < 0.5)
+        if done.any() and t % 3 == 0:  # the sampler's way: a new design and a reset, only where an episode ended
+            seen["partial"] += not done.all()
+            new = [random_design(4, seed=100 + t + b) if done[b] else None for b in range(3)]
+            obs, _ = venv.reset(options={"designs": new, "reset_mask": done})
+            for b in np.flatnonzero(done):
+                refs[b], autoreset[b] = singles[b].reset(options={"design": new[b]})[0], False
+            check(obs, refs)
+    assert all(seen.values()), seen
