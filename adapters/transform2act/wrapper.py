@@ -264,23 +264,23 @@ def check_symmetric(designs: Sequence[sd.DesignGraph], points: sd.Point | Sequen
     for i, (D, p) in enumerate(zip(designs, points)):
         lo, hi, _ = sd.point_endpoints(p)
         sd.orbits(D, hi)
-        images = sd.orbits(D, lo).images
+        img = sd.orbits(D, lo).images  # (element, node): the node each element maps it to
         M = lo.group.matrices(D.vector_dim)[lo.element_indices]
         V, S = D.vectors, D.scalars
-        for g, img in zip(range(len(M)), images):
-            dv = np.abs(V[img] - V @ M[g].T).max(-1, initial=0.0)
-            ds = np.abs(S[img] - S).max(-1, initial=0.0)
-            bad = np.flatnonzero((dv > atol) | (ds > atol))
-            if bad.size:
-                v, w = int(bad[0]), int(img[bad[0]])
-                raise AsymmetricDesignError(
-                    f"designs[{i}] is not symmetric at {getattr(p, 'name', p)}: element {lo.elements[g]!r} maps node "
-                    f"{D.nodes[v]} to {D.nodes[w]}, but attributes (scalars {S[v].tolist()}, vector "
-                    f"{V[v].round(6).tolist()} -> {(M[g] @ V[v]).round(6).tolist()}) differ from node {D.nodes[w]}'s "
-                    f"(scalars {S[w].tolist()}, vector {V[w].round(6).tolist()}): check the group's layout "
-                    f"(Transform2Act's Ant: layout='cross'), the node order (from_t2a) and that delta actions start "
-                    f"from a symmetric design"
-                )
+        dv = np.abs(V[img] - np.einsum("gij,vj->gvi", M, V)).max(-1, initial=0.0)  # all elements at once
+        ds = np.abs(S[img] - S).max(-1, initial=0.0)
+        bad = np.argwhere((dv > atol) | (ds > atol))  # row-major: the first element, then its first node
+        if bad.size:
+            g, v = (int(x) for x in bad[0])
+            w = int(img[g, v])
+            raise AsymmetricDesignError(
+                f"designs[{i}] is not symmetric at {getattr(p, 'name', p)}: element {lo.elements[g]!r} maps node "
+                f"{D.nodes[v]} to {D.nodes[w]}, but attributes (scalars {S[v].tolist()}, vector "
+                f"{V[v].round(6).tolist()} -> {(M[g] @ V[v]).round(6).tolist()}) differ from node {D.nodes[w]}'s "
+                f"(scalars {S[w].tolist()}, vector {V[w].round(6).tolist()}): check the group's layout "
+                f"(Transform2Act's Ant: layout='cross'), the node order (from_t2a) and that delta actions start "
+                f"from a symmetric design"
+            )
 
 
 class Stage(NamedTuple):

@@ -36,6 +36,9 @@ class SkeletonAction(IntEnum):
     DEL_JOINT = 2
 
 
+_ADD_JOINT, _DEL_JOINT = int(SkeletonAction.ADD_JOINT), int(SkeletonAction.DEL_JOINT)
+
+
 def _check_actions(design: DesignGraph, actions: object) -> np.ndarray:
     """The actions as an int array, one per node, each 0, 1 or 2 (a tensor or integral floats are accepted).
 
@@ -126,12 +129,13 @@ def apply_skeleton_actions(
     out = design.copy()
     walk = out._walk()
     parents = {id(ch): node for _, node in walk for ch in node.children}
-    for i, (addr, node) in enumerate(walk):
-        if not mask[i, a[i]]:
+    legal = mask[np.arange(len(a)), a].tolist()
+    for (addr, node), act, ok in zip(walk, a.tolist(), legal):  # plain ints: no enum lookup per node
+        if not ok:
             continue
-        if a[i] == SkeletonAction.ADD_JOINT:
+        if act == _ADD_JOINT:
             node.children.append(out._new_node())
-        elif a[i] == SkeletonAction.DEL_JOINT:
+        elif act == _DEL_JOINT:
             if len(addr) == 1:
                 out._slots[addr[0]] = None
             else:

@@ -123,3 +123,33 @@ def test_design_only_ppo_learns():
     first, last = hist["mean_reward"][0], np.mean(hist["mean_reward"][-5:])
     assert last > first + 0.5, (first, last)
     assert all(hist["symmetric"])
+
+
+def test_check_symmetric():
+    from symdesign.adapters.transform2act import check_symmetric
+
+    G = sd.Dihedral(4)
+    D = sd.DesignGraph(4, 1, 2)
+    D.set_attributes(vectors=[[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]], scalars=[[0.5]] * 4)
+    for H in G.subgroups():  # the four arms alike and pointing outwards: symmetric at every subgroup
+        check_symmetric([D, D], H)
+    check_symmetric([D], sd.SymmetrySpace(G).point("H_4->K_0@1/3"))  # a midpoint: its lower group's symmetry
+
+
+def test_check_symmetric_errors():
+    from symdesign.adapters.transform2act import AsymmetricDesignError, check_symmetric
+
+    G = sd.Dihedral(4)
+    D = sd.DesignGraph(4, 1, 2)
+    E = D.copy()
+    E.set_node((1,), vectors=[0.0, 1.0])
+    check_symmetric([D, E], [G.whole, G.trivial])
+    # the first design that fails, its first failing element (in the subgroup's order), then its first node
+    with pytest.raises(AsymmetricDesignError, match=r"designs\[1\] is not symmetric at H_2: element rho\^2 maps "
+                                                    r"node \(1,\) to \(3,\)"):
+        check_symmetric([D, E], G.subgroup("H_2"))
+    F = D.copy()
+    F.set_node((2,), scalars=[0.25])
+    with pytest.raises(AsymmetricDesignError, match=r"designs\[0\] is not symmetric at H_2: element rho\^2 maps "
+                                                    r"node \(0,\) to \(2,\), but attributes \(scalars \[0.0"):
+        check_symmetric([F], G.subgroup("H_2"))
