@@ -181,10 +181,16 @@ def sard_offsets(offset: Any, min_length: float = 1e-3) -> np.ndarray:
            [ 0.   ,  0.   , -0.001]])
     """
     out = np.array(offset, dtype=np.float64)
-    r = np.linalg.norm(out[:, :2], axis=1)
+    r = _norms(out[:, :2])
     out[:, 2] = -0.5 * r
     out[r < min_length] = (0.0, 0.0, -min_length)
     return out
+
+
+def _norms(x: np.ndarray) -> np.ndarray:
+    """The rows' Euclidean norms of a float array ``(N, k)`` as ``np.linalg.norm(x, axis=1)`` computes them
+    (``sqrt(add.reduce(x * x, axis=1))``, the same bits), without its dispatch."""
+    return np.sqrt(np.add.reduce(x * x, axis=1))
 
 
 def address_name(address: tuple[int, ...]) -> str:
@@ -262,6 +268,8 @@ def check_design(design: Any) -> sd.DesignGraph:
 
 
 def _check_normalised(values: np.ndarray, names: tuple[str, ...], kind: str, nodes: tuple) -> None:
+    if np.abs(values).max(initial=0.0) <= 1.0 + _SLACK:  # False for a NaN too: the checks below name it
+        return
     bad_nan = ~np.isfinite(values)
     if bad_nan.any():
         i, k = np.argwhere(bad_nan)[0]
@@ -323,12 +331,13 @@ def limb_geometry(
     _check_normalised(s, SCALAR_NAMES, "scalar", nodes)
     _check_normalised(z, ("offset_x", "offset_y", "offset_z")[: z.shape[1]], "vector", nodes)
     phys = bounds.scalars_to_physical(s)
+    parent, depth = design.parent_indices(), design.depths()
     limbs = _spatial_limbs if config.planar is None else _planar_limbs
-    joint, offset, axis = limbs(design, bounds.vectors_to_physical(z), config)
+    joint, offset, axis = limbs(design, parent, depth, bounds.vectors_to_physical(z), config)
     return LimbGeometry(
         addresses=nodes,
-        parent=design.parent_indices(),
-        depth=design.depths(),
+        parent=parent,
+        depth=depth,
         joint=joint,
         offset=offset,
         axis=axis,
@@ -339,10 +348,13 @@ def limb_geometry(
     )
 
 
+@functools.lru_cache(maxsize=64)
 def _slot_units(n: int, layout: str) -> np.ndarray:
-    """The root slots' unit vectors ``(n, 3)`` in the group's coordinates (z = 0)."""
+    """The root slots' unit vectors ``(n, 3)`` in the group's coordinates (z = 0); read-only (cached)."""
     angles = sd.Dihedral(n, layout).slot_angles()
-    return np.column_stack([np.cos(angles), np.sin(angles), np.zeros(n)])
+    units = np.column_stack([np.cos(angles), np.sin(angles), np.zeros(n)])
+    units.setflags(write=False)
+    return units
 
 
 def _slot_directions(design: sd.DesignGraph, layout: str) -> np.ndarray:
@@ -350,39 +362,48 @@ def _slot_directions(design: sd.DesignGraph, layout: str) -> np.ndarray:
     return _slot_units(design.n, layout)[[a[0] for a in design.nodes]]
 
 
-def _joints(design: sd.DesignGraph, slot: np.ndarray, offset: np.ndarray, attach: float) -> np.ndarray:
-    """Joint positions ``(N, 3)``: root-slot joints at ``attach * slot``, deeper ones at their parent's limb end."""
-    parent = design.parent_indices()
+def _joints(parent: np.ndarray, depth: np.ndarray, slot: np.ndarray, offset: np.ndarray, attach: float,
+            ) -> np.ndarray:
+    """Joint positions ``(N, 3)``: root-slot joints at ``attach * slot``, deeper ones at their parent's limb end
+    (``parent``, ``depth``: the design's), one depth at a time."""
     joint = np.zeros((len(parent), 3))
-    for i, p in enumerate(parent):  # BFS order: parents first
-        joint[i] = attach * slot[i] if p < 0 else joint[p] + offset[p]
+    root = parent < 0
+    joint[root] = attach * slot[root]
+    for k in range(2, int(depth.max(initial=1)) + 1):  # parents first
+        at = depth == k
+        p = parent[at]
+        joint[at] = joint[p] + offset[p]
     return joint
 
 
-def _spatial_limbs(design: sd.DesignGraph, offset: np.ndarray, config: BuildConfig,
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _spatial_limbs(design: sd.DesignGraph, parent: np.ndarray, depth: np.ndarray, offset: np.ndarray,
+                   config: BuildConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(joint, offset, axis)`` of the 3-D builder (:mod:`sard.robots`: vertical offset and hinge rules)."""
     nodes = design.nodes
     if config.offset_z == "sard":
         offset = sard_offsets(offset, config.min_limb_length)
-    length = np.linalg.norm(offset, axis=1)
-    short = length < config.min_limb_length
+    short = _norms(offset) < config.min_limb_length
     if short.any():
         i = int(np.argmax(short))
         raise ValueError(
             f"design node {nodes[i]}: limb offset {offset[i]} m is shorter than BuildConfig.min_limb_length = "
             f"{config.min_limb_length} m"
         )
-    joint = _joints(design, _slot_directions(design, config.layout), offset, config.attach)
+    joint = _joints(parent, depth, _slot_directions(design, config.layout), offset, config.attach)
     h = offset.copy()
     h[:, 2] = 0.0
-    vertical = np.linalg.norm(h, axis=1) < _TINY
-    h[vertical] = joint[vertical] * np.array([1.0, 1.0, 0.0])
-    axis = np.cross(np.array([0.0, 0.0, 1.0]), h)
-    norm = np.linalg.norm(axis, axis=1)
+    vertical = _norms(h) < _TINY
+    if vertical.any():
+        h[vertical] = joint[vertical] * np.array([1.0, 1.0, 0.0])
+    axis = np.empty_like(h)  # cross((0, 0, 1), h) as np.cross evaluates it (the products keep the signs of zero)
+    axis[:, 0] = 0.0 * h[:, 2] - 1.0 * h[:, 1]
+    axis[:, 1] = 1.0 * h[:, 0] - 0.0 * h[:, 2]
+    axis[:, 2] = 0.0 * h[:, 1] - 0.0 * h[:, 0]
+    norm = _norms(axis)
     degenerate = norm < _TINY
-    axis[degenerate] = (1.0, 0.0, 0.0)
-    norm[degenerate] = 1.0
+    if degenerate.any():
+        axis[degenerate] = (1.0, 0.0, 0.0)
+        norm[degenerate] = 1.0
     return joint, offset, axis / norm[:, None]
 
 
@@ -404,15 +425,15 @@ def planar_torso(n: int, config: BuildConfig) -> np.ndarray | None:
     return config.attach * slot[[1, 0]]
 
 
-def _planar_limbs(design: sd.DesignGraph, offset: np.ndarray, config: BuildConfig,
-                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _planar_limbs(design: sd.DesignGraph, parent: np.ndarray, depth: np.ndarray, offset: np.ndarray,
+                  config: BuildConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(joint, offset, axis)`` of the planar mode (:mod:`sard.robots`), world axes, torso at the origin."""
     slot = _slot_directions(design, config.layout) @ PLANAR_FRAME.T
     offset = offset @ PLANAR_FRAME.T
     offset[:, 1] = 0.0
     short = np.linalg.norm(offset, axis=1) < config.min_limb_length
     offset[short] = config.min_limb_length * slot[short]
-    joint = _joints(design, slot, offset, config.attach)
+    joint = _joints(parent, depth, slot, offset, config.attach)
     return joint, offset, np.tile([0.0, -1.0, 0.0], (len(offset), 1))
 
 

@@ -176,3 +176,17 @@ def test_free_pairs_are_bounded_and_reused() -> None:
     assert first[0] is again[0] and first[1] is again[1]
     with pytest.raises(ValueError, match="max_free"):
         SkeletonModels(max_free=-1)
+
+
+def test_free_pairs_of_one_skeleton_newest_taken_oldest_dropped() -> None:
+    rng = np.random.default_rng(8)
+    D = random_design(rng, extra=2)
+    models = SkeletonModels(max_free=2)
+    slots = [ModelSlot(models) for _ in range(3)]
+    pairs = [slot.load(with_attributes(D, rng))[0].model for slot in slots]
+    for slot in slots:
+        slot.release()
+    assert models.free == 2  # the oldest of the skeleton's three dropped
+    taken = [ModelSlot(models).load(with_attributes(D, rng))[0].model for _ in range(3)]
+    assert taken[0] is pairs[2] and taken[1] is pairs[1] and models.free == 0
+    assert all(taken[2] is not m for m in pairs)  # none left: a new copy of the template
