@@ -10,7 +10,9 @@ inputs, the only two places that do.
 
 A :class:`Tower` is a linear embedding, GraphConv layers (``torch_geometric``, parent-child edges both ways) and a
 joint-specialised MLP: one MLP per node index, computed for all index groups at once as a batched matmul over the
-dense layout (never a weight matrix gathered per node). :class:`Agent` holds four towers (skeleton, attribute,
+dense layout (never a weight matrix gathered per node). The embedding and the GraphConv layers compute the real rows
+only (:func:`real_rows`; padding is about a third of a typical batch's rows), each real row's output bit for bit what
+it is with every row computed. :class:`Agent` holds four towers (skeleton, attribute,
 control, value) and their heads: a 3-way categorical over :class:`~symdesign.SkeletonAction`, a diagonal Gaussian
 over the six attributes ``(gear, radius, ext_start, x, y, z)``, a Gaussian over each limb's control, and the value
 (the mean over a graph's nodes). :meth:`Agent.design` wraps the design heads with the adapter
@@ -59,7 +61,7 @@ with warnings.catch_warnings():  # torch_geometric's import triggers torch.jit d
     from torch_geometric.nn import GraphConv
 
 __all__ = ["LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "Agent", "EpisodeStage", "JointMLP", "PolicyInput", "Tower",
-           "adjacency", "control_states", "design_states", "slot_directions", "squash_attributes"]
+           "adjacency", "control_states", "design_states", "real_rows", "slot_directions", "squash_attributes"]
 
 
 class EpisodeStage(IntEnum):
@@ -257,31 +259,52 @@ class Tower(nn.Module):
         self.mlp = JointMLP(gnn[-1], jsmlp, num_index)
         self.out_dim = self.mlp.out_dim
 
-    def forward(self, x: torch.Tensor, adj: torch.Tensor) -> torch.Tensor:
-        """``x`` ``(B, P, in)`` and the flattened batch's adjacency (:func:`adjacency`, or a ``(2, E)`` edge
-        index)."""
+    def forward(self, x: torch.Tensor, adj: torch.Tensor, rows: torch.Tensor | None = None) -> torch.Tensor:
+        """``x`` ``(B, P, in)``; ``rows``: the flattened batch's real rows (:func:`real_rows`), the only ones the
+        embedding and the GraphConv layers compute (``None``: all ``B * P``); ``adj``: the adjacency of those rows
+        (:func:`adjacency`, or a ``(2, E)`` edge index). Padding rows enter the joint-specialised MLP as zeros: their
+        outputs mean nothing, and a real row's output is the same as with every row computed."""
         B, P, _ = x.shape
-        h = torch.tanh(self.embed(x)).reshape(B * P, -1)
+        flat = x.reshape(B * P, -1)
+        h = torch.tanh(self.embed(flat if rows is None else flat[rows]))
         for conv in self.convs:
             h = torch.tanh(conv(h, adj))
+        if rows is not None:
+            h = h.new_zeros(B * P, h.shape[1]).index_copy(0, rows, h)
         return self.mlp(h.reshape(B, P, -1))
 
 
+def real_rows(states: PolicyInput) -> torch.Tensor:
+    """The flat indices (into the ``B * P`` rows of the dense layout) of the real rows, in order.
+
+    >>> import symdesign as sd
+    >>> s = design_states([sd.DesignGraph(1, 3, 3), sd.DesignGraph(2, 3, 3)], EpisodeStage.SKELETON, torch.zeros(1),
+    ...                   max_nodes=2, global_dim=1)
+    >>> real_rows(s).tolist()
+    [0, 1, 3, 4, 5]
+    """
+    return torch.nonzero(states.mask.reshape(-1)).squeeze(1)
+
+
 def adjacency(states: PolicyInput) -> torch.Tensor:
-    """The flattened dense batch's adjacency (parent-child edges both ways) as a sparse CSR matrix, the form in
-    which GraphConv aggregates fastest (about 1.6x faster than an edge-index list, forward and backward).
+    """The adjacency of the batch's real rows (:func:`real_rows`, numbered in that order; parent-child edges both
+    ways) as a sparse CSR matrix, the form in which GraphConv aggregates fastest (about 1.6x faster than an
+    edge-index list, forward and backward). Padding rows are left out: about a third of the rows of a typical batch,
+    which the towers then do not compute.
 
     >>> import symdesign as sd
     >>> s = design_states([sd.DesignGraph(1, 3, 3)], EpisodeStage.SKELETON, torch.zeros(1), max_nodes=2, global_dim=1)
     >>> adjacency(s).to_dense().tolist()
-    [[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
+    [[0.0, 1.0], [1.0, 0.0]]
     """
     B, P = states.mask.shape
-    N = B * P
+    flat = states.mask.reshape(-1)
+    N = int(flat.sum())
+    number = torch.cumsum(flat, 0) - 1  # a real row's index among the real rows
     e = states.edges
     valid = e[:, 0] >= 0
     offset = (torch.arange(B) * P).unsqueeze(1)
-    src, dst = (e[:, 0] + offset)[valid], (e[:, 1] + offset)[valid]
+    src, dst = number[(e[:, 0] + offset)[valid]], number[(e[:, 1] + offset)[valid]]
     row, col = torch.cat([src, dst]), torch.cat([dst, src])
     order = torch.argsort(row * N + col)
     crow = torch.zeros(N + 1, dtype=torch.int64)
@@ -304,12 +327,12 @@ class _DesignHeads:
         rows = states.limb_rows()
         stage = int(states.stage[0])
         if stage == EpisodeStage.SKELETON:
-            h = a.skeleton_tower(a.inputs(states), adjacency(states))[rows]
+            h = a.features(a.skeleton_tower, states)[rows]
             logits = a.skeleton_head(h)
             if skeleton_mask is not None:
                 logits = logits.masked_fill(~skeleton_mask, -1e9)
             return {"skeleton": Categorical(logits=logits)}
-        h = a.attribute_tower(a.inputs(states), adjacency(states))[rows]
+        h = a.features(a.attribute_tower, states)[rows]
         return {"attributes": Normal(a.attribute_head(h), a.attribute_log_std.exp().expand(h.shape[0], -1))}
 
 
@@ -365,15 +388,20 @@ class Agent(nn.Module):
         per_graph = torch.cat([g, nn.functional.one_hot(states.stage, 3).to(g.dtype), states.point], dim=1)
         return torch.cat([states.nodes, per_graph.unsqueeze(1).expand(B, P, -1)], dim=2)
 
+    def features(self, tower: Tower, states: PolicyInput) -> torch.Tensor:
+        """``tower``'s output ``(B, P, out)`` for ``states``: computed on the real rows only (:meth:`Tower.forward`),
+        so that a padding row's output means nothing; every head reads real rows only."""
+        return tower(self.inputs(states), adjacency(states), real_rows(states))
+
     def value(self, states: PolicyInput) -> torch.Tensor:
         """``(B,)``: the mean over each graph's real rows of the per-node value."""
-        h = self.value_head(self.value_tower(self.inputs(states), adjacency(states))).squeeze(-1)
+        h = self.value_head(self.features(self.value_tower, states)).squeeze(-1)
         m = states.mask.to(h.dtype)
         return (h * m).sum(1) / m.sum(1)
 
     def control(self, states: PolicyInput) -> Normal:
         """The control distribution, ``(B, max_nodes)`` (padding columns are to be masked by the caller)."""
-        h = self.control_tower(self.inputs(states), adjacency(states))[:, 1:]
+        h = self.features(self.control_tower, states)[:, 1:]
         mean = self.control_head(h).squeeze(-1)
         return Normal(mean, self.control_log_std.exp().expand_as(mean))
 

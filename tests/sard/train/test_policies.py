@@ -12,7 +12,6 @@ from sard.policies import (
     Agent,
     EpisodeStage,
     JointMLP,
-    adjacency,
     design_states,
     squash_attributes,
 )
@@ -117,7 +116,7 @@ def test_design_log_prob_counts_each_orbit_once() -> None:
     dd = agent.design_distributions(st, designs, point)
     a = dd.skeleton.sample()
     total = dd.batch.sum_per_design(dd.skeleton.log_prob(a))
-    h = agent.skeleton_tower(agent.inputs(st), adjacency(st))[st.limb_rows()]
+    h = agent.features(agent.skeleton_tower, st)[st.limb_rows()]
     base = torch.distributions.Categorical(logits=agent.skeleton_head(h))
     torch.testing.assert_close(total, base.log_prob(a)[:1])
 
@@ -130,3 +129,50 @@ def test_squash_commutes_with_the_group() -> None:
         Q = torch.eye(6, dtype=torch.float64)
         Q[3:5, 3:5] = M
         torch.testing.assert_close(squash_attributes(z @ Q.T), squash_attributes(z) @ Q.T)
+
+
+def _every_row_adjacency(states):
+    """The adjacency over all ``B * P`` rows of the dense layout, padding included (the towers' input before they
+    left padding out): the reference of the test below."""
+    import warnings
+
+    B, P = states.mask.shape
+    N, e = B * P, states.edges
+    valid = e[:, 0] >= 0
+    offset = (torch.arange(B) * P).unsqueeze(1)
+    src, dst = (e[:, 0] + offset)[valid], (e[:, 1] + offset)[valid]
+    row, col = torch.cat([src, dst]), torch.cat([dst, src])
+    order = torch.argsort(row * N + col)
+    crow = torch.zeros(N + 1, dtype=torch.int64)
+    crow[1:] = torch.cumsum(torch.bincount(row, minlength=N), 0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return torch.sparse_csr_tensor(crow, col[order], torch.ones(len(row)), size=(N, N), check_invariants=False)
+
+
+def test_the_towers_compute_real_rows_only_and_each_is_bit_for_bit_the_same():
+    from sard.config import TrainConfig
+    from sard.sampler import Sampler
+    from sard.train import make_agent as make_train_agent
+
+    cfg = TrainConfig(num_envs=6, batch_size=300, minibatch_size=300, max_episode_steps=15)
+    torch.manual_seed(0)
+    agent = make_train_agent(cfg)
+    sampler = Sampler(cfg, agent)
+    batch = sampler.collect(SPACE.point("H_{2,0}"), seed=0)
+    sampler.close()
+    states = batch.states  # control and design states of designs of several sizes, as PPO reads them
+    assert set(states.stage.tolist()) == {0, 1, 2} and not bool(states.mask.all())
+    with torch.no_grad():
+        for tower in (agent.skeleton_tower, agent.attribute_tower, agent.control_tower, agent.value_tower):
+            fast = agent.features(tower, states)
+            every = tower(agent.inputs(states), _every_row_adjacency(states))
+            assert torch.equal(fast[states.mask], every[states.mask])
+    grads = []
+    for out in (agent.features(agent.value_tower, states),
+                agent.value_tower(agent.inputs(states), _every_row_adjacency(states))):
+        agent.zero_grad()
+        out[states.mask].sum().backward()
+        grads.append([p.grad.clone() for p in agent.value_tower.parameters()])
+    for a, b in zip(*grads):  # the gradients agree to float32 rounding (sums over fewer rows, in other blocks)
+        torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-4)
