@@ -41,20 +41,27 @@ _KEYS = ("n", "scalar_dim", "vector_dim", "nodes")
 _NODE_KEYS = ("address", "scalars", "vectors")
 
 
+def _frozen(arr: np.ndarray) -> np.ndarray:
+    """``arr`` made read-only: a node's attribute arrays are replaced, never written in place, so copies of a design
+    share them (and the stacked caches of :attr:`DesignGraph.scalars` and ``vectors`` hold them)."""
+    arr.setflags(write=False)
+    return arr
+
+
 class _Node:
     __slots__ = ("scalars", "vectors", "children")
 
     def __init__(self, scalars: np.ndarray, vectors: np.ndarray) -> None:
-        self.scalars = scalars
+        self.scalars = scalars  # read-only (_frozen), shared by copies
         self.vectors = vectors
         self.children: list[_Node] = []
 
     def copy(self) -> _Node:
-        out = _Node(self.scalars.copy(), self.vectors.copy())
+        out = _Node(self.scalars, self.vectors)
         stack = [(self, out)]
         while stack:
             src, dst = stack.pop()
-            dst.children = [_Node(c.scalars.copy(), c.vectors.copy()) for c in src.children]
+            dst.children = [_Node(c.scalars, c.vectors) for c in src.children]
             stack.extend(zip(src.children, dst.children))
         return out
 
@@ -165,7 +172,7 @@ def _as_attr(values: object, width: int, name: str) -> np.ndarray:
         raise ValueError(f"{name} must have shape ({width},), got {arr.shape}")
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {arr}")
-    return arr.copy()
+    return _frozen(arr)  # check_real_array's own float64 copy
 
 
 class DesignGraph:
@@ -203,18 +210,22 @@ class DesignGraph:
         self.n = check_n(n)
         self.scalar_dim = check_int(scalar_dim, "scalar_dim", low=0, high=MAX_ATTRIBUTE_DIM)
         self.vector_dim = _check_vector_dim(vector_dim, "vector_dim")
+        self._zeros = (_frozen(np.zeros(self.scalar_dim)), _frozen(np.zeros(self.vector_dim)))  # of new nodes
         self._slots: list[_Node | None] = [self._new_node() for _ in range(self.n)]
         self._order: tuple[tuple[Address, _Node], ...] | None = None
         self._nodes: tuple[Address, ...] | None = None
         self._indices: dict[Address, int] | None = None
+        self._stacked: dict[str, np.ndarray] = {}  # "scalars" / "vectors" of every node, read-only
         self.group: Any = None
 
     # ----------------------------------------------------------------- structure
     def _new_node(self) -> _Node:
-        return _Node(np.zeros(self.scalar_dim), np.zeros(self.vector_dim))
+        return _Node(*self._zeros)
 
     def _touch(self) -> None:
+        """Forget every cache of the structure and the attributes (after any change of the skeleton)."""
         self._order = self._nodes = self._indices = None
+        self._stacked = {}
 
     def _walk(self) -> tuple[tuple[Address, _Node], ...]:
         if self._order is None:
@@ -381,6 +392,16 @@ class DesignGraph:
         self._touch()
 
     # ---------------------------------------------------------------- attributes
+    def _stack(self, field: str) -> np.ndarray:
+        """Every node's ``field`` stacked in node order, cached (read-only) until the next edit."""
+        out = self._stacked.get(field)
+        if out is None:
+            walk = self._walk()
+            width = self.scalar_dim if field == "scalars" else self.vector_dim
+            out = np.stack([getattr(node, field) for _, node in walk]) if walk else np.zeros((0, width))
+            self._stacked[field] = out = _frozen(out)
+        return out
+
     @property
     def scalars(self) -> np.ndarray:
         """A copy of the scalar attributes, shape ``(len(nodes), scalar_dim)``, in node order.
@@ -391,10 +412,7 @@ class DesignGraph:
         array([[0.],
                [0.]])
         """
-        walk = self._walk()
-        if not walk:
-            return np.zeros((0, self.scalar_dim))
-        return np.stack([node.scalars for _, node in walk])
+        return self._stack("scalars").copy()
 
     @property
     def vectors(self) -> np.ndarray:
@@ -405,10 +423,7 @@ class DesignGraph:
         >>> DesignGraph(2, vector_dim=2).vectors.shape
         (2, 2)
         """
-        walk = self._walk()
-        if not walk:
-            return np.zeros((0, self.vector_dim))
-        return np.stack([node.vectors for _, node in walk])
+        return self._stack("vectors").copy()
 
     def set_attributes(self, scalars: object = None, vectors: object = None) -> None:
         """Set the attributes of every node from arrays in node order (numpy or torch; copied, finite only).
@@ -433,8 +448,10 @@ class DesignGraph:
             if not np.all(np.isfinite(arr)):
                 bad = np.argwhere(~np.isfinite(arr))[:, 0]
                 raise ValueError(f"{name} must be finite; got NaN or inf at nodes {bad}")
-            for (_, node), row in zip(walk, arr):
-                setattr(node, field, row.astype(np.float64).copy())
+            stacked = _frozen(arr)  # check_real_array's own float64 copy: the caller's array is not kept
+            for (_, node), row in zip(walk, stacked):
+                setattr(node, field, row)  # read-only views of the new stacked cache
+            self._stacked[field] = stacked
 
     def set_node(self, address: Address, scalars: object = None, vectors: object = None) -> None:
         """Set the attributes of one node.
@@ -447,8 +464,10 @@ class DesignGraph:
         node = self._get(address)
         if scalars is not None:
             node.scalars = _as_attr(scalars, self.scalar_dim, "scalars")
+            self._stacked.pop("scalars", None)
         if vectors is not None:
             node.vectors = _as_attr(vectors, self.vector_dim, "vectors")
+            self._stacked.pop("vectors", None)
 
     def subtree(self, address: Address) -> DesignNode:
         """A detached copy of the node at ``address`` with all its descendants.
@@ -544,11 +563,37 @@ class DesignGraph:
         (0, 0)
         (2, 3)
         """
-        out = DesignGraph(self.n, self.scalar_dim, self.vector_dim)
+        out = DesignGraph.__new__(DesignGraph)
+        out.n, out.scalar_dim, out.vector_dim, out._zeros = self.n, self.scalar_dim, self.vector_dim, self._zeros
         out._slots = [None if s is None else s.copy() for s in self._slots]
+        out._order = None
         out._nodes, out._indices = self._nodes, self._indices  # the same structure; both are never mutated
+        out._stacked = dict(self._stacked)  # read-only arrays of the same attributes
         out.group = self.group
         return out
+
+    def __getstate__(self) -> dict[str, Any]:
+        """Pickled compactly (rollout batches travel between processes): the node addresses and two stacked
+        arrays instead of two arrays per node; caches are rebuilt on demand."""
+        return {"n": self.n, "scalar_dim": self.scalar_dim, "vector_dim": self.vector_dim, "group": self.group,
+                "nodes": self.nodes, "scalars": self._stack("scalars"), "vectors": self._stack("vectors")}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.n, self.scalar_dim, self.vector_dim = state["n"], state["scalar_dim"], state["vector_dim"]
+        self.group = state["group"]
+        self._zeros = (_frozen(np.zeros(self.scalar_dim)), _frozen(np.zeros(self.vector_dim)))
+        scalars, vectors = _frozen(state["scalars"]), _frozen(state["vectors"])
+        self._slots = [None] * self.n
+        built: dict[Address, _Node] = {}
+        for addr, s, v in zip(state["nodes"], scalars, vectors):  # node order: every parent before its children
+            built[addr] = node = _Node(s, v)
+            if len(addr) == 1:
+                self._slots[addr[0]] = node
+            else:
+                built[addr[:-1]].children.append(node)  # children in child-index order
+        self._order = self._indices = None
+        self._nodes = tuple(state["nodes"])
+        self._stacked = {"scalars": scalars, "vectors": vectors}
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, DesignGraph):
@@ -556,8 +601,8 @@ class DesignGraph:
         return (
             (self.n, self.scalar_dim, self.vector_dim) == (other.n, other.scalar_dim, other.vector_dim)
             and self.nodes == other.nodes
-            and np.array_equal(self.scalars, other.scalars)
-            and np.array_equal(self.vectors, other.vectors)
+            and np.array_equal(self._stack("scalars"), other._stack("scalars"))
+            and np.array_equal(self._stack("vectors"), other._stack("vectors"))
         )
 
     __hash__ = None  # type: ignore[assignment]  # mutable

@@ -13,6 +13,7 @@ Examples
 from __future__ import annotations
 
 from enum import IntEnum
+from functools import lru_cache
 
 import numpy as np
 
@@ -88,13 +89,33 @@ def skeleton_action_mask(
     max_depth = None if max_depth is None else check_int(max_depth, "max_depth", low=0)
     max_children = None if max_children is None else check_int(max_children, "max_children", low=0)
     check_flag(delete_root_slots, "delete_root_slots")
-    walk = design._walk()
-    mask = np.ones((len(walk), 3), dtype=bool)
-    for i, (a, node) in enumerate(walk):
-        mask[i, 1] = len(a) < min(MAX_DEPTH, MAX_DEPTH if max_depth is None else max_depth) and (
-            max_children is None or len(node.children) < max_children
-        )
-        mask[i, 2] = not node.children and (delete_root_slots or len(a) > 1)
+    return _mask_of_skeleton(design.skeleton_key, max_depth, max_children, bool(delete_root_slots)).copy()
+
+
+@lru_cache(maxsize=8192)
+def _mask_of_skeleton(key: tuple, max_depth: int | None, max_children: int | None, delete_root_slots: bool,
+                      ) -> np.ndarray:
+    """:func:`skeleton_action_mask` of the skeleton ``key`` (:attr:`DesignGraph.skeleton_key`: ``n``, then the
+    addresses in node order), read-only: it depends on the skeleton alone, so designs and steps share it.
+
+    Examples
+    --------
+    >>> _mask_of_skeleton((2, (0,), (1,), (0, 0)), 3, 1, False).astype(int)
+    array([[1, 0, 0],
+           [1, 1, 0],
+           [1, 1, 1]])
+    """
+    nodes = key[1:]
+    children = dict.fromkeys(nodes, 0)
+    for a in nodes:
+        if len(a) > 1:
+            children[a[:-1]] += 1
+    depth_limit = MAX_DEPTH if max_depth is None else min(MAX_DEPTH, max_depth)
+    mask = np.ones((len(nodes), 3), dtype=bool)
+    for i, a in enumerate(nodes):
+        mask[i, 1] = len(a) < depth_limit and (max_children is None or children[a] < max_children)
+        mask[i, 2] = children[a] == 0 and (delete_root_slots or len(a) > 1)
+    mask.setflags(write=False)
     return mask
 
 

@@ -89,3 +89,31 @@ def test_first_minibatch_ratio_is_one_and_update_is_finite(rollout_and_agent) ->
     assert stats.minibatches == cfg.epochs * -(-len(r) // cfg.minibatch_size)
     assert all(np.isfinite([stats.policy_loss, stats.value_loss, stats.approx_kl]))
     assert any(not torch.equal(a, b) for a, b in zip(before, agent.parameters()))
+
+
+def test_update_on_a_pickled_batch_is_bit_identical(rollout_and_agent) -> None:
+    """A batch sent between processes (pickled: designs travel as addresses and two stacked arrays) gives the
+    same update, bit for bit: same losses and the same parameters afterwards."""
+    import copy
+    import pickle
+
+    cfg, agent, r = rollout_and_agent
+    back = pickle.loads(pickle.dumps(r))
+    assert sorted(back.designs) == sorted(r.designs)
+    for i, D in r.designs.items():
+        E = back.designs[i]
+        assert E == D and E.nodes == D.nodes and np.array_equal(E.scalars, D.scalars)
+        assert np.array_equal(E.vectors, D.vectors) and np.array_equal(E.parent_indices(), D.parent_indices())
+    results = []
+    for batch in (r, back):
+        a = copy.deepcopy(agent)
+        values, boot = rollout_values(a, batch)
+        adv, ret = gae(batch.rewards, values, batch.next_index, batch.terminated, batch.bootstrap_index, boot,
+                       cfg.gamma, cfg.gae_lambda)
+        torch.manual_seed(2)
+        stats = ppo_update(a, make_optimiser(a, cfg), batch, adv, ret, cfg)
+        results.append((stats, [p.detach().clone() for p in a.parameters()]))
+    (s1, p1), (s2, p2) = results
+    assert (s1.policy_loss, s1.value_loss, s1.approx_kl, s1.clip_fraction, s1.first_ratio_error) == (
+        s2.policy_loss, s2.value_loss, s2.approx_kl, s2.clip_fraction, s2.first_ratio_error)
+    assert all(torch.equal(x, y) for x, y in zip(p1, p2))
