@@ -47,6 +47,7 @@ Actions: ``Box(-1, 1, (N,))``, ``ctrl[i]`` for node ``D.nodes[i]`` (scaled by it
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass, field, replace
 from typing import Any, ClassVar
 
@@ -197,6 +198,8 @@ class SardEnv(gymnasium.Env):
         self._crop_points = crop_offsets(*config.crop, self.arena.resolution) if self.uses_crop else np.zeros((0, 2))
         self._buffers: ObservationBuffers | None = None  # built by _observe, once per design
         self._spaces: dict[int, tuple[spaces.Dict, spaces.Box]] = {}  # (observation, action) by number of limbs
+        # per compiled model (weakly held: models handed back and dropped are forgotten): torso body, element ids
+        self._model_ids: weakref.WeakKeyDictionary[mujoco.MjModel, tuple[int, ...]] = weakref.WeakKeyDictionary()
         self._renderer = None
         self.heights: np.ndarray | None = None
         self.design: sd.DesignGraph | None = None
@@ -245,16 +248,25 @@ class SardEnv(gymnasium.Env):
         self.observation_space, self.action_space = self._spaces[N]
         self._edges = edge_index(design)
         self.model, self.data = robot.model, data
-        self._box = self.model.body("box").id if self.arena.box_size else -1
-        self._box_qpos = int(self.model.jnt_qposadr[self.model.joint("box_root").id]) if self.arena.box_size else -1
-        self._goal_mocap = int(self.model.body_mocapid[self.model.body("goal").id]) if self.arena.goal else -1
-        m = self.model
-        self._floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")  # names are unique; -1 if none
-        free = int(m.body_jntadr[robot.torso_body])
-        self._torso_qpos, self._torso_dof = int(m.jnt_qposadr[free]), int(m.jnt_dofadr[free])
+        ids = self._model_ids.get(self.model)
+        if ids is None or ids[0] != robot.torso_body:
+            self._model_ids[self.model] = ids = (robot.torso_body, *self._element_ids(self.model, robot.torso_body))
+        self._box, self._box_qpos, self._goal_mocap, self._floor, self._torso_qpos, self._torso_dof = ids[1:]
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+
+    def _element_ids(self, m: mujoco.MjModel, torso_body: int) -> tuple[int, int, int, int, int, int]:
+        """The ids read every step: the box body and its joint's qpos address, the goal's mocap index (-1 where the
+        arena has none), the floor geom (names are unique; -1 if none), the torso's free joint qpos and dof
+        addresses. They depend on the compiled model only (attributes are written into it), so :meth:`_set_design`
+        keeps them per model."""
+        box = m.body("box").id if self.arena.box_size else -1
+        box_qpos = int(m.jnt_qposadr[m.joint("box_root").id]) if self.arena.box_size else -1
+        goal_mocap = int(m.body_mocapid[m.body("goal").id]) if self.arena.goal else -1
+        floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+        free = int(m.body_jntadr[torso_body])
+        return box, box_qpos, goal_mocap, floor, int(m.jnt_qposadr[free]), int(m.jnt_dofadr[free])
 
     # ---------------------------------------------------------------- terrain
     def ground_height(self, x: float, y: float) -> float:

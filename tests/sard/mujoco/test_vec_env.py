@@ -143,3 +143,28 @@ def test_bit_for_bit_the_single_envs(task, quad_design, random_design):
                 refs[b], autoreset[b] = singles[b].reset(options={"design": new[b]})[0], False
             check(obs, refs)
     assert all(seen.values()), seen
+
+
+@pytest.mark.parametrize("task", ["ManipulateBox", "Patrol", "LocomotionFlat"])
+def test_element_ids_of_every_design_are_its_models(task, quad_design, random_design):
+    """The ids the env reads every step (box, box joint, goal marker, floor, torso joint), kept per compiled model,
+    equal a fresh name lookup in the model of every design it gets: new skeletons, a skeleton seen before (its
+    model reused with other attributes) and back."""
+    import mujoco
+
+    other = quad_design.copy()
+    other.set_attributes(scalars=np.tile([0.5, 0.0, -1.0], (len(other), 1)))
+    designs = [random_design(4, seed=1), quad_design, random_design(4, seed=2), other, random_design(4, seed=1)]
+    env = tasks.make_task(task, designs[0])
+    for D in designs:
+        env.reset(seed=0, options={"design": D})
+        m, arena = env.model, env.arena
+        free = int(m.body_jntadr[env.robot.torso_body])
+        fresh = (m.body("box").id if arena.box_size else -1,
+                 int(m.jnt_qposadr[m.joint("box_root").id]) if arena.box_size else -1,
+                 int(m.body_mocapid[m.body("goal").id]) if arena.goal else -1,
+                 mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor"), int(m.jnt_qposadr[free]),
+                 int(m.jnt_dofadr[free]))
+        assert (env._box, env._box_qpos, env._goal_mocap, env._floor, env._torso_qpos, env._torso_dof) == fresh
+        assert (fresh[0] >= 0) == bool(arena.box_size) and (fresh[2] >= 0) == arena.goal and fresh[3] >= 0
+    env.close()
