@@ -112,3 +112,12 @@ def test_the_stage3_script_refuses_an_incomplete_stage(tmp_path, capsys, monkeyp
     assert stage3.main(["--out", str(tmp_path / "out")]) == 1
     assert "stage 3 is not complete" in capsys.readouterr().err and not (tmp_path / "out").exists()
     assert stage3.main(["--partial", str(tmp_path), "--doc", "docs/results.md"]) == 2
+
+
+def test_the_unmixed_order_file_runs_only_the_plans_runs_unchanged():
+    plan = {(s.task, s.method, s.seed): s for s in load_grid(PAPER / "stage3-locomotion.toml").runs()}
+    order = {(s.task, s.method, s.seed): s for s in load_grid(PAPER / "stage3-locomotion-unmixed.toml").runs()}
+    assert set(order) <= set(plan)
+    for key, spec in order.items():  # the same folder and the same configuration: one run, whichever file trains it
+        assert (spec.out, spec.config) == (plan[key].out, plan[key].config), key
+    assert {m for _, m, _ in set(plan) - set(order)} == {"sard", "sard-up"}  # the arms that train mixed batches
