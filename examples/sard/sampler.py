@@ -549,14 +549,21 @@ class RolloutWorker:
                 batch_size: int | None = None) -> RolloutBatch:
         """Load ``weights`` (a state dict; ``None`` keeps the agent's) and collect this worker's share under
         ``point`` (a :func:`symdesign.point_to_dict`) for the iteration seed ``seed``; ``batch_size`` (default
-        ``cfg.batch_size``) is the whole batch's, of which this worker collects its :func:`split` share."""
+        ``cfg.batch_size``) is the whole batch's, of which this worker collects its :func:`split` share. It samples
+        with one torch thread wherever it runs (a worker process, a Ray actor or the learner's process), so that a
+        worker's batch does not depend on the caller's thread count."""
         if weights is not None:
             self.sampler.agent.load_state_dict(weights)
         torch_seed, env_seed = worker_seeds(seed, self.workers)[self.index]
-        with torch.random.fork_rng(devices=[]):
-            torch.manual_seed(torch_seed)
-            share = None if batch_size is None else split(batch_size, self.workers)[self.index]
-            return self.sampler.collect(sd.point_from_dict(point), env_seed, share)
+        threads = torch.get_num_threads()
+        torch.set_num_threads(1)
+        try:
+            with torch.random.fork_rng(devices=[]):
+                torch.manual_seed(torch_seed)
+                share = None if batch_size is None else split(batch_size, self.workers)[self.index]
+                return self.sampler.collect(sd.point_from_dict(point), env_seed, share)
+        finally:
+            torch.set_num_threads(threads)
 
     def close(self) -> None:
         """Close the environments."""

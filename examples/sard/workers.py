@@ -108,15 +108,10 @@ class LocalSampler:
         self.replaced: list[int] = []
 
     def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch:
-        """The iteration's batch (module docstring), sampled with one torch thread as every worker's is (the
-        learner's threads are for the update; on small per-tick batches more threads only contend); ``batch_size``
-        defaults to ``cfg.batch_size``."""
-        threads = torch.get_num_threads()
-        torch.set_num_threads(1)
-        try:
-            return self.worker.collect(None, sd.point_to_dict(point), seed, batch_size)
-        finally:
-            torch.set_num_threads(threads)
+        """The iteration's batch (module docstring), sampled with one torch thread as every worker's is
+        (:meth:`~sard.sampler.RolloutWorker.collect`; the learner's threads are for the update, and on small per-tick
+        batches more threads only contend); ``batch_size`` defaults to ``cfg.batch_size``."""
+        return self.worker.collect(None, sd.point_to_dict(point), seed, batch_size)
 
     def close(self) -> None:
         """Close the environments."""

@@ -332,3 +332,21 @@ def test_the_grid_on_a_ray_cluster_writes_the_serial_grid_files(ray_cluster, ser
     results = run_grid(grid(tmp_path), progress=False, executor=RayExecutor())
     assert [r["action"] for r in results] == ["trained", "trained"]
     assert run_files(tmp_path) == serial_grid
+
+
+def test_a_workers_batch_does_not_depend_on_the_callers_thread_count() -> None:
+    cfg = TrainConfig(**TINY)
+    agent = make_agent(cfg)
+    point = sd.point_to_dict(sd.Dihedral(4).subgroup("K_0"))
+    threads = torch.get_num_threads()
+    batches = []
+    try:
+        for k in (2, 1):  # the learner's threads (after a PPO update) and a worker process's
+            torch.set_num_threads(k)
+            worker = RolloutWorker(cfg, agent, 0, 2)
+            batches.append(worker.collect(None, point, seed=5))
+            worker.close()
+            assert torch.get_num_threads() == k  # the caller's count is given back
+    finally:
+        torch.set_num_threads(threads)
+    assert_same_batch(*batches)
