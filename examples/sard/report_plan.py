@@ -202,11 +202,9 @@ def arm_budget_table(runs: Sequence[Run]) -> Table:
         for r in group:
             name = point_skeleton(search_summary(r).final).name
             finals[name] = finals.get(name, 0) + 1
-        shares: dict[int, list[float]] = {}
-        for r in group:
-            budget = skeleton_budget(r)
-            for order in {o for g in group for o in skeleton_budget(g)}:
-                shares.setdefault(order, []).append(budget.get(order, 0.0))
+        budgets = [skeleton_budget(r) for r in group]
+        orders = sorted({o for b in budgets for o in b})
+        shares = {o: [b.get(o, 0.0) for b in budgets] for o in orders}
         rows.append((task, method, str(len(group)),
                      ", ".join(f"{name} × {k}" for name, k in sorted(finals.items())),
                      ", ".join(f"{o}: {100 * float(np.mean(v)):.0f}%" for o, v in sorted(shares.items()))))
