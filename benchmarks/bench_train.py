@@ -103,7 +103,7 @@ def run_training(cfg: TrainConfig) -> dict[str, Any]:
     original, mixed = train_module.make_sampler, getattr(train_module, "collect_mixed", None)  # None: before #27
 
     def collect_mixed(sampler: Any, points: Any, cfg: TrainConfig, seed: int) -> Any:
-        # a mixed batch is one sampler call per point: its calls are folded into one entry per batch
+        # a mixed batch of several n is one sampler call per n: its calls are folded into one entry per batch
         first = len(log["sample_wall"])
         batch = mixed(sampler, points, cfg, seed)
         for key in log:

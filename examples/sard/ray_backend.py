@@ -26,7 +26,7 @@ import logging
 import os
 import re
 import socket
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, Future
 from pathlib import Path
 from typing import Any
@@ -39,7 +39,7 @@ import symdesign as sd
 
 from .config import TrainConfig
 from .policies import Agent
-from .sampler import RolloutBatch, RolloutWorker
+from .sampler import RolloutBatch, RolloutWorker, points_message
 
 __all__ = ["CONNECT_TIMEOUT", "RayExecutor", "RaySampler", "check_address", "init"]
 
@@ -136,16 +136,17 @@ class RaySampler:
     def _start(self, index: int) -> Any:
         return _Actor.remote(self.cfg.to_dict(), self._agent_ref, index, self.workers)
 
-    def dispatch(self, point: sd.Point, seed: int, batch_size: int | None = None) -> tuple[Any, dict[str, object],
-                                                                                         list[Any]]:
+    def dispatch(self, point: sd.Point | Sequence[sd.Point], seed: int, batch_size: int | None = None,
+                 ) -> tuple[Any, dict[str, object] | list[dict[str, object]], list[Any]]:
         """Put the weights in the object store once and start every actor's share; returns what :meth:`gather`
         needs."""
         weights = ray.put(self.agent.state_dict())
-        where = sd.point_to_dict(point)
+        where = points_message(point)
         self._batch_size = batch_size
         return weights, where, [a.collect.remote(weights, where, seed, batch_size) for a in self.actors]
 
-    def gather(self, weights: Any, point: dict[str, object], seed: int, refs: list[Any]) -> RolloutBatch:
+    def gather(self, weights: Any, point: dict[str, object] | list[dict[str, object]], seed: int, refs: list[Any],
+               ) -> RolloutBatch:
         """The shares in worker order; a dead actor, or one that sends no share within ``worker_timeout`` seconds
         (then killed), is replaced and its share collected again (at most :attr:`MAX_REPLACEMENTS` times per worker
         and batch, then the error is raised)."""
@@ -178,7 +179,8 @@ class RaySampler:
                         pass  # the share's ray.get raises it again, counted as another loss
         return RolloutBatch.cat(parts)
 
-    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch:
+    def collect(self, point: sd.Point | Sequence[sd.Point], seed: int, batch_size: int | None = None,
+                ) -> RolloutBatch:
         """The iteration's batch (:meth:`dispatch` then :meth:`gather`); ``batch_size`` defaults to
         ``cfg.batch_size``."""
         weights, where, refs = self.dispatch(point, seed, batch_size)

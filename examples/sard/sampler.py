@@ -23,6 +23,12 @@ complete, and the value of a point, the mean return of the batch's episodes, is 
 the time limit truncates (bootstrapped from the stored next state). The next batch starts fresh episodes, designed
 under the next symmetry point.
 
+**Mixed batches.** Given one point per environment (:meth:`Sampler.collect`, e.g. the search's
+:meth:`~symdesign.search.SymmetrySearch.assign`), every environment's episodes are at its point, with designs from a
+pool of that point; the environments still step together, to the one threshold, so a mixed batch overshoots it as a
+one-point batch does. The batch is then grouped by point (:meth:`RolloutBatch.grouped`): one contiguous part per
+point, recorded in :attr:`RolloutBatch.mix`.
+
 **Control only.** With ``cfg.design`` set (:meth:`~sard.config.TrainConfig.fixed_robot`), there are no design
 steps: every episode gets that one design (built with its own bounds and build config, e.g. the Ant's cross
 layout), only control transitions are stored, and the design heads are never used. The slot-direction node features
@@ -42,7 +48,7 @@ it ended: terminated (no bootstrap) or truncated / cut (bootstrapped from the va
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import torch
@@ -65,7 +71,7 @@ from .policies import (
 from .vec_env import SardVectorEnv
 
 __all__ = ["Episode", "RolloutBatch", "RolloutWorker", "Sampler", "initial_design", "keeps_starting", "local_point",
-           "point_input", "split", "worker_seeds"]
+           "point_input", "points_message", "split", "worker_seeds"]
 
 
 def initial_design(n: int) -> sd.DesignGraph:
@@ -157,7 +163,7 @@ class RolloutBatch:
         The batch's point, as the maps take it (:func:`local_point`); of a mixed batch, its first part's.
     env_steps, design_steps : int
     mix : tuple of (Point, int, int)
-        A mixed batch (:meth:`mixed`): each part's point, transitions and episodes, in order; ``()`` when every
+        A mixed batch (:meth:`grouped`): each part's point, transitions and episodes, in order; ``()`` when every
         transition is at :attr:`point`.
     """
 
@@ -203,30 +209,20 @@ class RolloutBatch:
         return [p for p, _, e in self.mix for _ in range(e)]
 
     @staticmethod
-    def mixed(parts: Sequence[RolloutBatch]) -> RolloutBatch:
-        """One batch of parts collected under different points (a mixed batch: :meth:`symdesign.SymmetrySearch.assign`
-        gave several); :meth:`cat` of them, recording each part's point, transitions and episodes in :attr:`mix`. One
-        part is returned as it is."""
-        if len(parts) == 1:
-            return parts[0]
-        batch = RolloutBatch.cat(parts)
-        batch.mix = tuple((p.point, len(p), len(p.episodes)) for p in parts)
-        return batch
-
-    @staticmethod
     def cat(parts: Sequence[RolloutBatch]) -> RolloutBatch:
-        """One batch of several (e.g. the shares of rollout workers, all under one point), in order: each part's
-        transition indices shifted by the lengths of the parts before it."""
+        """One batch of several (e.g. the shares of rollout workers), in order: each part's transition indices
+        shifted by the lengths of the parts before it. Parts under several points (or mixed parts) give a mixed
+        batch, its transitions, episodes and designs grouped by point (:meth:`grouped`)."""
         if not parts:
             raise ValueError("parts must hold at least one RolloutBatch")
-        if any(p.mix for p in parts):
-            raise ValueError("cat takes batches of one point each (RolloutBatch.mixed makes a mixed one)")
+        if len(parts) == 1:
+            return parts[0]
         offsets = np.cumsum([0] + [len(p) for p in parts[:-1]])
         designs, design_actions = {}, {}
         for p, o in zip(parts, offsets.tolist()):
             designs.update({i + o: D for i, D in p.designs.items()})
             design_actions.update({i + o: a for i, a in p.design_actions.items()})
-        return RolloutBatch(
+        batch = RolloutBatch(
             states=PolicyInput.cat([p.states for p in parts]), actions=torch.cat([p.actions for p in parts]),
             design_actions=design_actions, designs=designs, log_prob=torch.cat([p.log_prob for p in parts]),
             rewards=np.concatenate([p.rewards for p in parts]),
@@ -238,6 +234,50 @@ class RolloutBatch:
             episodes=[e for p in parts for e in p.episodes], built=[D for p in parts for D in p.built],
             point=parts[0].point, env_steps=sum(p.env_steps for p in parts),
             design_steps=sum(p.design_steps for p in parts))
+        if all(not p.mix and p.point == parts[0].point for p in parts):
+            return batch
+        return batch.grouped([q for p in parts for q in p.transition_points()],
+                             [q for p in parts for q in p.episode_points()],
+                             [q for p in parts for q in p.episode_points()])  # a part's built designs: as its episodes
+
+    def grouped(self, transition_points: Sequence[sd.Point], episode_points: Sequence[sd.Point],
+                built_points: Sequence[sd.Point]) -> RolloutBatch:
+        """This batch with its transitions, episodes and built designs reordered into one contiguous part per point
+        (in order of first appearance in ``transition_points``), each part in its original order, and :attr:`mix`
+        set; the arguments give each transition's, episode's and built design's point. One point gives the batch
+        unmixed.
+
+        An episode's transitions share its point, so a transition's successor still comes after it, and
+        :attr:`next_index`, :attr:`bootstrap_index` and the keys of :attr:`designs` are renumbered to match.
+        """
+        for name, given, want in [("transition_points", transition_points, len(self)),
+                                  ("episode_points", episode_points, len(self.episodes)),
+                                  ("built_points", built_points, len(self.built))]:
+            if len(given) != want:
+                raise ValueError(f"{name} must give {want} points (one per item of the batch), got {len(given)}")
+        order = list(dict.fromkeys(transition_points))
+        if len(order) == 1:
+            return replace(self, point=order[0], mix=())
+        key = {p: i for i, p in enumerate(order)}
+        t = np.array([key[p] for p in transition_points], dtype=np.int64)
+        e = np.array([key[p] for p in episode_points], dtype=np.int64)
+        perm = np.argsort(t, kind="stable")
+        new = np.empty_like(perm)
+        new[perm] = np.arange(len(perm))  # old index -> new index
+        moved = self.next_index[perm]
+        ep = np.argsort(e, kind="stable").tolist()
+        bp = np.argsort([key[p] for p in built_points], kind="stable").tolist()
+        index = torch.from_numpy(perm)
+        return RolloutBatch(
+            states=self.states[index], actions=self.actions[index],
+            design_actions={int(new[i]): a for i, a in self.design_actions.items()},
+            designs={int(new[i]): D for i, D in self.designs.items()}, log_prob=self.log_prob[index],
+            rewards=self.rewards[perm], next_index=np.where(moved >= 0, new[np.maximum(moved, 0)], -1),
+            terminated=self.terminated[perm], bootstrap_index=new[self.bootstrap_index],
+            bootstrap_states=self.bootstrap_states, episodes=[self.episodes[i] for i in ep],
+            built=[self.built[i] for i in bp], point=order[0], env_steps=self.env_steps,
+            design_steps=self.design_steps,
+            mix=tuple((p, int((t == j).sum()), int((e == j).sum())) for j, p in enumerate(order)))
 
 
 @dataclass
@@ -256,11 +296,14 @@ class _TransitionBuffer:
     bootstrap_index: list[int] = field(default_factory=list)
     bootstrap_states: list[PolicyInput] = field(default_factory=list)
     built: list[sd.DesignGraph] = field(default_factory=list)
+    built_point: list[int] = field(default_factory=list)  # the point (of _EnvPoints.local) of each built design
+    point: list[np.ndarray] = field(default_factory=list)  # the point of each transition, as appended
     count: int = 0
 
     def add(self, states: PolicyInput, actions: torch.Tensor, log_prob: torch.Tensor, rewards: np.ndarray,
-            ) -> np.ndarray:
+            point: int | np.ndarray) -> np.ndarray:
         index = np.arange(self.count, self.count + len(states))
+        self.point.append(np.broadcast_to(np.asarray(point, dtype=np.int64), index.shape))
         self.states.append(states)
         self.actions.append(actions)
         self.log_prob.append(log_prob)
@@ -283,6 +326,35 @@ class _DesignPool:
     all_states: PolicyInput | None = None
     all_log_prob: torch.Tensor | None = None
     next: int = 0
+
+
+@dataclass
+class _EnvPoints:
+    """The points of a batch's environments: the distinct local points (:func:`local_point`, in order of first
+    appearance), their policy inputs (:func:`point_input`), each environment's index into them and its input row."""
+
+    local: list[sd.Point]
+    vec: list[torch.Tensor]
+    env: np.ndarray
+    env_vec: torch.Tensor
+
+    @staticmethod
+    def of(point: sd.Point | sd.MultiPoint | Sequence[sd.Point | sd.MultiPoint], num_envs: int,
+           space: sd.SymmetrySpace) -> _EnvPoints:
+        given = [point] * num_envs if not isinstance(point, Sequence) else list(point)
+        if len(given) != num_envs:
+            raise ValueError(f"point must be one point or one per environment ({num_envs}), got {len(given)} points")
+        inputs = [point_input(p, space) for p in given]
+        order = list(dict.fromkeys(p for p, _ in inputs))
+        ns = sorted({sd.point_endpoints(p)[0].group.n for p in order})
+        if len(ns) > 1:
+            raise ValueError(f"the points of one batch must share one n (the environments are made for one), got "
+                             f"n in {ns}; collect each n's points as a batch of its own")
+        key = {p: j for j, p in enumerate(order)}
+        env = np.array([key[p] for p, _ in inputs], dtype=np.int64)
+        vec = [next(v for p, v in inputs if p == q) for q in order]
+        env_vec = vec[0] if len(order) == 1 else torch.stack([vec[j] for j in env.tolist()])
+        return _EnvPoints(order, vec, env, env_vec)
 
 
 class Sampler:
@@ -321,7 +393,7 @@ class Sampler:
         self.venv: SardVectorEnv | None = None
         self._slots = np.zeros((self.num_envs, cfg.max_nodes + 1, 2), dtype=np.float32)
         self._designs: list[sd.DesignGraph] = []
-        self._pool: _DesignPool | None = None
+        self._pools: dict[int, _DesignPool] = {}  # per point of the batch (_EnvPoints.local), its current pool
         self.fixed = cfg.fixed_robot()
 
     def _design_pool(self, point: sd.Point, point_vec: torch.Tensor) -> _DesignPool:
@@ -360,34 +432,33 @@ class Sampler:
         pool.all_log_prob = torch.cat(pool.log_prob)
         return pool
 
-    def _assign(self, envs: Sequence[int], point: sd.Point, point_vec: torch.Tensor, buf: _TransitionBuffer,
-                last: np.ndarray) -> list[sd.DesignGraph]:
-        """Give each of ``envs`` the next design of the pool (designing a new pool when it runs out) and store
-        that design's transitions; returns the designs."""
+    def _assign(self, envs: Sequence[int], points: _EnvPoints, buf: _TransitionBuffer, last: np.ndarray,
+                ) -> list[sd.DesignGraph]:
+        """Give each of ``envs`` the next design of its point's pool (designing a new pool of that point when it runs
+        out) and store that design's transitions; returns the designs."""
         out = []
         steps = self.cfg.skeleton_steps + 1
         for b in envs:
+            j = int(points.env[b])
             if self.fixed is not None:  # control only: the given design, no design transitions
                 D = self.fixed.design
                 last[b] = -1
-                buf.built.append(D)
-                self._slots[b] = 0.0
-                self._slots[b, : len(D) + 1] = slot_directions(D)
-                out.append(D)
-                continue
-            if self._pool is None or self._pool.next == self._pool.size:
-                self._pool = self._design_pool(point, point_vec)
-            pool, i = self._pool, self._pool.next
-            pool.next += 1
-            rows = torch.arange(steps) * pool.size + i
-            index = buf.add(pool.all_states[rows], torch.zeros(steps, self.cfg.max_nodes), pool.all_log_prob[rows],
-                            np.zeros(steps))
-            for j, r in zip(index.tolist(), rows.tolist()):
-                buf.designs[j], buf.design_actions[j] = pool.before[r], pool.actions[r]
-            buf.links.append(np.stack([index[:-1], index[1:]], axis=1))
-            last[b] = index[-1]
-            D = pool.final[i]
+            else:
+                pool = self._pools.get(j)
+                if pool is None or pool.next == pool.size:
+                    pool = self._pools[j] = self._design_pool(points.local[j], points.vec[j])
+                i = pool.next
+                pool.next += 1
+                rows = torch.arange(steps) * pool.size + i
+                index = buf.add(pool.all_states[rows], torch.zeros(steps, self.cfg.max_nodes),
+                                pool.all_log_prob[rows], np.zeros(steps), j)
+                for t, r in zip(index.tolist(), rows.tolist()):
+                    buf.designs[t], buf.design_actions[t] = pool.before[r], pool.actions[r]
+                buf.links.append(np.stack([index[:-1], index[1:]], axis=1))
+                last[b] = index[-1]
+                D = pool.final[i]
             buf.built.append(D)
+            buf.built_point.append(j)
             self._slots[b] = 0.0
             self._slots[b, : len(D) + 1] = slot_directions(D)
             out.append(D)
@@ -402,11 +473,19 @@ class Sampler:
             return self.make_env(self._designs, **kwargs)
         return SardVectorEnv(cfg.task, self._designs, **kwargs)
 
-    def collect(self, point: sd.Point, seed: int | Sequence[int], batch_size: int | None = None) -> RolloutBatch:
-        """Collect one batch under symmetry ``point`` (a point of ``cfg.space()``, :func:`point_input`); ``seed``
-        seeds the environments' resets (with torch's global generator, seeded by the caller, it makes the batch
-        reproducible). The batch's :attr:`RolloutBatch.point` is :func:`local_point` of it. ``batch_size`` (default
-        the sampler's) is this batch's transition threshold, e.g. a point's share of a mixed batch.
+    def collect(self, point: sd.Point | Sequence[sd.Point], seed: int | Sequence[int],
+                batch_size: int | None = None) -> RolloutBatch:
+        """Collect one batch under symmetry ``point`` (a point of ``cfg.space()``, :func:`point_input`), or under
+        one point per environment (a sequence of ``num_envs`` points, all of one ``n``: a mixed batch, e.g. the
+        search's :meth:`~symdesign.search.SymmetrySearch.assign`). ``seed`` seeds the environments' resets (with
+        torch's global generator, seeded by the caller, it makes the batch reproducible). ``batch_size`` (default
+        the sampler's) is the batch's transition threshold.
+
+        An environment's episodes are all at its point, its designs made by the design policy at that point (a pool
+        of ``num_envs`` designs per point). The environments step together and share the one threshold, so a mixed
+        batch overshoots it as a one-point batch does, and each point's share of the transitions follows its share
+        of the environments. A mixed batch comes back grouped by point (:meth:`RolloutBatch.grouped`); ``num_envs``
+        copies of one point give exactly the batch of that point.
 
         Returns
         -------
@@ -415,17 +494,19 @@ class Sampler:
         cfg = self.cfg
         B = self.num_envs
         threshold = self.batch_size if batch_size is None else check_int(batch_size, "batch_size", low=1)
-        point, point_vec = point_input(point, self.space)
+        points = _EnvPoints.of(point, B, self.space)
         seeds = [int(s) for s in np.random.SeedSequence(seed).generate_state(B)]
         buf = _TransitionBuffer()
         last = np.full(B, -1, dtype=np.int64)  # each env's latest transition, whose successor comes next
         running = np.ones(B, dtype=bool)  # the environments whose episode has not ended yet
         episodes: list[Episode] = []
+        episode_point: list[int] = []
         ep_ret, ep_len = np.zeros(B), np.zeros(B, dtype=np.int64)
         env_steps = 0
+        point_vec = points.env_vec
         with torch.no_grad():
-            self._pool = None  # designs come from the current policy and point only
-            previous, self._designs = self._designs, self._assign(range(B), point, point_vec, buf, last)
+            self._pools = {}  # designs come from the current policy and point only
+            previous, self._designs = self._designs, self._assign(range(B), points, buf, last)
             if self.venv is not None and previous[0].n != self._designs[0].n:
                 self.close()  # several n: this batch's designs have another n than the environments'
             if self.venv is None:
@@ -444,7 +525,7 @@ class Sampler:
                 obs, reward, terminated, truncated, _ = self.venv.step(actions, active=running)
                 live = np.flatnonzero(running)
                 index = np.full(B, -1, dtype=np.int64)
-                index[live] = buf.add(st, action, log_prob, reward[live].astype(np.float64))
+                index[live] = buf.add(st, action, log_prob, reward[live].astype(np.float64), points.env[live])
                 buf.links.append(np.stack([last[live], index[live]], axis=1))
                 last[live] = index[live]
                 env_steps += len(live)
@@ -461,20 +542,26 @@ class Sampler:
                     buf.bootstrap_states.append(control_states(obs, self._slots, point_vec)[torch.from_numpy(cut)])
                 for b in ended:
                     episodes.append(Episode(float(ep_ret[b]), int(ep_len[b]), self._designs[b], bool(terminated[b])))
+                    episode_point.append(int(points.env[b]))
                 ep_ret[ended], ep_len[ended] = 0.0, 0
                 last[ended] = -1
                 if not keeps_starting(buf.count, threshold):
                     running[ended] = False  # the rule: no new episode; the env idles until the batch ends
                     continue
-                new = self._assign(ended.tolist(), point, point_vec, buf, last)
-                replace: list[sd.DesignGraph | None] = [None] * B
+                new = self._assign(ended.tolist(), points, buf, last)
+                swap: list[sd.DesignGraph | None] = [None] * B
                 reset = np.zeros(B, dtype=bool)
                 reset[ended] = True
                 for b, D in zip(ended, new):
-                    self._designs[b] = replace[b] = D
-                obs, _ = self.venv.reset(options={"designs": replace, "reset_mask": reset})
+                    self._designs[b] = swap[b] = D
+                obs, _ = self.venv.reset(options={"designs": swap, "reset_mask": reset})
             buf.bootstrap_states.append(st[:0])  # the bootstrap states' layout where no episode was truncated
-        return self._finish(buf, episodes, point, env_steps)
+        batch = self._finish(buf, episodes, points.local[0], env_steps)
+        if len(points.local) == 1:
+            return batch
+        at = points.local
+        return batch.grouped([at[j] for j in np.concatenate(buf.point).tolist()], [at[j] for j in episode_point],
+                             [at[j] for j in buf.built_point])
 
     def _finish(self, buf: _TransitionBuffer, episodes: list[Episode], point: sd.Point, env_steps: int,
                 ) -> RolloutBatch:
@@ -511,6 +598,20 @@ def split(total: int, parts: int) -> list[int]:
     return [q + (i < r) for i in range(parts)]
 
 
+def points_message(point: sd.Point | Sequence[sd.Point]) -> dict[str, object] | list[dict[str, object]]:
+    """A batch's point, or its points one per environment, as they travel to rollout workers
+    (:func:`symdesign.point_to_dict`; :meth:`RolloutWorker.collect` reads them back).
+
+    >>> G = sd.Dihedral(4); points_message(G.trivial) == sd.point_to_dict(G.trivial)
+    True
+    >>> len(points_message([G.trivial, G.subgroup("K_0")]))
+    2
+    """
+    if isinstance(point, Sequence):
+        return [sd.point_to_dict(p) for p in point]
+    return sd.point_to_dict(point)
+
+
 def worker_seeds(seed: int, workers: int) -> list[tuple[int, int]]:
     """Per worker, the torch seed of its sampling and the seed of its environments' resets.
 
@@ -545,23 +646,32 @@ class RolloutWorker:
         self.sampler = Sampler(cfg, agent, num_envs=split(cfg.num_envs, self.workers)[self.index],
                                batch_size=split(cfg.batch_size, self.workers)[self.index])
 
-    def collect(self, weights: dict[str, torch.Tensor] | None, point: dict[str, object], seed: int,
-                batch_size: int | None = None) -> RolloutBatch:
+    def collect(self, weights: dict[str, torch.Tensor] | None, point: dict[str, object] | list[dict[str, object]],
+                seed: int, batch_size: int | None = None) -> RolloutBatch:
         """Load ``weights`` (a state dict; ``None`` keeps the agent's) and collect this worker's share under
-        ``point`` (a :func:`symdesign.point_to_dict`) for the iteration seed ``seed``; ``batch_size`` (default
-        ``cfg.batch_size``) is the whole batch's, of which this worker collects its :func:`split` share. It samples
-        with one torch thread wherever it runs (a worker process, a Ray actor or the learner's process), so that a
-        worker's batch does not depend on the caller's thread count."""
+        ``point`` (a :func:`symdesign.point_to_dict`, or a list of one per environment of the whole sampler,
+        ``cfg.num_envs``, of which this worker takes its slice: :func:`points_message`) for the iteration seed
+        ``seed``; ``batch_size`` (default ``cfg.batch_size``) is the whole batch's, of which this worker collects its
+        :func:`split` share. It samples with one torch thread wherever it runs (a worker process, a Ray actor or the
+        learner's process), so that a worker's batch does not depend on the caller's thread count."""
         if weights is not None:
             self.sampler.agent.load_state_dict(weights)
         torch_seed, env_seed = worker_seeds(seed, self.workers)[self.index]
+        if isinstance(point, dict):
+            where: sd.Point | list[sd.Point] = sd.point_from_dict(point)
+        else:
+            if len(point) != self.sampler.cfg.num_envs:
+                raise ValueError(f"point must be one point or one per environment (cfg.num_envs = "
+                                 f"{self.sampler.cfg.num_envs}), got {len(point)}")
+            start = sum(split(self.sampler.cfg.num_envs, self.workers)[:self.index])
+            where = [sd.point_from_dict(p) for p in point[start:start + self.sampler.num_envs]]
         threads = torch.get_num_threads()
         torch.set_num_threads(1)
         try:
             with torch.random.fork_rng(devices=[]):
                 torch.manual_seed(torch_seed)
                 share = None if batch_size is None else split(batch_size, self.workers)[self.index]
-                return self.sampler.collect(sd.point_from_dict(point), env_seed, share)
+                return self.sampler.collect(where, env_seed, share)
         finally:
             torch.set_num_threads(threads)
 

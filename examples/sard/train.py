@@ -4,10 +4,10 @@ Each iteration:
 
 1. seed torch and the environments from ``(seed, iteration)`` (so a resumed run repeats an uninterrupted one);
 2. collect one batch under the points the search assigns (:meth:`~symdesign.search.SymmetrySearch.assign`, one
-   per environment slot; :func:`collect_mixed`): the batch's transitions are shared among those points as the slots
-   are, each part collected by the sampler (:class:`~sard.sampler.Sampler`) under its point, so every episode's
-   design is built by the symmetric design policy at the episode's point. The greedy presets and the end of a
-   ``"duel"`` run assign one point: the batch is then exactly a one-point batch;
+   per environment slot; :func:`collect_mixed`): every environment runs its slot's point, all of them together to
+   the one batch threshold (:class:`~sard.sampler.Sampler`), so every episode's design is built by the symmetric
+   design policy at the episode's point and the points share the batch as the slots do. The greedy presets and the
+   end of a ``"duel"`` run assign one point: the batch is then exactly a one-point batch;
 3. update the policies and the value network with PPO (:func:`~sard.ppo.ppo_update`), every design's log-prob at
    its own point;
 4. report every episode's return with its point to the search
@@ -165,31 +165,43 @@ def make_search(cfg: TrainConfig) -> SymmetrySearch:
 
 
 def collect_mixed(sampler: BatchSampler, points: Sequence[sd.Point], cfg: TrainConfig, seed: int) -> RolloutBatch:
-    """One batch under the points of ``cfg.num_envs`` slots (:meth:`~symdesign.search.SymmetrySearch.assign`):
-    each distinct point, in order of first appearance, gets its slots' share of ``cfg.batch_size`` transitions (at
-    least 1), collected by ``sampler`` under it, and the parts are joined (:meth:`RolloutBatch.mixed`). One point
-    is one ordinary batch, seeded by ``seed``; a further part ``j`` is seeded by ``seed + j``.
+    """One batch under the points of ``cfg.num_envs`` environment slots
+    (:meth:`~symdesign.search.SymmetrySearch.assign`): each environment runs its slot's point, all of them together
+    in one pass to the one threshold ``cfg.batch_size`` (:meth:`sard.sampler.Sampler.collect`), so a mixed batch
+    overshoots it as a one-point batch does; it comes back grouped by point (:attr:`RolloutBatch.mix`). One point is
+    one ordinary batch, seeded by ``seed``.
+
+    The environments are made for one ``n``: points of several ``n`` (a :class:`~symdesign.MultiSymmetrySpace`'s
+    duel across ``n``) are collected one ``n`` at a time, each with all the environments spread over its slots'
+    points, to its slots' share of the threshold, part ``j`` seeded by ``seed + j``.
 
     >>> from sard.train import make_agent
     >>> from sard.workers import make_sampler
     >>> cfg = TrainConfig(num_envs=4, batch_size=80, minibatch_size=80, max_episode_steps=10, workers=1)
     >>> G = sd.Dihedral(4); s = make_sampler(cfg, make_agent(cfg))
     >>> batch = collect_mixed(s, [G.trivial, G.trivial, G.trivial, G.subgroup("K_0")], cfg, seed=0); s.close()
-    >>> [(p.name, n >= k) for (p, n, _), k in zip(batch.mix, (60, 20))]
-    [('H_4', True), ('K_0', True)]
+    >>> [p.name for p, _, _ in batch.mix], len(batch) >= 80
+    (['H_4', 'K_0'], True)
     """
-    shares: dict[sd.Point, int] = {}
+    if len(points) != cfg.num_envs:
+        raise ValueError(f"points must give one point per environment slot (cfg.num_envs = {cfg.num_envs}), got "
+                         f"{len(points)}")
+    points = [local_point(p) for p in points]  # as the maps take them, and as they travel to the workers
+    if len(set(points)) == 1:
+        return sampler.collect(points[0], seed=seed)
+    by_n: dict[int, list[sd.Point]] = {}
     for p in points:
-        shares[p] = shares.get(p, 0) + 1
-    if len(shares) == 1:
-        return sampler.collect(local_point(points[0]), seed=seed)
+        by_n.setdefault(sd.point_endpoints(p)[0].group.n, []).append(p)
+    if len(by_n) == 1:
+        return sampler.collect(points, seed=seed)
     parts, replaced = [], []
-    for j, (p, k) in enumerate(shares.items()):
-        parts.append(sampler.collect(local_point(p), seed=seed + j,
-                                     batch_size=max(1, round(cfg.batch_size * k / len(points)))))
+    for j, slots in enumerate(by_n.values()):
+        spread = [slots[i % len(slots)] for i in range(cfg.num_envs)]
+        share = max(1, round(cfg.batch_size * len(slots) / len(points)))
+        parts.append(sampler.collect(spread[0] if len(set(spread)) == 1 else spread, seed=seed + j, batch_size=share))
         replaced += sampler.replaced
     sampler.replaced = replaced  # the workers replaced during the whole (mixed) batch, as the metrics report them
-    return RolloutBatch.mixed(parts)
+    return RolloutBatch.cat(parts)
 
 
 def _point_shares(rollout: RolloutBatch, returns: Sequence[float]) -> dict[str, list[float]] | None:

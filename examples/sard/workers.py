@@ -43,6 +43,7 @@ import multiprocessing
 import os
 import pickle
 import threading
+from collections.abc import Sequence
 from multiprocessing.connection import Connection
 from typing import Any, Protocol
 
@@ -53,7 +54,7 @@ from symdesign.validation import check_int
 
 from .config import TrainConfig
 from .policies import Agent
-from .sampler import RolloutBatch, RolloutWorker
+from .sampler import RolloutBatch, RolloutWorker, points_message
 
 __all__ = ["BatchSampler", "LocalSampler", "ProcessSampler", "learner_threads", "make_sampler"]
 
@@ -86,7 +87,8 @@ class BatchSampler(Protocol):
 
     replaced: list[int]
 
-    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch: ...
+    def collect(self, point: sd.Point | Sequence[sd.Point], seed: int, batch_size: int | None = None,
+                ) -> RolloutBatch: ...
 
     def close(self) -> None: ...
 
@@ -107,11 +109,13 @@ class LocalSampler:
         self.worker = RolloutWorker(cfg, agent, 0, 1)
         self.replaced: list[int] = []
 
-    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch:
-        """The iteration's batch (module docstring), sampled with one torch thread as every worker's is
-        (:meth:`~sard.sampler.RolloutWorker.collect`; the learner's threads are for the update, and on small per-tick
-        batches more threads only contend); ``batch_size`` defaults to ``cfg.batch_size``."""
-        return self.worker.collect(None, sd.point_to_dict(point), seed, batch_size)
+    def collect(self, point: sd.Point | Sequence[sd.Point], seed: int, batch_size: int | None = None,
+                ) -> RolloutBatch:
+        """The iteration's batch (module docstring; ``point`` one point or one per environment), sampled with one
+        torch thread as every worker's is (:meth:`~sard.sampler.RolloutWorker.collect`; the learner's threads are for
+        the update, and on small per-tick batches more threads only contend); ``batch_size`` defaults to
+        ``cfg.batch_size``."""
+        return self.worker.collect(None, points_message(point), seed, batch_size)
 
     def close(self) -> None:
         """Close the environments."""
@@ -329,9 +333,11 @@ class ProcessSampler:
                         continue
                     pending = self._send(i, body)
 
-    def dispatch(self, point: sd.Point, seed: int, batch_size: int | None = None) -> tuple[bytes, list[int | _Lost]]:
-        """Pickle the weights once and send every worker its request; returns what :meth:`gather` needs."""
-        body = pickle.dumps(("collect", self.agent.state_dict(), sd.point_to_dict(point), seed, batch_size))
+    def dispatch(self, point: sd.Point | Sequence[sd.Point], seed: int, batch_size: int | None = None,
+                 ) -> tuple[bytes, list[int | _Lost]]:
+        """Pickle the weights once and send every worker its request (``point`` one point or one per environment);
+        returns what :meth:`gather` needs."""
+        body = pickle.dumps(("collect", self.agent.state_dict(), points_message(point), seed, batch_size))
         return body, [self._send(i, body) for i in range(self.workers)]
 
     def gather(self, body: bytes, pending: list[int | _Lost]) -> RolloutBatch:
@@ -339,7 +345,8 @@ class ProcessSampler:
         self.replaced = []
         return RolloutBatch.cat([self._wait(i, body, p) for i, p in enumerate(pending)])
 
-    def collect(self, point: sd.Point, seed: int, batch_size: int | None = None) -> RolloutBatch:
+    def collect(self, point: sd.Point | Sequence[sd.Point], seed: int, batch_size: int | None = None,
+                ) -> RolloutBatch:
         """The iteration's batch (:meth:`dispatch` then :meth:`gather`)."""
         return self.gather(*self.dispatch(point, seed, batch_size))
 

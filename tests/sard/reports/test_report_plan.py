@@ -114,10 +114,12 @@ def test_the_stage3_script_refuses_an_incomplete_stage(tmp_path, capsys, monkeyp
     assert stage3.main(["--partial", str(tmp_path), "--doc", "docs/results.md"]) == 2
 
 
-def test_the_unmixed_order_file_runs_only_the_plans_runs_unchanged():
+def test_the_two_order_files_run_the_plans_locomotion_runs_once_each_unchanged():
     plan = {(s.task, s.method, s.seed): s for s in load_grid(PAPER / "stage3-locomotion.toml").runs()}
-    order = {(s.task, s.method, s.seed): s for s in load_grid(PAPER / "stage3-locomotion-unmixed.toml").runs()}
-    assert set(order) <= set(plan)
-    for key, spec in order.items():  # the same folder and the same configuration: one run, whichever file trains it
-        assert (spec.out, spec.config) == (plan[key].out, plan[key].config), key
-    assert {m for _, m, _ in set(plan) - set(order)} == {"sard", "sard-up"}  # the arms that train mixed batches
+    files = [load_grid(PAPER / f"stage3-locomotion-{part}.toml").runs() for part in ("unmixed", "mixed")]
+    keys = [(s.task, s.method, s.seed) for runs in files for s in runs]
+    assert sorted(keys) == sorted(plan)  # every run of the plan, once, in one file or the other
+    for spec in files[0] + files[1]:  # the same folder and configuration: one run, whichever file trains it
+        assert (spec.out, spec.config) == (plan[spec.task, spec.method, spec.seed].out,
+                                           plan[spec.task, spec.method, spec.seed].config), spec
+    assert {s.method for s in files[1]} == {"sard", "sard-up"}  # the arms that train mixed batches

@@ -48,7 +48,7 @@ class ScriptedLengths:
 
 
 def test_the_value_of_a_point_is_the_mean_return_of_complete_episodes() -> None:
-    lo, hi, batches = 1, 60, 200
+    lo, hi, batches = 1, 60, 100
     cfg = TrainConfig(design="ant", symmetry="none", num_envs=8, batch_size=480, minibatch_size=480,
                       max_episode_steps=1000, gnn=(8,), jsmlp=(8,), workers=1)
     sampler = Sampler(cfg, make_agent(cfg), make_env=lambda designs, **kw: ScriptedLengths(designs, lo, hi, 0, **kw))

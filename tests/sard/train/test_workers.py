@@ -19,7 +19,7 @@ import torch
 import symdesign as sd
 from sard.config import TrainConfig
 from sard.experiments import Grid, run_grid
-from sard.sampler import RolloutBatch, RolloutWorker, split, worker_seeds
+from sard.sampler import RolloutBatch, RolloutWorker, points_message, split, worker_seeds
 from sard.train import _TIMING_KEYS, load_checkpoint, make_agent, train
 from sard.workers import _IDLE, ProcessSampler
 
@@ -53,8 +53,8 @@ def test_shares_and_seeds() -> None:
         TrainConfig(backend="spark")
 
 
-def process_batch(cfg: TrainConfig, agent: object, point: sd.Point, seed: int) -> RolloutBatch:
-    """The batch of two local worker processes."""
+def process_batch(cfg: TrainConfig, agent: object, point: sd.Point | list[sd.Point], seed: int) -> RolloutBatch:
+    """The batch of two local worker processes (``point`` one point or one per environment)."""
     sampler = ProcessSampler(cfg, agent, workers=2)
     try:
         return sampler.collect(point, seed=seed)
@@ -74,6 +74,25 @@ def test_worker_processes_give_the_batch_of_in_process_workers() -> None:
     assert_same_batch(remote, RolloutBatch.cat(batches))
     assert remote.point == point and len(remote) >= cfg.batch_size
     assert all(len(p) >= 120 for p in batches) and len(remote.built) == len(remote.episodes)
+
+
+def test_worker_processes_give_the_mixed_batch_of_in_process_workers() -> None:
+    """One point per environment: each worker runs its slice of the slots, and the shares are grouped by point."""
+    cfg = TrainConfig(**TINY)
+    agent = make_agent(cfg)
+    G = sd.Dihedral(4)
+    points = [G.trivial, G.trivial, G.trivial, G.subgroup("K_0")]  # worker 1's slice holds both points
+    remote = process_batch(cfg, agent, points, 3)
+    batches = []
+    for i in range(2):
+        worker = RolloutWorker(cfg, agent, i, 2)
+        batches.append(worker.collect(None, points_message(points), seed=3))
+        worker.close()
+    assert batches[0].mix == () and [p for p, _, _ in batches[1].mix] == [G.trivial, G.subgroup("K_0")]
+    local = RolloutBatch.cat(batches)
+    assert_same_batch(remote, local)
+    assert remote.mix == local.mix and [p for p, _, _ in remote.mix] == [G.trivial, G.subgroup("K_0")]
+    assert remote.mix[1][1] == batches[1].mix[1][1]  # K_0's transitions: all from worker 1
 
 
 def in_process_batch(cfg: TrainConfig, agent: object, point: sd.Point, seed: int) -> RolloutBatch:
