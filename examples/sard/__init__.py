@@ -33,7 +33,7 @@ The modules, in the order data flows (a design in, a report out):
 * :mod:`sard.demo`: the first thing to run (``make demo``): train on LocomotionFlat within ten minutes, then report.
 
 Needs ``mujoco>=4.0.1``, ``gymnasium>=1.0`` (and ``imageio`` to write images/videos); the training modules need
-``torch`` and ``torch_geometric``.
+``torch``.
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ its slot direction ``(cos, sin)``, the ``"global"`` observation, the stage (one-
 current symmetry point (:func:`symdesign.point_features`). :func:`design_states` and :func:`control_states` build these
 inputs, the only two places that do.
 
-A :class:`Tower` is a linear embedding, GraphConv layers (``torch_geometric``, parent-child edges both ways) and a
+A :class:`Tower` is a linear embedding, :class:`GraphConv` layers (parent-child edges both ways) and a
 joint-specialised MLP: one MLP per node index, computed for all index groups at once as a batched matmul over the
 dense layout (never a weight matrix gathered per node). The embedding and the GraphConv layers compute the real rows
 only (:func:`real_rows`; padding is about a third of a typical batch's rows), each real row's output bit for bit what
@@ -56,11 +56,8 @@ from symdesign.adapters.transform2act import AttributeLayout, DesignDistribution
 
 from .observations import NODE_DIM, edge_index, static_node_features
 
-with warnings.catch_warnings():  # torch_geometric's import triggers torch.jit deprecation warnings
-    warnings.simplefilter("ignore")
-    from torch_geometric.nn import GraphConv
-
-__all__ = ["LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "Agent", "EpisodeStage", "JointMLP", "PolicyInput", "Tower",
+__all__ = ["LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "Agent", "EpisodeStage", "GraphConv", "JointMLP", "PolicyInput",
+           "Tower",
            "adjacency", "control_states", "design_states", "real_rows", "slot_directions", "squash_attributes"]
 
 
@@ -241,6 +238,63 @@ class JointMLP(nn.Module):
         for w, b in zip(self.weights, self.biases):
             h = torch.tanh(torch.baddbmm(b, h, w))
         return h.transpose(0, 1)
+
+
+class _Linear(nn.Module):
+    """``torch_geometric.nn.Linear`` of a known input size: ``F.linear``, initialised when made (:meth:`reset`)."""
+
+    def __init__(self, in_dim: int, out_dim: int, bias: bool) -> None:
+        super().__init__()
+        self.weight = nn.Parameter(torch.empty(out_dim, in_dim))
+        self.bias = nn.Parameter(torch.empty(out_dim)) if bias else None
+        self.reset()
+
+    @torch.no_grad()
+    def reset(self) -> None:
+        """torch_geometric's defaults: kaiming-uniform weight (``a = sqrt(5)``), bias uniform in
+        ``+-1 / sqrt(fan_in)``."""
+        fan, a = self.weight.shape[1], math.sqrt(5)
+        bound = math.sqrt(6 / ((1 + a**2) * fan))
+        self.weight.uniform_(-bound, bound)
+        if self.bias is not None:
+            bound = 1.0 / math.sqrt(fan)
+            self.bias.uniform_(-bound, bound)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return nn.functional.linear(x, self.weight, self.bias)
+
+
+class GraphConv(nn.Module):
+    """The graph convolution of Morris et al. (2019) with sum aggregation, as ``torch_geometric.nn.GraphConv``
+    computes it: ``out_i = W_rel (sum of h_j over the neighbours j of i) + b + W_root h_i``.
+
+    The same parameters (``lin_rel`` with a bias, ``lin_root`` without, so checkpoints of either load into the
+    other), the same initialisation draw for draw (torch_geometric's Linear initialises at construction and
+    GraphConv once more, each weight uniform in ``+-sqrt(6 / ((1 + a^2) fan_in))`` with ``a = sqrt(5)``, each bias
+    in ``+-1 / sqrt(fan_in)``) and the same operations in the same order, so a seeded agent and its outputs and
+    gradients are bit for bit torch_geometric's (tested), without its import (about 2.4 s per process: every worker,
+    every run).
+
+    >>> conv = GraphConv(2, 3)
+    >>> adj = torch.tensor([[0.0, 1.0], [1.0, 0.0]]).to_sparse_csr()
+    >>> conv(torch.ones(2, 2), adj).shape
+    torch.Size([2, 3])
+    """
+
+    def __init__(self, in_dim: int, out_dim: int) -> None:
+        super().__init__()
+        self.lin_rel = _Linear(in_dim, out_dim, bias=True)
+        self.lin_root = _Linear(in_dim, out_dim, bias=False)
+        self.lin_rel.reset(), self.lin_root.reset()  # torch_geometric's GraphConv draws both once more
+
+    def forward(self, h: torch.Tensor, adj: torch.Tensor) -> torch.Tensor:
+        """``h`` ``(N, in)``; ``adj`` the symmetric ``(N, N)`` sparse adjacency (:func:`adjacency`) or a ``(2, E)``
+        edge index (messages from ``adj[0]`` to ``adj[1]``)."""
+        if adj.is_sparse_csr or adj.is_sparse:
+            out = torch.sparse.mm(adj, h)
+        else:
+            out = h.new_zeros(h.shape).index_add_(0, adj[1], h[adj[0]])
+        return self.lin_rel(out) + self.lin_root(h)
 
 
 class Tower(nn.Module):

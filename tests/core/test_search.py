@@ -10,7 +10,7 @@ from fractions import Fraction
 import networkx as nx
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from symdesign.groups import Dihedral
@@ -63,6 +63,8 @@ def run(search: SymmetrySearch, table: dict, steps: int) -> list:
 # finding the best point
 
 
+# 12 (K, target) cells: 50 examples (of the profile's 200) give every cell several seeds at a quarter of the time
+@settings(max_examples=50)
 @given(st.integers(0, 2**32 - 1), st.sampled_from([1, 3, 5]), st.sampled_from(["H_{2,0}", "H_{1,0}", "K_1", "H_2"]))
 def test_search_finds_best(seed, K, target_name):
     space = SPACES[K]

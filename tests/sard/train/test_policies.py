@@ -176,3 +176,57 @@ def test_the_towers_compute_real_rows_only_and_each_is_bit_for_bit_the_same():
         grads.append([p.grad.clone() for p in agent.value_tower.parameters()])
     for a, b in zip(*grads):  # the gradients agree to float32 rounding (sums over fewer rows, in other blocks)
         torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-4)
+
+
+def test_graph_conv_is_torch_geometrics_bit_for_bit(monkeypatch):
+    """The towers' own GraphConv against torch_geometric's (a dev dependency, for this test only): a seeded agent
+    has the same parameters, and gives the same outputs and gradients on a sampled batch, bit for bit."""
+    import warnings
+
+    from sard import policies
+    from sard.config import TrainConfig
+    from sard.sampler import Sampler
+    from sard.train import make_agent as make_train_agent
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        from torch_geometric.nn import GraphConv as TorchGeometricGraphConv
+    cfg = TrainConfig(num_envs=4, batch_size=200, minibatch_size=200, max_episode_steps=15)
+    torch.manual_seed(0)
+    ours = make_train_agent(cfg)
+    after_ours = torch.rand(1)
+    with monkeypatch.context() as m:
+        m.setattr(policies, "GraphConv", TorchGeometricGraphConv)
+        torch.manual_seed(0)
+        theirs = make_train_agent(cfg)
+        after_theirs = torch.rand(1)
+    assert torch.equal(after_ours, after_theirs)  # the same draws from torch's generator
+    assert isinstance(theirs.value_tower.convs[0], TorchGeometricGraphConv)
+    assert ours.state_dict().keys() == theirs.state_dict().keys()
+    assert all(torch.equal(v, theirs.state_dict()[k]) for k, v in ours.state_dict().items())
+    sampler = Sampler(cfg, ours)
+    batch = sampler.collect(SPACE.point("K_0"), seed=0)
+    sampler.close()
+    states = batch.states
+    grads = []
+    for agent in (ours, theirs):
+        agent.zero_grad()
+        outs = [agent.features(t, states) for t in (agent.skeleton_tower, agent.attribute_tower,
+                                                      agent.control_tower, agent.value_tower)]
+        sum(o[states.mask].sum() for o in outs).backward()
+        grads.append(([o.detach() for o in outs], [p.grad for p in agent.parameters() if p.grad is not None]))
+    (out_a, grad_a), (out_b, grad_b) = grads
+    assert all(torch.equal(a, b) for a, b in zip(out_a, out_b))
+    assert len(grad_a) == len(grad_b) > 0 and all(torch.equal(a, b) for a, b in zip(grad_a, grad_b))
+
+
+def test_graph_conv_edge_index_and_adjacency_agree():
+    from sard.policies import GraphConv
+
+    torch.manual_seed(0)
+    conv = GraphConv(3, 4)
+    h = torch.randn(3, 3)
+    edges = torch.tensor([[0, 1, 0, 2], [1, 0, 2, 0]])  # torso 0 with children 1 and 2, both ways
+    adj = torch.sparse_coo_tensor(edges, torch.ones(4), (3, 3), check_invariants=True).to_sparse_csr()
+    torch.testing.assert_close(conv(h, edges), conv(h, adj))
+    torch.testing.assert_close(conv(h, edges)[1], conv.lin_rel(h[0]) + conv.lin_root(h[1]))
