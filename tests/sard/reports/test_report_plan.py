@@ -114,12 +114,14 @@ def test_the_stage3_script_refuses_an_incomplete_stage(tmp_path, capsys, monkeyp
     assert stage3.main(["--partial", str(tmp_path), "--doc", "docs/results.md"]) == 2
 
 
-def test_the_two_order_files_run_the_plans_locomotion_runs_once_each_unchanged():
-    plan = {(s.task, s.method, s.seed): s for s in load_grid(PAPER / "stage3-locomotion.toml").runs()}
-    files = [load_grid(PAPER / f"stage3-locomotion-{part}.toml").runs() for part in ("unmixed", "mixed")]
+@pytest.mark.parametrize("task", ["locomotion", "pointnav"])
+def test_the_two_order_files_run_the_plans_runs_once_each_unchanged(task):
+    plan = {(s.task, s.method, s.seed): s for s in load_grid(PAPER / f"stage3-{task}.toml").runs()}
+    files = [load_grid(PAPER / f"stage3-{task}-{part}.toml").runs() for part in ("unmixed", "mixed")]
     keys = [(s.task, s.method, s.seed) for runs in files for s in runs]
     assert sorted(keys) == sorted(plan)  # every run of the plan, once, in one file or the other
     for spec in files[0] + files[1]:  # the same folder and configuration: one run, whichever file trains it
         assert (spec.out, spec.config) == (plan[spec.task, spec.method, spec.seed].out,
                                            plan[spec.task, spec.method, spec.seed].config), spec
-    assert {s.method for s in files[1]} == {"sard", "sard-up"}  # the arms that train mixed batches
+    mixed = {"sard", "sard-up"}  # the arms that train mixed batches
+    assert {s.method for s in files[1]} <= mixed and not {s.method for s in files[0]} & mixed
