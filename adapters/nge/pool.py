@@ -21,6 +21,7 @@ import threading
 from collections import deque
 from collections.abc import Callable
 from concurrent.futures import Executor, Future
+from concurrent.futures import wait as wait_futures
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
@@ -92,7 +93,7 @@ class WorkerPool(Executor):
     Attributes
     ----------
     replaced : int
-        Workers replaced so far (killed on cancel or found dead).
+        Workers replaced so far (killed on cancel or found dead); a cancel counts here by the time it returns.
 
     Examples
     --------
@@ -130,11 +131,12 @@ class WorkerPool(Executor):
 
     def _kill(self, future: _PoolFuture) -> bool:
         with self._lock:
-            for w in self._workers:
-                if w.task is not None and w.task[0] is future:
-                    w.process.kill()  # the manager sees it die, fails the call and replaces the worker
-                    return True
-        return False
+            worker = next((w for w in self._workers if w.task is not None and w.task[0] is future), None)
+            if worker is None:
+                return False
+            worker.process.kill()  # the manager sees it die, fails the call and replaces the worker
+        wait_futures([future], timeout=30)  # done once it has, so that `replaced` counts it when cancel returns
+        return True
 
     def _manage(self) -> None:
         while True:

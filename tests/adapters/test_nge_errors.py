@@ -200,6 +200,28 @@ def test_worker_pool_runs_calls_and_reports_errors():
         WorkerPool(0)
 
 
+def test_a_cancelled_running_call_is_counted_replaced_when_cancel_returns():
+    """``cancel()`` of a running call kills its worker and returns once the pool has failed the call and replaced
+    the worker, so ``replaced`` already counts it (the manager thread did this after ``cancel`` returned, and a
+    caller reading ``replaced`` at once could miss the last one: the hung-workers test saw 1 of 2)."""
+    from concurrent.futures import wait
+
+    from symdesign.adapters.nge import WorkerDied, WorkerPool
+
+    with WorkerPool(1) as pool:
+        for k in range(1, 4):
+            future = pool.submit(time.sleep, 60)
+            deadline = time.perf_counter() + 60
+            while not future.running() and time.perf_counter() < deadline:
+                time.sleep(0.01)
+            assert future.running() and future.cancel()
+            assert pool.replaced == k and future.done()
+            with pytest.raises(WorkerDied):
+                future.result(timeout=0)
+        assert pool.submit(pow, 2, 3).result(timeout=60) == 8  # the replacement serves
+        assert not wait([pool.submit(pow, 2, 4)], timeout=60).not_done
+
+
 def test_a_broken_process_pool_is_a_clear_error_not_six_failures():
     from concurrent.futures import ProcessPoolExecutor
 
