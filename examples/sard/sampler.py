@@ -344,17 +344,17 @@ class _EnvPoints:
         given = [point] * num_envs if not isinstance(point, Sequence) else list(point)
         if len(given) != num_envs:
             raise ValueError(f"point must be one point or one per environment ({num_envs}), got {len(given)} points")
-        inputs = [point_input(p, space) for p in given]
-        order = list(dict.fromkeys(p for p, _ in inputs))
-        ns = sorted({sd.point_endpoints(p)[0].group.n for p in order})
+        inputs = {p: point_input(p, space) for p in dict.fromkeys(given)}  # once per distinct point
+        local = dict(inputs.values())  # local point -> its features, in order of first appearance
+        ns = sorted({sd.point_endpoints(p)[0].group.n for p in local})
         if len(ns) > 1:
             raise ValueError(f"the points of one batch must share one n (the environments are made for one), got "
                              f"n in {ns}; collect each n's points as a batch of its own")
-        key = {p: j for j, p in enumerate(order)}
-        env = np.array([key[p] for p, _ in inputs], dtype=np.int64)
-        vec = [next(v for p, v in inputs if p == q) for q in order]
-        env_vec = vec[0] if len(order) == 1 else torch.stack([vec[j] for j in env.tolist()])
-        return _EnvPoints(order, vec, env, env_vec)
+        key = {p: j for j, p in enumerate(local)}
+        env = np.array([key[inputs[p][0]] for p in given], dtype=np.int64)
+        vec = list(local.values())
+        env_vec = vec[0] if len(vec) == 1 else torch.stack([vec[j] for j in env.tolist()])
+        return _EnvPoints(list(local), vec, env, env_vec)
 
 
 class Sampler:
