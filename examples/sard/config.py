@@ -60,7 +60,7 @@ from .rundir import read_bounded
 __all__ = ["RESUME_MAY_CHANGE", "TrainConfig", "config_differences", "load_toml", "save_toml"]
 
 _POSITIVE_INTS = ("K", "max_depth", "max_children", "skeleton_steps", "max_episode_steps", "num_envs",
-                  "batch_size", "minibatch_size", "epochs", "workers", "timesteps", "evaluate_every",
+                  "design_pool", "batch_size", "minibatch_size", "epochs", "workers", "timesteps", "evaluate_every",
                   "evaluation_episodes")
 #: Upper bounds of the design and symmetry spaces (checked before either is built).
 _INT_HIGH = {"n": 64, "K": 100, "max_depth": 64, "max_children": 64}
@@ -140,6 +140,11 @@ class TrainConfig:
         Control steps after which an episode is truncated (bootstrapped).
     num_envs : int
         Environments stepped together by the sampler (one batched forward per step).
+    design_pool : int
+        The most designs the sampler makes in one batched pass of design forwards, per point (:mod:`sard.sampler`,
+        "Design pools"): a pool holds the designs its point is expected to hand out in the rest of the batch, at
+        most this many. Larger pools amortise the forwards' per-call cost (at 32 designs a pool cost 3.1 ms per
+        design, at 128 1.8 ms, at 384 1.75 ms); designs left over at the batch's end are dropped.
     batch_size, minibatch_size, epochs, gamma, gae_lambda, clip, lr_policy, lr_value, max_grad_norm
         PPO with GAE.
     gnn, jsmlp : tuple of int
@@ -190,6 +195,7 @@ class TrainConfig:
     skeleton_steps: int = 5
     max_episode_steps: int = 200
     num_envs: int = 32
+    design_pool: int = 128
     batch_size: int = 8192
     minibatch_size: int = 2048
     epochs: int = 2

@@ -248,6 +248,7 @@ class SardEnv(gymnasium.Env):
         self.observation_space, self.action_space = self._spaces[N]
         self._edges = edge_index(design)
         self.model, self.data = robot.model, data
+        self._warnings = data.warning.number  # a view of the MjData's counters, read twice per step
         ids = self._model_ids.get(self.model)
         if ids is None or ids[0] != robot.torso_body:
             self._model_ids[self.model] = ids = (robot.torso_body, *self._element_ids(self.model, robot.torso_body))
@@ -355,6 +356,11 @@ class SardEnv(gymnasium.Env):
         a = check_real_array(action, "action")  # complex, bool, text: a TypeError, never cast silently
         if a.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
+        return self._advance(a)
+
+    def _advance(self, a: np.ndarray) -> tuple[float, bool, bool, dict[str, Any]]:
+        """:meth:`advance` of an action already checked: a float64 array of the action space's shape (the
+        vectorised env checks a batch of actions once)."""
         finite = np.isfinite(a)
         if not finite.all():
             if self.config.invalid_action == "raise":
@@ -379,7 +385,7 @@ class SardEnv(gymnasium.Env):
 
     def _divergence_warnings(self) -> tuple[int, ...]:
         """MuJoCo's counters of the warnings after which it resets a diverged state (bad qpos, qvel, qacc)."""
-        return tuple(self.data.warning.number[_DIVERGENCE].tolist())
+        return tuple(self._warnings[_DIVERGENCE].tolist())
 
     def step_outcome(self, before: np.ndarray, action: np.ndarray) -> tuple[float, bool, dict[str, Any]]:
         """Reward (the sum of the terms), termination and info after the physics of one step."""

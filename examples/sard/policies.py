@@ -460,12 +460,16 @@ class Agent(nn.Module):
         return Normal(mean, self.control_log_std.exp().expand_as(mean))
 
     def design_distributions(self, states: PolicyInput, designs: Sequence[sd.DesignGraph] | sd.DesignBatch,
-                             point: sd.Point | None, skeleton_mask: torch.Tensor | None = None,
+                             point: sd.Point | None, skeleton_mask: torch.Tensor | None = None, check: bool = True,
                              ) -> DesignDistributions:
         """The symmetric design distributions of a batch of one design stage (``states.stage`` all equal).
 
-        ``designs`` is a list (then ``point`` is required) or a ready :class:`~symdesign.DesignBatch`.
+        ``designs`` is a list (then ``point`` is required) or a ready :class:`~symdesign.DesignBatch`. ``check``
+        (a list only): require every design to be symmetric at ``point``
+        (:func:`symdesign.adapters.transform2act.check_symmetric`); the sampler turns it off for the designs it
+        makes itself, each symmetric by construction (:func:`~symdesign.adapters.transform2act.apply_symmetric_skeleton`
+        raises otherwise).
         """
         if isinstance(designs, sd.DesignBatch):
             return self.design(states, skeleton_mask, designs=designs)
-        return self.design(states, skeleton_mask, designs=designs, points=point)
+        return self.design(states, skeleton_mask, designs=designs, points=point, check=check)

@@ -10,10 +10,15 @@ unclipped sample (the clipping is part of the environment).
 
 The sampler keeps ``num_envs`` episodes running. Each tick is one batched control forward over the running
 environments' nodes and one vectorised env step; the environments whose episodes ended get their next design right
-away and are reset with it, so no env step is spent on gymnasium's autoreset. Designs depend only on the policy and
-the point (both fixed during a batch), so they are made ``num_envs`` at a time, one batched forward per design step,
-and handed out as episodes start; a design's transitions are stored when an episode gets it, and designs left over
-at the batch's end are dropped (unused samples, no bias).
+away and are reset with it, so no env step is spent on gymnasium's autoreset.
+
+**Design pools.** Designs depend only on the policy and the point (both fixed during a batch), so they are made
+many at a time, one batched forward per design step, and handed out in order as episodes start; a design's
+transitions are stored when an episode gets it, and designs left over at the batch's end are dropped (unused
+samples, no bias: which designs are used depends on the order alone, never on what they are). A pool's size is
+the batch's own estimate of what its point will still hand out (:func:`pool_size`): the first one per point holds
+one design per environment at the point, a later one the point's share of the transitions the batch still needs,
+divided by the transitions per episode so far, at most ``cfg.design_pool``.
 
 **Every episode that starts in a batch finishes in it** (Transform2Act's sampler rule, :func:`keeps_starting`):
 episodes start while the batch holds fewer than ``batch_size`` transitions (control and design alike); after that,
@@ -47,6 +52,7 @@ it ended: terminated (no bootstrap) or truncated / cut (bootstrapped from the va
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
@@ -71,7 +77,7 @@ from .policies import (
 from .vec_env import SardVectorEnv
 
 __all__ = ["Episode", "RolloutBatch", "RolloutWorker", "Sampler", "initial_design", "keeps_starting", "local_point",
-           "point_input", "points_message", "split", "worker_seeds"]
+           "point_input", "points_message", "pool_size", "split", "worker_seeds"]
 
 
 def initial_design(n: int) -> sd.DesignGraph:
@@ -119,6 +125,32 @@ def keeps_starting(stored: int, batch_size: int) -> bool:
     (True, False)
     """
     return stored < batch_size
+
+
+def pool_size(envs: int, num_envs: int, stored: int, started: int, ended: int, threshold: int, most: int) -> int:
+    """How many designs a new pool of a point makes (module docstring, "Design pools").
+
+    ``envs`` of the ``num_envs`` environments are at the point; the batch holds ``stored`` transitions of
+    ``started`` episodes, ``ended`` of which have ended; its threshold is ``threshold``; ``most`` caps the pool
+    (``cfg.design_pool``). Before any episode has ended it is ``envs``: one design per environment. Afterwards it
+    is the point's share (``envs / num_envs``) of the transitions the batch still needs, over the transitions per
+    episode so far (each running episode counted as half done), rounded up, between 1 and ``most``.
+
+    >>> pool_size(32, 32, 0, 0, 0, 8192, 128), pool_size(32, 32, 2400, 232, 200, 8192, 128)
+    (32, 128)
+    >>> pool_size(4, 32, 2400, 232, 200, 8192, 128), pool_size(32, 32, 8000, 432, 400, 8192, 128)
+    (66, 10)
+    """
+    envs = check_int(envs, "envs", low=0)
+    num_envs = check_int(num_envs, "num_envs", low=max(envs, 1))
+    stored, started = check_int(stored, "stored", low=0), check_int(started, "started", low=0)
+    ended = check_int(ended, "ended", low=0, high=started)
+    threshold, most = check_int(threshold, "threshold", low=1), check_int(most, "most", low=1)
+    if not ended:
+        return max(1, min(envs, most))
+    per_episode = stored / (ended + (started - ended) / 2)
+    need = envs * max(threshold - stored, 0) / (num_envs * per_episode)
+    return max(1, min(math.ceil(need), most))
 
 
 @dataclass
@@ -331,12 +363,14 @@ class _DesignPool:
 @dataclass
 class _EnvPoints:
     """The points of a batch's environments: the distinct local points (:func:`local_point`, in order of first
-    appearance), their policy inputs (:func:`point_input`), each environment's index into them and its input row."""
+    appearance), their policy inputs (:func:`point_input`), each environment's index into them, its input row, and
+    how many environments each point has."""
 
     local: list[sd.Point]
     vec: list[torch.Tensor]
     env: np.ndarray
     env_vec: torch.Tensor
+    counts: np.ndarray
 
     @staticmethod
     def of(point: sd.Point | sd.MultiPoint | Sequence[sd.Point | sd.MultiPoint], num_envs: int,
@@ -354,7 +388,7 @@ class _EnvPoints:
         env = np.array([key[inputs[p][0]] for p in given], dtype=np.int64)
         vec = list(local.values())
         env_vec = vec[0] if len(vec) == 1 else torch.stack([vec[j] for j in env.tolist()])
-        return _EnvPoints(list(local), vec, env, env_vec)
+        return _EnvPoints(list(local), vec, env, env_vec, np.bincount(env, minlength=len(vec)))
 
 
 class Sampler:
@@ -396,10 +430,9 @@ class Sampler:
         self._pools: dict[int, _DesignPool] = {}  # per point of the batch (_EnvPoints.local), its current pool
         self.fixed = cfg.fixed_robot()
 
-    def _design_pool(self, point: sd.Point, point_vec: torch.Tensor) -> _DesignPool:
-        """Design ``num_envs`` robots at once (one batched forward per design step), to be handed out to episodes."""
+    def _design_pool(self, point: sd.Point, point_vec: torch.Tensor, k: int) -> _DesignPool:
+        """Design ``k`` robots at once (one batched forward per design step), to be handed out to episodes."""
         cfg, agent = self.cfg, self.agent
-        k = self.num_envs
         designs = [initial_design(sd.point_endpoints(point)[0].group.n) for _ in range(k)]
         pool = _DesignPool(size=k)
         for t in range(cfg.skeleton_steps + 1):
@@ -408,13 +441,13 @@ class Sampler:
             if stage == EpisodeStage.SKELETON:
                 mask = torch.from_numpy(np.concatenate(
                     [sd.skeleton_action_mask(D, cfg.max_depth, cfg.max_children) for D in designs]))
-                dd = agent.design_distributions(st, designs, point, mask)
+                dd = agent.design_distributions(st, designs, point, mask, check=False)
                 action = dd.skeleton.sample()
                 log_prob = dd.batch.sum_per_design(dd.skeleton.log_prob(action))
                 applied = [apply_symmetric_skeleton(D, a, point, cfg.max_depth, cfg.max_children)
                            for D, a in zip(designs, dd.split(action))]
             else:
-                dd = agent.design_distributions(st, designs, point)
+                dd = agent.design_distributions(st, designs, point, check=False)
                 action = dd.attributes.sample()
                 log_prob = dd.batch.sum_per_design(dd.attributes.log_prob(action))
                 applied = []
@@ -433,9 +466,10 @@ class Sampler:
         return pool
 
     def _assign(self, envs: Sequence[int], points: _EnvPoints, buf: _TransitionBuffer, last: np.ndarray,
-                ) -> list[sd.DesignGraph]:
+                ended: int, threshold: int) -> list[sd.DesignGraph]:
         """Give each of ``envs`` the next design of its point's pool (designing a new pool of that point when it runs
-        out) and store that design's transitions; returns the designs."""
+        out, :func:`pool_size`; ``ended``: the batch's episodes that have ended) and store that design's
+        transitions; returns the designs."""
         out = []
         steps = self.cfg.skeleton_steps + 1
         for b in envs:
@@ -446,7 +480,9 @@ class Sampler:
             else:
                 pool = self._pools.get(j)
                 if pool is None or pool.next == pool.size:
-                    pool = self._pools[j] = self._design_pool(points.local[j], points.vec[j])
+                    k = pool_size(int(points.counts[j]), self.num_envs, buf.count, len(buf.built), ended, threshold,
+                                  self.cfg.design_pool)
+                    pool = self._pools[j] = self._design_pool(points.local[j], points.vec[j], k)
                 i = pool.next
                 pool.next += 1
                 rows = torch.arange(steps) * pool.size + i
@@ -506,7 +542,7 @@ class Sampler:
         point_vec = points.env_vec
         with torch.no_grad():
             self._pools = {}  # designs come from the current policy and point only
-            previous, self._designs = self._designs, self._assign(range(B), points, buf, last)
+            previous, self._designs = self._designs, self._assign(range(B), points, buf, last, 0, threshold)
             if self.venv is not None and previous[0].n != self._designs[0].n:
                 self.close()  # several n: this batch's designs have another n than the environments'
             if self.venv is None:
@@ -548,7 +584,7 @@ class Sampler:
                 if not keeps_starting(buf.count, threshold):
                     running[ended] = False  # the rule: no new episode; the env idles until the batch ends
                     continue
-                new = self._assign(ended.tolist(), points, buf, last)
+                new = self._assign(ended.tolist(), points, buf, last, len(episodes), threshold)
                 swap: list[sd.DesignGraph | None] = [None] * B
                 reset = np.zeros(B, dtype=bool)
                 reset[ended] = True

@@ -29,6 +29,7 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
 import symdesign as sd
+from symdesign.validation import check_real_array
 
 from . import tasks
 from .observations import NODE_DIM, OBS_LIMIT, ObservationBuffers, edge_index
@@ -148,7 +149,7 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
     def step(self, actions: Any, active: np.ndarray | None = None,
              ) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray, dict]:
         """Step the sub-environments (those where ``active`` is true, default all; see the module docstring)."""
-        actions = np.asarray(actions, dtype=np.float64)
+        actions = check_real_array(actions, "actions")  # complex, bool, text: a TypeError, never cast silently
         if actions.shape != self.action_space.shape:
             raise ValueError(f"actions must have shape {self.action_space.shape}, got {actions.shape}")
         active = np.ones(self.num_envs, dtype=bool) if active is None else np.asarray(active, dtype=bool)
@@ -164,17 +165,23 @@ class SardVectorEnv(gymnasium.vector.VectorEnv):
                 env.reset_state()
                 self._autoreset[b] = False
                 continue
-            rewards[b], terminated[b], truncated[b], infos[b] = env.advance(actions[b, : env.action_space.shape[0]])
+            rewards[b], terminated[b], truncated[b], infos[b] = env._advance(actions[b, : env.action_space.shape[0]])
             self._autoreset[b] = terminated[b] or truncated[b]
         return self._observe(active), rewards, terminated, truncated, self._merge(infos)
 
     def _merge(self, infos: list[dict[str, Any]]) -> dict[str, np.ndarray]:
+        """Gymnasium's vector info: per key the values (0 where absent) and ``"_key"``, where it is present."""
+        given = [(b, info) for b, info in enumerate(infos) if info]
+        keys = list(dict.fromkeys(k for _, info in given for k in info))
         out: dict[str, np.ndarray] = {}
-        for key in {k for info in infos for k in info}:
-            present = np.array([key in info for info in infos])
-            values = [info.get(key, 0) for info in infos]
-            out[key] = np.array(values)
-            out[f"_{key}"] = present
+        for key in keys:
+            rows = [(b, info[key]) for b, info in given if key in info]
+            values = np.array([v for _, v in rows])
+            full = np.zeros((len(infos), *values.shape[1:]), dtype=values.dtype)
+            present = np.zeros(len(infos), dtype=bool)
+            index = [b for b, _ in rows]
+            full[index], present[index] = values, True
+            out[key], out[f"_{key}"] = full, present
         return out
 
     def _observe(self, active: np.ndarray | None = None) -> dict[str, np.ndarray]:

@@ -80,6 +80,10 @@ def test_bad_inputs(quad_design):
     venv.reset(seed=0)
     with pytest.raises(ValueError, match="actions must have shape"):
         venv.step(np.zeros((3, 8)))
+    shape = venv.action_space.shape
+    for bad, what in [(np.zeros(shape, dtype=bool), "bool"), (np.zeros(shape, dtype=complex), "complex")]:
+        with pytest.raises(TypeError, match=f"actions must hold real numbers, got {what}"):  # never cast silently
+            venv.step(bad)
     with pytest.raises(ValueError, match="unknown reset options"):
         venv.reset(options={"design": quad_design})
 

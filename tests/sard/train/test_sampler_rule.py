@@ -4,15 +4,17 @@ known episode lengths, complete episodes on the real env, and the real batch siz
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
+import pytest
 import torch
 
 import symdesign as sd
 from sard.config import TrainConfig
 from sard.observations import NODE_DIM, edge_index
-from sard.sampler import Sampler
+from sard.sampler import Sampler, pool_size
 from sard.train import make_agent, train
 
 
@@ -92,3 +94,41 @@ def test_the_metrics_log_the_real_batch_size_and_ppo_uses_all_of_it(tmp_path: Pa
     assert record["minibatches"] == cfg.epochs * -(-record["batch_transitions"] // cfg.minibatch_size)
     assert record["workers_replaced"] == []
     assert json.loads((tmp_path / "metrics.jsonl").read_text())["batch_transitions"] == record["batch_transitions"]
+
+
+def test_pool_size() -> None:
+    assert pool_size(32, 32, 0, 0, 0, 8192, 128) == 32  # nothing ended yet: one design per environment
+    assert pool_size(32, 32, 24, 4, 0, 8192, 2) == 2  # capped by most
+    assert pool_size(0, 32, 0, 0, 0, 8192, 128) == 1  # never empty
+    # 216 episodes' worth (200 ended + 32 half done) of 2,400 transitions: 11.1 each, 5,792 still needed
+    assert pool_size(4, 32, 2400, 232, 200, 8192, 1000) == math.ceil(4 / 32 * 5792 / (2400 / 216))
+    assert pool_size(32, 32, 9000, 432, 400, 8192, 128) == 1  # past the threshold: the least pool
+
+
+def test_pool_size_errors() -> None:
+    with pytest.raises(ValueError, match="num_envs"):
+        pool_size(8, 4, 0, 0, 0, 100, 10)
+    with pytest.raises(ValueError, match="ended"):
+        pool_size(4, 4, 10, 2, 3, 100, 10)
+    with pytest.raises(ValueError, match="most"):
+        pool_size(4, 4, 0, 0, 0, 100, 0)
+    with pytest.raises(ValueError, match="threshold"):
+        pool_size(4, 4, 0, 0, 0, 0, 10)
+
+
+@pytest.mark.parametrize("most", [2, 128])
+def test_design_pools_are_handed_out_in_order_and_sized_to_the_batch(most: int) -> None:
+    cfg = TrainConfig(num_envs=4, design_pool=most, batch_size=240, minibatch_size=80, max_episode_steps=30,
+                      workers=1)
+    sampler = Sampler(cfg, make_agent(cfg))
+    pools, make = [], sampler._design_pool
+    sampler._design_pool = lambda point, vec, k: pools.append(make(point, vec, k)) or pools[-1]
+    torch.manual_seed(0)
+    batch = sampler.collect(sd.Dihedral(4).trivial, seed=0)
+    sampler.close()
+    sizes = [p.size for p in pools]
+    assert sizes[0] == min(cfg.num_envs, most) and max(sizes) <= most
+    made = [D for p in pools for D in p.final]
+    assert [len(p.final) for p in pools] == sizes
+    assert batch.built == made[: len(batch.built)]  # every design used, in the order it was made
+    assert len(made) - len(batch.built) < sizes[-1]  # only the last pool has designs left over
