@@ -41,13 +41,13 @@ from typing import Any
 
 import numpy as np
 
-from .page import Block, Code, Paragraph, Table
+from .page import Block, Code, Inline, Paragraph, Table
 from .report_runs import Run
 from .report_tables import curve_areas, point_skeleton, search_summary, skeleton_budget
 from .stats import Comparison, format_p, hedges_g, holm, one_sided_p, paired_t, welch
 
-__all__ = ["MEASURES", "PlannedResult", "PlannedTest", "arm_budget_table", "last_mean", "measure_values",
-           "plan_blocks", "plan_table", "planned_results"]
+__all__ = ["MEASURES", "PlannedResult", "PlannedTest", "arm_budget_table", "identical_runs", "last_mean",
+           "measure_values", "plan_blocks", "plan_table", "planned_results"]
 
 #: The measures a planned test may use, and how the tables name them.
 MEASURES = {"area": "curve area", "last5": "mean of the last 5 iterations"}
@@ -212,9 +212,42 @@ def arm_budget_table(runs: Sequence[Run]) -> Table:
                  tuple(rows))
 
 
+def identical_runs(runs: Sequence[Run]) -> list[tuple[Run, Run]]:
+    """Pairs ``(a, b)`` of runs of one task and seed, of two methods, that trained the same points with the same
+    batch returns at every iteration: two arms whose rules did not differ on that seed (e.g. a search and its
+    ``direction="up"`` ablation, where the search never left the bottom of the lattice, from which every
+    neighbour is up). ``a`` is the run of the method that sorts first.
+
+    >>> from pathlib import Path
+    >>> from sard.config import TrainConfig
+    >>> def run(method, returns):
+    ...     metrics = tuple({"point": "H_4", "mean_return": r} for r in returns)
+    ...     return Run(Path(method), method, "LocomotionFlat", 0, TrainConfig(), metrics, None)
+    >>> [(a.method, b.method) for a, b in identical_runs([run("sard", [1.0, 2.0]), run("sard-up", [1.0, 2.0]),
+    ...                                                   run("t2a", [1.0, 2.5])])]
+    [('sard', 'sard-up')]
+    """
+    def trace(r: Run) -> tuple:
+        return tuple((m.get("point"), m["mean_return"]) for m in r.metrics)
+
+    ordered = sorted(runs, key=lambda r: (r.task, r.seed, r.method))
+    return [(a, b) for i, a in enumerate(ordered) for b in ordered[i + 1:]
+            if (a.task, a.seed) == (b.task, b.seed) and a.method != b.method and trace(a) == trace(b)]
+
+
 def plan_blocks(runs: Sequence[Run], tests: Sequence[PlannedTest], alpha: float = 0.05) -> list[Block]:
-    """The planned tests' table and a searching arms' table (:func:`plan_table`, :func:`arm_budget_table`)."""
-    return [plan_table(planned_results(runs, tests), alpha),
-            Paragraph((f"Primary: one family, Holm-adjusted, verdict at alpha = {alpha}. Exploratory: estimates "
-                       "and unadjusted p-values only.",)),
-            arm_budget_table(runs)]
+    """The planned tests' table, a searching arms' table (:func:`plan_table`, :func:`arm_budget_table`) and, where
+    two arms gave the same run on a seed, which (:func:`identical_runs`)."""
+    blocks: list[Block] = [
+        plan_table(planned_results(runs, tests), alpha),
+        Paragraph((f"Primary: one family, Holm-adjusted, verdict at alpha = {alpha}. Exploratory: estimates and "
+                   "unadjusted p-values only.",)),
+        arm_budget_table(runs)]
+    same = identical_runs(runs)
+    if same:
+        parts: list[Inline] = ["Identical runs (the same points and batch returns at every iteration, so the two "
+                               "arms' rules did not differ on that seed): "]
+        for k, (a, b) in enumerate(same):
+            parts += ["; " if k else "", f"{a.task} seed {a.seed}: ", Code(a.method), " and ", Code(b.method)]
+        blocks.append(Paragraph((*parts, ".")))
+    return blocks

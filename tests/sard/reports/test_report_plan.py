@@ -3,6 +3,7 @@ stage 3's script (benchmarks/paper/stage3.py) against its committed plan."""
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import math
 import sys
@@ -13,7 +14,15 @@ import pytest
 from sard.experiments import load_grid
 from sard.page import to_markdown
 from sard.report import load_runs
-from sard.report_plan import PlannedTest, arm_budget_table, last_mean, measure_values, plan_blocks, planned_results
+from sard.report_plan import (
+    PlannedTest,
+    arm_budget_table,
+    identical_runs,
+    last_mean,
+    measure_values,
+    plan_blocks,
+    planned_results,
+)
 from sard.report_plots import plot_plan
 from sard.report_tables import curve_areas, point_skeleton, skeleton_budget
 from sard.stats import holm, one_sided_p, paired_t, welch
@@ -78,6 +87,19 @@ def test_arm_budget_table_averages_the_runs_skeleton_budgets(runs):
     assert sum(int(part.rsplit("× ", 1)[1]) for part in row[3].split(", ")) == len(finals)
 
 
+def test_identical_runs(runs):
+    sard = [r for r in runs if r.method == "sard" and r.task == LOCO]
+    twin = dataclasses.replace(sard[0], method="sard-up", path=Path("twin"))  # the same run under another arm
+    assert [(a.method, b.method, a.seed) for a, b in identical_runs([*runs, twin])] == [("sard", "sard-up",
+                                                                                          sard[0].seed)]
+    assert identical_runs(runs) == []  # the committed arms differ on every seed
+    moved = dataclasses.replace(twin, metrics=(*twin.metrics[:-1], {**twin.metrics[-1], "mean_return": 0.0}))
+    assert identical_runs([*runs, moved]) == []
+    text = to_markdown(plan_blocks([*runs, twin], []))
+    assert "Identical runs (the same points and batch returns at every iteration" in text
+    assert f"{LOCO} seed {sard[0].seed}: `sard` and `sard-up`" in text
+
+
 def test_plan_blocks_and_plot_plan_write_the_tables_and_the_figure(runs, tmp_path):
     text = to_markdown(plan_blocks(runs, [PlannedTest(LOCO, "fixed:H_{2,0}", "transform2act", primary=True)]))
     assert "`fixed:H_{2,0} > transform2act`" in text and "Mean share of steps by skeleton order" in text
@@ -125,3 +147,4 @@ def test_the_two_order_files_run_the_plans_runs_once_each_unchanged(task):
                                            plan[spec.task, spec.method, spec.seed].config), spec
     mixed = {"sard", "sard-up"}  # the arms that train mixed batches
     assert {s.method for s in files[1]} <= mixed and not {s.method for s in files[0]} & mixed
+
