@@ -148,3 +148,30 @@ def test_the_two_order_files_run_the_plans_runs_once_each_unchanged(task):
     mixed = {"sard", "sard-up"}  # the arms that train mixed batches
     assert {s.method for s in files[1]} <= mixed and not {s.method for s in files[0]} & mixed
 
+
+def test_the_pilot_report_is_that_of_the_committed_runs():
+    """Issue 27's pilot (benchmarks/paper/pilot27.py): its committed report is what the committed runs give, and D's
+    five runs are at the budget."""
+    spec = importlib.util.spec_from_file_location("pilot27", PAPER / "pilot27.py")
+    pilot = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pilot)
+    body = pilot.report()
+    assert body in (PAPER / "pilot27" / "report.md").read_text()
+    assert body.count("| D: sard (duel), pilot |") == 5
+    finals = []
+    for s in pilot.SEEDS:
+        (run,) = load_runs([pilot.PILOT / f"seed{s}"])
+        assert run.method == "sard" and run.config.search == "duel" and run.config.search_direction == "any"
+        assert run.metrics[-1]["total_steps"] >= pilot.BUDGET
+        finals.append(run.metrics[-1]["point"])
+    # docs/search.md, "The pilot on the real pipeline": what it says, from these runs
+    doc = " ".join((ROOT / "docs" / "search.md").read_text().split())  # its sentences, line breaks as spaces
+    assert finals.count("H_4") == 4 and "in 4 of the 5 seeds" in doc
+    for row, said in [("| C: sard (trend), stage 2c | 5 vs 5 | +7.71 (+0.47 to +14.94) | 0.020 |",
+                       "+7.7 (95% CI +0.5 to +14.9), one-sided Welch p = 0.020"),
+                      ("| A: transform2act, stage 2c | 5 vs 3 | +2.64 (-4.94 to +10.22) | 0.211 |",
+                       "+2.6 (-4.9 to +10.2), p = 0.21"),
+                      ("| B: fixed H_{2,0}, stage 2c | 5 vs 5 | -16.90 (-28.69 to -5.11) |", "-16.9 (-28.7 to -5.1)")]:
+        assert row in body and said in doc, row
+    assert "(X - A) / (B - A): D 0.13, C -0.26." in body and "keeps 0.13 of the fixed point's gain" in doc
+    assert "the `\"trend\"` runs keep -0.26" in doc
