@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from sard.report import load_runs
-from sard.report_runs import Run
+from sard.report_plan import last_mean
 from sard.report_tables import curve_areas, point_skeleton, skeleton_budget
 from sard.stats import format_p, hedges_g, one_sided_p, welch
 from symdesign.io import write_text_atomic
@@ -71,11 +71,6 @@ def collect() -> None:
                 shutil.copyfile(src / name, dest / name)
 
 
-def last5(run: Run) -> float:
-    """The mean return of the run's last 5 iterations."""
-    return float(np.mean([m["mean_return"] for m in run.metrics[-5:]]))
-
-
 def report() -> str:
     """The pilot's tables (module docstring), as markdown."""
     runs = []
@@ -91,14 +86,14 @@ def report() -> str:
         skeleton = point_skeleton(r.config.space().point(name)).name
         shares = ", ".join(f"{order}: {share:.0%}" for order, share in skeleton_budget(r).items())
         lines.append(f"| {r.method} | {r.seed} | `{name}` | `{skeleton}` | {shares} | {areas[r.path]:.2f} | "
-                     f"{last5(r):.2f} |")
+                     f"{last_mean(r):.2f} |")
     pilot = [r for r in runs if r.method == next(iter(GROUPS))]
     lines += ["", "| D minus | seeds | curve area: difference (95% CI) | one-sided p | Hedges' g | last 5: difference "
               "(95% CI) | one-sided p |", "| --- | --- | --- | --- | --- | --- | --- |"]
     for label in list(GROUPS)[1:]:
         other = [r for r in runs if r.method == label]
         a = welch([areas[r.path] for r in pilot], [areas[r.path] for r in other])
-        b = welch([last5(r) for r in pilot], [last5(r) for r in other])
+        b = welch([last_mean(r) for r in pilot], [last_mean(r) for r in other])
         g = hedges_g([areas[r.path] for r in pilot], [areas[r.path] for r in other])
         lines.append(f"| {label} | {len(pilot)} vs {len(other)} | {a.diff:+.2f} ({a.low:+.2f} to {a.high:+.2f}) | "
                      f"{format_p(one_sided_p(a))} | {g:+.2f} | {b.diff:+.2f} ({b.low:+.2f} to {b.high:+.2f}) | "

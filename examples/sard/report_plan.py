@@ -227,12 +227,12 @@ def identical_runs(runs: Sequence[Run]) -> list[tuple[Run, Run]]:
     ...                                                   run("t2a", [1.0, 2.5])])]
     [('sard', 'sard-up')]
     """
-    def trace(r: Run) -> tuple:
-        return tuple((m.get("point"), m["mean_return"]) for m in r.metrics)
-
-    ordered = sorted(runs, key=lambda r: (r.task, r.seed, r.method))
-    return [(a, b) for i, a in enumerate(ordered) for b in ordered[i + 1:]
-            if (a.task, a.seed) == (b.task, b.seed) and a.method != b.method and trace(a) == trace(b)]
+    groups: dict[tuple, list[Run]] = {}  # runs by task, seed and trace (the points and returns they trained)
+    for r in sorted(runs, key=lambda r: (r.task, r.seed, r.method)):
+        trace = tuple((m.get("point"), m["mean_return"]) for m in r.metrics)
+        groups.setdefault((r.task, r.seed, trace), []).append(r)
+    return [(a, b) for group in groups.values() for i, a in enumerate(group) for b in group[i + 1:]
+            if a.method != b.method]
 
 
 def plan_blocks(runs: Sequence[Run], tests: Sequence[PlannedTest], alpha: float = 0.05) -> list[Block]:
