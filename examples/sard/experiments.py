@@ -267,6 +267,9 @@ def load_grid(path: str | os.PathLike) -> Grid:
 def run_state(out: str | os.PathLike, timesteps: int, method: str = "") -> str:
     """``"done"`` (``metrics.jsonl`` reaches ``timesteps``), ``"partial"`` (a checkpoint short of it) or ``"new"``.
 
+    A finished run stays done without its checkpoint (the committed copies of a run's small files, or a run whose
+    checkpoints were removed to save disk); with no checkpoint to resume from, a larger budget trains it anew.
+
     For a method of :data:`NGE_METHODS` the NGE checkpoint ``checkpoint.json`` decides: its last generation's
     counted env steps against ``timesteps``.
 
@@ -279,10 +282,10 @@ def run_state(out: str | os.PathLike, timesteps: int, method: str = "") -> str:
             return "new"
         history = json.loads((out / "checkpoint.json").read_text())["history"]
         return "done" if history and history[-1]["env_steps"] >= timesteps else "partial"
-    if not ((out / "checkpoint.pt").exists() or (out / "checkpoint.prev").exists()):
-        return "new"
-    records = read_metrics(out / "metrics.jsonl")  # a torn last line (a run killed mid-write) is dropped
-    return "done" if records and records[-1]["total_steps"] >= timesteps else "partial"
+    records = read_metrics(out / "metrics.jsonl")
+    if records and records[-1]["total_steps"] >= timesteps:  # a torn last line (a run killed mid-write) is dropped
+        return "done"
+    return "partial" if (out / "checkpoint.pt").exists() or (out / "checkpoint.prev").exists() else "new"
 
 
 def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
@@ -312,7 +315,9 @@ def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
     with RunDir.open(spec.out) as run:
         state = run_state(spec.out, spec.config.timesteps)
         if state != "new":
-            saved = TrainConfig.from_dict(latest_checkpoint(spec.out)[0]["config"])
+            has_checkpoint = (spec.out / "checkpoint.pt").exists() or (spec.out / "checkpoint.prev").exists()
+            saved = (TrainConfig.from_dict(latest_checkpoint(spec.out)[0]["config"]) if has_checkpoint
+                     else load_toml(spec.out / "config.toml"))
             diff = config_differences(saved, spec.config)
             if diff:
                 raise ValueError(f"run directory {os.fspath(spec.out)!r} holds a run with another configuration "

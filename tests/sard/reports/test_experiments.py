@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import pytest
@@ -256,3 +257,20 @@ def test_sard_nge_with_several_n_is_refused_naming_n(tmp_path):
     with pytest.raises(ValueError, match=r"sard-nge evolves designs of one n; got n = \(3, 4\)"):
         run_grid(load_grid(path), progress=False)
     assert not (tmp_path / "runs").exists()
+
+
+def test_a_finished_run_without_its_checkpoint_stays_done(grid_run, tmp_path):
+    # the committed copies of runs hold their small files only (benchmarks/paper/stage3_queue.py)
+    grid, _, _ = grid_run
+    copies = Grid(grid.methods, grid.tasks, grid.seeds, tmp_path / "copies", grid.config, workers=1)
+    shutil.copytree(grid.out, copies.out, ignore=shutil.ignore_patterns("checkpoint.*", "report"))
+    spec = copies.runs()[0]
+    before = (spec.out / "metrics.jsonl").read_text()
+    assert not list(copies.out.rglob("checkpoint.*"))
+    assert run_state(spec.out, spec.config.timesteps) == "done"
+    assert run_state(spec.out, 10 * spec.config.timesteps) == "new"  # nothing to resume from
+    assert [r["action"] for r in run_grid(copies, progress=False)] == ["skipped", "skipped"]
+    assert (spec.out / "metrics.jsonl").read_text() == before
+    other = Grid(grid.methods, grid.tasks, grid.seeds, copies.out, {**grid.config, "epochs": 3}, workers=1)
+    with pytest.raises(ValueError, match="another configuration.*epochs"):
+        run_grid(other, progress=False)
