@@ -337,13 +337,17 @@ class SkeletonModels:
     (default :data:`sard.robot_cache.default_cache`); a template is kept here even when the cache drops it.
     ``compiles`` counts the templates made, ``writes`` the designs written into a model.
 
+    The default ``max_free`` holds a pair of every skeleton a batch meets: early in training a CPU-default batch
+    meets about 80 skeletons over its ~360 episodes, and at 64 free pairs about 40% of the episodes found none of
+    their skeleton and copied the template (a new ``MjModel`` and ``MjData``); ``max_bytes`` bounds the memory.
+
     Examples
     --------
     >>> SkeletonModels(max_free=8).max_free
     8
     """
 
-    def __init__(self, cache: ModelCache | None = None, max_free: int = 64, max_bytes: int = 256 * 2**20,
+    def __init__(self, cache: ModelCache | None = None, max_free: int = 1024, max_bytes: int = 256 * 2**20,
                  max_templates: int = 4096) -> None:
         for name, value in (("max_free", max_free), ("max_bytes", max_bytes), ("max_templates", max_templates)):
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:

@@ -190,3 +190,34 @@ def test_free_pairs_of_one_skeleton_newest_taken_oldest_dropped() -> None:
     taken = [ModelSlot(models).load(with_attributes(D, rng))[0].model for _ in range(3)]
     assert taken[0] is pairs[2] and taken[1] is pairs[1] and models.free == 0
     assert all(taken[2] is not m for m in pairs)  # none left: a new copy of the template
+
+
+@pytest.mark.parametrize("cap", [0, 4096])
+def test_a_batch_is_the_same_whatever_the_free_pairs_reused(monkeypatch: pytest.MonkeyPatch, cap: int) -> None:
+    # a reused (model, data) pair is rewritten whole: the sampler's batch does not depend on how many are kept
+    import torch
+
+    from sard import fastmodel
+    from sard.config import TrainConfig
+    from sard.sampler import Sampler
+    from sard.train import make_agent
+
+    cfg = TrainConfig(num_envs=4, batch_size=400, minibatch_size=100, max_episode_steps=30, gnn=(16,), jsmlp=(16,),
+                      workers=1)
+    batches, takes = [], []
+    for max_free in (fastmodel.SkeletonModels().max_free, cap):
+        models = fastmodel.SkeletonModels(max_free=max_free)
+        monkeypatch.setattr(fastmodel, "default_models", models)
+        torch.manual_seed(0)
+        sampler = Sampler(cfg, make_agent(cfg))
+        try:
+            batches.append([sampler.collect(sd.Dihedral(cfg.n).trivial, seed=s) for s in range(2)])
+        finally:
+            sampler.close()
+        takes.append(models.free)
+    for a, b in zip(*batches):
+        assert torch.equal(a.actions, b.actions) and torch.equal(a.log_prob, b.log_prob)
+        assert torch.equal(a.states.nodes, b.states.nodes)
+        np.testing.assert_array_equal(a.rewards, b.rewards)
+        assert [e.design.skeleton_key for e in a.episodes] == [e.design.skeleton_key for e in b.episodes]
+    assert takes[1] == 0 if cap == 0 else takes[1] >= takes[0]
