@@ -20,7 +20,9 @@ worktree's root, so that its ``sard`` trains them::
 Two such queues (one per worktree) train two runs at a time; two queues on the same order never train the same
 run (a run's directory is locked while it trains, and a locked or finished run is passed over), and with
 ``--reverse`` a second queue takes the order from its end. ``--collect DIR`` trains nothing: it copies every run of
-the orders at the budget into ``DIR`` (what a session does before it stops).
+the orders at the budget into ``DIR`` (what a session does before it stops). A run still training when its session
+ends is lost (its checkpoint is not committed), so ``--deadline T --run-minutes M`` starts no run later than ``M``
+minutes before the Unix time ``T``. ``benchmarks/paper/stage3_lanes.sh`` runs the two queues of stage 3.
 
 It uses only what both pinned commits of stage 3 (``2da7c6a``, ``2819db9``) and today's code have in common:
 ``load_grid``, ``Grid.runs``, ``run_state``, ``run_one``, ``read_metrics`` and ``RunLockedError``.
@@ -107,6 +109,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--reverse", action="store_true", help="take the queue from its end")
     p.add_argument("--collect", type=Path, help="train nothing; copy the finished runs' small files here")
     p.add_argument("--list", action="store_true", help="train nothing; print the queue")
+    p.add_argument("--deadline", type=float,
+                   help="a Unix time: start no run that would not finish by then (with --run-minutes)")
+    p.add_argument("--run-minutes", type=float, default=40.0,
+                   help="what a run is expected to take, for --deadline (default 40)")
     args = p.parse_args(argv)
     import sard
     from sard.experiments import run_one, run_state
@@ -127,6 +133,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     for spec, _grid in todo:
         if run_state(spec.out, spec.config.timesteps, spec.method) == "done":
             continue
+        if args.deadline is not None and time.time() + 60 * args.run_minutes > args.deadline:
+            print(f"[deadline] {spec.method} on {spec.task}, seed {spec.seed} would not finish by "
+                  f"{time.strftime('%H:%M', time.localtime(args.deadline))}; stopping", flush=True)
+            break
         t0 = time.perf_counter()
         try:
             result = run_one(spec)

@@ -55,3 +55,16 @@ def test_the_queue_errors(tmp_path):
     other = write_grid(tmp_path / "other", ["sard"], {"timesteps": 300, "workers": 1, "epochs": 3})
     with pytest.raises(ValueError, match="committed run folder .* another configuration.*epochs"):
         q.main([str(other), "--list", "--committed", str(committed)])
+
+
+def test_the_queue_starts_no_run_that_would_not_finish_by_the_deadline(tmp_path, capsys):
+    import time
+
+    q = _load()
+    order = write_grid(tmp_path, ["sard"], {"timesteps": 300, "workers": 1})
+    assert q.main([str(order), "--deadline", str(time.time() + 600), "--run-minutes", "20"]) == 0
+    out = capsys.readouterr().out
+    assert "[deadline] sard on LocomotionFlat, seed 0 would not finish" in out and "[trained]" not in out
+    assert not (tmp_path / "runs").exists()
+    assert q.main([str(order), "--deadline", str(time.time() + 600), "--run-minutes", "1"]) == 0
+    assert "[trained] sard on LocomotionFlat, seed 0" in capsys.readouterr().out
