@@ -442,10 +442,40 @@ class Agent(nn.Module):
         per_graph = torch.cat([g, nn.functional.one_hot(states.stage, 3).to(g.dtype), states.point], dim=1)
         return torch.cat([states.nodes, per_graph.unsqueeze(1).expand(B, P, -1)], dim=2)
 
+    #: (edges, mask, adjacency, rows) of the last :meth:`graph` call; a class default, so that an agent pickled
+    #: before it existed (a worker's, a Ray actor's) unpickles with none
+    _graph_cache: tuple[torch.Tensor, ...] | None = None
+
+    def __getstate__(self) -> dict:
+        """Pickled and deep-copied without the cached graph (its sparse tensor does neither)."""
+        state = self.__dict__.copy()
+        state.pop("_graph_cache", None)
+        return state
+
+    def graph(self, states: PolicyInput) -> tuple[torch.Tensor, torch.Tensor]:
+        """The adjacency and the real rows of ``states`` (:func:`adjacency`, :func:`real_rows`), reused while a call
+        gives the same edges and mask as the last one: a sampler's ticks between two design swaps, the towers of
+        one minibatch. Both are functions of those two tensors only, so a reused graph is the one a new call would
+        build (about 0.3 ms a tick; comparing the tensors costs under 10 µs).
+
+        >>> import symdesign as sd
+        >>> agent = Agent(NODE_INPUT_DIM, 1, 1, max_nodes=2)
+        >>> s = design_states([sd.DesignGraph(2, 3, 3)], EpisodeStage.SKELETON, torch.zeros(1), 2, 1)
+        >>> adj, rows = agent.graph(s); agent.graph(s)[0] is adj, rows.tolist()
+        (True, [0, 1, 2])
+        """
+        cached = self._graph_cache
+        if (cached is not None and cached[0].shape == states.edges.shape and cached[1].shape == states.mask.shape
+                and torch.equal(cached[0], states.edges) and torch.equal(cached[1], states.mask)):
+            return cached[2], cached[3]
+        adj, rows = adjacency(states), real_rows(states)
+        self._graph_cache = (states.edges.clone(), states.mask.clone(), adj, rows)  # clones: the caller may edit
+        return adj, rows
+
     def features(self, tower: Tower, states: PolicyInput) -> torch.Tensor:
         """``tower``'s output ``(B, P, out)`` for ``states``: computed on the real rows only (:meth:`Tower.forward`),
         so that a padding row's output means nothing; every head reads real rows only."""
-        return tower(self.inputs(states), adjacency(states), real_rows(states))
+        return tower(self.inputs(states), *self.graph(states))
 
     def value(self, states: PolicyInput) -> torch.Tensor:
         """``(B,)``: the mean over each graph's real rows of the per-node value."""

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import copy
+import pickle
+
 import numpy as np
 import pytest
 import torch
@@ -230,3 +233,36 @@ def test_graph_conv_edge_index_and_adjacency_agree():
     adj = torch.sparse_coo_tensor(edges, torch.ones(4), (3, 3), check_invariants=True).to_sparse_csr()
     torch.testing.assert_close(conv(h, edges), conv(h, adj))
     torch.testing.assert_close(conv(h, edges)[1], conv.lin_rel(h[0]) + conv.lin_root(h[1]))
+
+
+def test_the_graph_of_a_batch_is_reused_only_while_it_is_the_same():
+    from sard.policies import adjacency, real_rows
+
+    agent = make_agent(max_nodes=6)
+    designs = [initial_design(4) for _ in range(3)]
+    designs[1].add_child((0,))
+
+    def states_of(ds: list[sd.DesignGraph]):
+        return design_states(ds, EpisodeStage.SKELETON, torch.zeros(1), max_nodes=6, global_dim=16)
+
+    states = states_of(designs)
+    first = agent.graph(states)
+    again = agent.graph(states_of(designs))  # equal tensors, other objects
+    assert again[0] is first[0] and again[1] is first[1]  # nothing rebuilt
+    other = states_of([designs[1], designs[0], designs[2]])  # the same shapes, other graphs
+    adj, rows = agent.graph(other)
+    assert torch.equal(adj.to_dense(), adjacency(other).to_dense()) and torch.equal(rows, real_rows(other))
+    assert not torch.equal(rows, first[1])
+    other.edges[:] = -1  # a caller's in-place edit of the tensors it passed is seen: never a stale graph
+    other.mask[:, 1:] = False
+    adj, rows = agent.graph(other)
+    assert torch.equal(rows, real_rows(other)) and adj.to_dense().shape == (3, 3)
+    assert torch.equal(adj.to_dense(), torch.zeros(3, 3))
+    fresh = make_agent(max_nodes=6)
+    assert "_graph_cache" not in vars(fresh)  # a class default: agents pickled before it unpickle without one
+    assert torch.equal(pickle.loads(pickle.dumps(fresh)).graph(states)[1], first[1])
+    # an agent that holds a graph (a sparse CSR tensor, which neither pickles nor deep-copies) still travels to
+    # worker processes and copies, without it
+    for twin in (pickle.loads(pickle.dumps(agent)), copy.deepcopy(agent)):
+        assert "_graph_cache" not in vars(twin) and torch.equal(twin.graph(states)[1], first[1])
+    assert "_graph_cache" in vars(agent)
