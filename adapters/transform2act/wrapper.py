@@ -215,6 +215,10 @@ class DesignDistributions:
         """Split a packed per-node tensor (nodes on axis 0) into one tensor per design (of ``stage``'s designs
         when the stages have their own, ``"skeleton"`` or ``"attributes"``).
 
+        Each part is a tensor of its own (a copy, still differentiable with respect to ``per_node``), not a view:
+        a view pickles its whole storage, so a part kept in a rollout buffer and sent to another process would carry
+        every design's rows (about 8 KB per design action of a 128-design pool, 18 MB of a default batch).
+
         Examples
         --------
         >>> import torch, symdesign as sd
@@ -224,7 +228,11 @@ class DesignDistributions:
         """
         batch = self.batch if stage is None else getattr(self, stage).batch
         sizes = np.diff(batch.offsets).tolist()
-        return list(torch.split(per_node, sizes, dim=0))
+        if not isinstance(per_node, torch.Tensor) or per_node.dim() == 0 or per_node.shape[0] != batch.offsets[-1]:
+            shape = tuple(per_node.shape) if isinstance(per_node, torch.Tensor) else type(per_node).__name__
+            raise ValueError(f"per_node must be a tensor with one row per node of the batch ({batch.offsets[-1]}), "
+                             f"got {shape}")
+        return [part.clone() for part in torch.split(per_node, sizes, dim=0)]
 
 
 def _default_extract(out: Any) -> tuple[Categorical | None, Normal | None]:

@@ -153,6 +153,37 @@ def pool_size(envs: int, num_envs: int, stored: int, started: int, ended: int, t
     return max(1, min(math.ceil(need), most))
 
 
+def pack_tensors(tensors: dict[int, torch.Tensor]) -> tuple[np.ndarray, np.ndarray, list[torch.Tensor]]:
+    """``tensors`` as a few arrays, to pickle fast (pickling one small tensor costs about 0.1 ms, a rollout batch
+    holds thousands): the keys in order, each key's kind (its tensor's dtype and trailing shape, numbered in order of
+    first appearance) and first-axis length, and per kind its tensors concatenated. :func:`unpack_tensors` inverts it.
+
+    >>> packed = pack_tensors({4: torch.tensor([1, 2]), 7: torch.zeros(1, 6), 9: torch.tensor([3])})
+    >>> [a.tolist() for a in packed[:2]], [tuple(t.shape) for t in packed[2]]
+    ([[4, 7, 9], [[0, 2], [1, 1], [0, 1]]], [(3,), (1, 6)])
+    >>> {k: v.tolist() for k, v in unpack_tensors(packed).items()}
+    {4: [1, 2], 7: [[0.0, 0.0, 0.0, 0.0, 0.0, 0.0]], 9: [3]}
+    """
+    number: dict[tuple, int] = {}
+    members: list[list[torch.Tensor]] = []
+    index = np.empty((len(tensors), 2), dtype=np.int64)
+    for i, t in enumerate(tensors.values()):
+        j = number.setdefault((t.dtype, tuple(t.shape[1:])), len(number))
+        if j == len(members):
+            members.append([])
+        members[j].append(t)
+        index[i] = j, len(t)
+    return np.fromiter(tensors, dtype=np.int64, count=len(tensors)), index, [torch.cat(ts) for ts in members]
+
+
+def unpack_tensors(packed: tuple[np.ndarray, np.ndarray, list[torch.Tensor]]) -> dict[int, torch.Tensor]:
+    """The dict of tensors that :func:`pack_tensors` packed, in its order; each a view of its kind's tensor, so a
+    batch unpacked holds one storage per kind."""
+    keys, index, cats = packed
+    parts = [iter(torch.split(cat, index[index[:, 0] == j, 1].tolist())) for j, cat in enumerate(cats)]
+    return {k: next(parts[j]) for k, j in zip(keys.tolist(), index[:, 0].tolist())}
+
+
 @dataclass
 class Episode:
     """A finished episode: its return (the sum of control rewards), control steps, design and how it ended."""
@@ -220,13 +251,16 @@ class RolloutBatch:
         return len(self.rewards)
 
     def __getstate__(self) -> dict:
-        """Pickled (to and from rollout workers) with the points as :func:`symdesign.point_to_dict`."""
+        """Pickled (to and from rollout workers) with the points as :func:`symdesign.point_to_dict` and the design
+        actions packed (:func:`pack_tensors`): pickling one small tensor costs about 0.1 ms, a batch holds thousands."""
         return {**self.__dict__, "point": sd.point_to_dict(self.point),
-                "mix": [(sd.point_to_dict(p), n, e) for p, n, e in self.mix]}
+                "mix": [(sd.point_to_dict(p), n, e) for p, n, e in self.mix],
+                "design_actions": pack_tensors(self.design_actions)}
 
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update({**state, "point": sd.point_from_dict(state["point"]),
-                              "mix": tuple((sd.point_from_dict(p), n, e) for p, n, e in state["mix"])})
+                              "mix": tuple((sd.point_from_dict(p), n, e) for p, n, e in state["mix"]),
+                              "design_actions": unpack_tensors(state["design_actions"])})
 
     def transition_points(self) -> list[sd.Point]:
         """The point of each transition (the parts' points repeated; :attr:`point` throughout if not mixed)."""

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pickle
 import sys
 from pathlib import Path
 
@@ -16,6 +17,7 @@ import symdesign as sd
 from symdesign import testing
 from symdesign.adapters.transform2act import (
     AttributeLayout,
+    DesignDistributions,
     SymmetricAttributes,
     SymmetricDesignPolicy,
     apply_symmetric_skeleton,
@@ -153,3 +155,25 @@ def test_check_symmetric_errors():
     with pytest.raises(AsymmetricDesignError, match=r"designs\[0\] is not symmetric at H_2: element rho\^2 maps "
                                                     r"node \(0,\) to \(2,\), but attributes \(scalars \[0.0"):
         check_symmetric([F], G.subgroup("H_2"))
+
+
+def test_split():
+    designs = [sd.DesignGraph(2) for _ in range(3)]
+    designs[1].add_child((0,))
+    batch = sd.DesignBatch(designs, sd.Dihedral(2).trivial)
+    dists = DesignDistributions(None, None, batch)
+    per_node = torch.arange(14.0).reshape(7, 2).requires_grad_()
+    parts = dists.split(per_node)
+    assert [p.tolist() for p in parts] == [per_node[a:b].tolist() for a, b in [(0, 2), (2, 5), (5, 7)]]
+    # each part holds its own rows only: a part kept in a rollout buffer and pickled to another process carries
+    # its rows, not the whole batch's tensor (a view pickles its whole storage)
+    assert all(p.untyped_storage().nbytes() == p.numel() * p.element_size() for p in parts)
+    assert len(pickle.dumps(parts[0].detach())) < len(pickle.dumps(per_node.detach()))
+    parts[1].sum().backward()  # still differentiable with respect to per_node
+    assert per_node.grad[:, 0].tolist() == [0, 0, 1, 1, 1, 0, 0]
+
+
+def test_split_errors():
+    batch = sd.DesignBatch([sd.DesignGraph(2), sd.DesignGraph(2)], sd.Dihedral(2).trivial)
+    with pytest.raises(ValueError, match="per_node"):
+        DesignDistributions(None, None, batch).split(torch.zeros(5))

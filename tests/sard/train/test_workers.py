@@ -19,7 +19,15 @@ import torch
 import symdesign as sd
 from sard.config import TrainConfig
 from sard.experiments import Grid, run_grid
-from sard.sampler import RolloutBatch, RolloutWorker, points_message, split, worker_seeds
+from sard.sampler import (
+    RolloutBatch,
+    RolloutWorker,
+    pack_tensors,
+    points_message,
+    split,
+    unpack_tensors,
+    worker_seeds,
+)
 from sard.train import _TIMING_KEYS, load_checkpoint, make_agent, train
 from sard.workers import _IDLE, ProcessSampler
 
@@ -53,6 +61,17 @@ def test_shares_and_seeds() -> None:
         TrainConfig(backend="spark")
 
 
+def test_pack_tensors() -> None:
+    tensors = {9: torch.tensor([1, 2, 3]), 2: torch.randn(2, 6), 5: torch.tensor([4]), 0: torch.randn(1, 6),
+               7: torch.zeros(0, dtype=torch.int64), 3: torch.randn(3, 6, dtype=torch.float64)}
+    keys, index, cats = pack_tensors(tensors)
+    assert keys.tolist() == [9, 2, 5, 0, 7, 3] and len(cats) == 3  # int64 (n,), float32 (n, 6), float64 (n, 6)
+    back = unpack_tensors((keys, index, cats))
+    assert list(back) == list(tensors)
+    assert all(back[k].dtype == t.dtype and torch.equal(back[k], t) for k, t in tensors.items())
+    assert unpack_tensors(pack_tensors({})) == {}
+
+
 def process_batch(cfg: TrainConfig, agent: object, point: sd.Point | list[sd.Point], seed: int) -> RolloutBatch:
     """The batch of two local worker processes (``point`` one point or one per environment)."""
     sampler = ProcessSampler(cfg, agent, workers=2)
@@ -74,6 +93,12 @@ def test_worker_processes_give_the_batch_of_in_process_workers() -> None:
     assert_same_batch(remote, RolloutBatch.cat(batches))
     assert remote.point == point and len(remote) >= cfg.batch_size
     assert all(len(p) >= 120 for p in batches) and len(remote.built) == len(remote.episodes)
+    # a design action is stored with its own rows only, not its design pool's whole tensor (a view would pickle it)
+    assert all(a.untyped_storage().nbytes() == a.numel() * a.element_size()
+               for b in batches for a in b.design_actions.values())
+    # and travels packed: per worker's share, one tensor per kind (skeleton, attribute actions), not one per design
+    # transition
+    assert len({a.untyped_storage().data_ptr() for a in remote.design_actions.values()}) == 2 * 2
 
 
 def test_worker_processes_give_the_mixed_batch_of_in_process_workers() -> None:
