@@ -54,7 +54,7 @@ from torch.distributions import Categorical, Normal
 import symdesign as sd
 from symdesign.adapters.transform2act import AttributeLayout, DesignDistributions, SymmetricDesignPolicy
 
-from .observations import NODE_DIM, edge_index, static_node_features
+from .observations import DEPTH, IS_TORSO, NODE_DIM, OFFSET, SCALARS
 
 __all__ = ["LAYOUT", "MIN_OFFSET", "NODE_INPUT_DIM", "Agent", "EpisodeStage", "GraphConv", "JointMLP", "PolicyInput",
            "Tower",
@@ -161,14 +161,30 @@ def design_states(designs: Sequence[sd.DesignGraph], stage: EpisodeStage, point:
     nodes = np.zeros((B, P, NODE_INPUT_DIM), dtype=np.float32)
     mask = np.zeros((B, P), dtype=bool)
     edges = np.full((B, 2, max_nodes), -1, dtype=np.int64)
-    for b, D in enumerate(designs):
-        N = len(D)
-        if N > max_nodes:
-            raise ValueError(f"designs[{b}] has {N} nodes, more than max_nodes = {max_nodes}")
-        nodes[b, :N + 1, :NODE_DIM] = static_node_features(D)
-        nodes[b, :N + 1, NODE_DIM:] = slot_directions(D)
-        mask[b, :N + 1] = True
-        edges[b, :, :N] = edge_index(D)
+    # every design's rows at once, as sard.observations.static_node_features, slot_directions and edge_index
+    # build them one design at a time (the same values, bit for bit: tested)
+    sizes = np.array([len(D) for D in designs], dtype=np.int64)
+    if B and sizes.max() > max_nodes:
+        b = int(np.argmax(sizes > max_nodes))
+        raise ValueError(f"designs[{b}] has {sizes[b]} nodes, more than max_nodes = {max_nodes}")
+    design = np.repeat(np.arange(B), sizes)
+    row = np.arange(int(sizes.sum())) - np.repeat(np.cumsum(sizes) - sizes, sizes) + 1  # each node's row, torso 0
+    mask[:, 0] = True
+    nodes[:, 0, IS_TORSO] = 1.0
+    if len(row):
+        dims = {(D.scalar_dim, D.vector_dim) for D in designs}
+        if len(dims) > 1:
+            raise ValueError(f"designs must share their attribute dimensions (scalar_dim, vector_dim), got {dims}")
+        width = OFFSET.start + designs[0].vector_dim
+        mask[design, row] = True
+        nodes[design, row, DEPTH] = np.concatenate([D.depths() for D in designs])
+        nodes[design, row, SCALARS] = np.concatenate([D.scalars for D in designs])
+        nodes[design, row, OFFSET.start:width] = np.concatenate([D.vectors for D in designs])
+        slot = np.array([a[0] for D in designs for a in D.nodes])
+        angles = 2 * np.pi * slot / np.repeat([D.n for D in designs], sizes)
+        nodes[design, row, NODE_DIM], nodes[design, row, NODE_DIM + 1] = np.cos(angles), np.sin(angles)
+        edges[design, 0, row - 1] = np.concatenate([D.parent_indices() for D in designs]) + 1
+        edges[design, 1, row - 1] = row
     return PolicyInput(torch.from_numpy(nodes), torch.zeros(B, global_dim), torch.from_numpy(mask),
                        torch.from_numpy(edges), torch.full((B,), stage, dtype=torch.int64), point.expand(B, -1).clone())
 

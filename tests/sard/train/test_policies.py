@@ -266,3 +266,46 @@ def test_the_graph_of_a_batch_is_reused_only_while_it_is_the_same():
     for twin in (pickle.loads(pickle.dumps(agent)), copy.deepcopy(agent)):
         assert "_graph_cache" not in vars(twin) and torch.equal(twin.graph(states)[1], first[1])
     assert "_graph_cache" in vars(agent)
+
+
+def test_design_states() -> None:
+    """The batched build equals, bit for bit, each design's rows built on their own from the observation module's
+    per-design functions (static columns, slot directions, edges), padding rows zero and edges -1."""
+    from sard.observations import NODE_DIM, edge_index, static_node_features
+    from sard.policies import slot_directions
+
+    rng = np.random.default_rng(0)
+    designs = []
+    for n in (4, 4, 3, 4, 2):
+        D = initial_design(n)
+        for _ in range(int(rng.integers(0, 6))):
+            D.add_child(D.nodes[int(rng.integers(len(D)))])
+        D.set_attributes(scalars=rng.normal(size=(len(D), 3)), vectors=rng.normal(size=(len(D), 3)))
+        designs.append(D)
+    designs[2].remove((1,))  # a root slot left empty
+    point = torch.arange(3.0)
+    st = design_states(designs, EpisodeStage.ATTRIBUTE, point, max_nodes=10, global_dim=5)
+    assert st.nodes.dtype == torch.float32 and st.nodes.shape == (5, 11, NODE_INPUT_DIM)
+    for b, D in enumerate(designs):
+        N = len(D)
+        want = np.zeros((11, NODE_INPUT_DIM), dtype=np.float32)
+        want[:N + 1, :NODE_DIM] = static_node_features(D)
+        want[:N + 1, NODE_DIM:] = slot_directions(D)
+        assert np.array_equal(st.nodes[b].numpy(), want)
+        assert st.mask[b].tolist() == [True] * (N + 1) + [False] * (10 - N)
+        edges = np.full((2, 10), -1)
+        edges[:, :N] = edge_index(D)
+        assert np.array_equal(st.edges[b].numpy(), edges)
+    assert st.stage.tolist() == [EpisodeStage.ATTRIBUTE] * 5 and torch.equal(st.point, point.expand(5, -1))
+    assert torch.equal(st.global_features, torch.zeros(5, 5))
+    assert design_states([], EpisodeStage.SKELETON, point, 10, 5).nodes.shape == (0, 11, NODE_INPUT_DIM)
+
+
+def test_design_states_errors() -> None:
+    big = initial_design(4)
+    for _ in range(3):
+        big.add_child((0,))
+    with pytest.raises(ValueError, match=r"designs\[1\] has 7 nodes, more than max_nodes = 6"):
+        design_states([initial_design(4), big], EpisodeStage.SKELETON, torch.zeros(1), 6, 1)
+    with pytest.raises(ValueError, match="designs must share their attribute dimensions"):
+        design_states([initial_design(4), sd.DesignGraph(4, 3, 2)], EpisodeStage.SKELETON, torch.zeros(1), 6, 1)
