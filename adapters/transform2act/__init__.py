@@ -28,9 +28,10 @@ from .wrapper import (
     SymmetricAttributes,
     SymmetricDesignPolicy,
     apply_symmetric_skeleton,
+    apply_symmetric_skeletons,
     check_symmetric,
 )
 
 __all__ = ["AsymmetricDesignError", "AttributeLayout", "ConditionedValue", "DesignDistributions", "NodeMap", "Stage",
            "SymmetricAttributes", "SymmetricDesignPolicy", "T2APolicy", "T2AStage", "apply_symmetric_skeleton",
-           "check_symmetric", "conditioned_dim", "from_t2a", "t2a_stages"]
+           "apply_symmetric_skeletons", "check_symmetric", "conditioned_dim", "from_t2a", "t2a_stages"]

@@ -41,7 +41,7 @@ from symdesign.distributions import SymmetricCategorical, SymmetricNormal, as_pl
 from .bodies import AttributeLayout, NodeMap
 
 __all__ = ["AsymmetricDesignError", "DesignDistributions", "Stage", "SymmetricAttributes", "SymmetricDesignPolicy",
-           "apply_symmetric_skeleton", "check_symmetric"]
+           "apply_symmetric_skeleton", "apply_symmetric_skeletons", "check_symmetric"]
 
 
 class SymmetricAttributes:
@@ -444,3 +444,38 @@ def apply_symmetric_skeleton(design: sd.DesignGraph, actions: Any, point: sd.Poi
         )
     return sd.apply_skeleton_actions(design, a, max_depth=max_depth, max_children=max_children,
                                      delete_root_slots=delete_root_slots)
+
+
+def apply_symmetric_skeletons(designs: Sequence[sd.DesignGraph], actions: Any, points: Any,
+                              max_depth: int | None = None, max_children: int | None = None,
+                              delete_root_slots: bool = False) -> list[sd.DesignGraph]:
+    """:func:`apply_symmetric_skeleton` for a batch: ``actions`` packed over the designs' nodes (``DesignBatch``
+    order, as a :class:`SymmetricCategorical` samples them), checked symmetric in one batched call, then applied
+    design by design. ``points``: one point, one per design, or the :class:`~symdesign.DesignBatch` the actions were
+    sampled on (``dists.skeleton.batch``; not built again: about half the cost of applying them one design at a time).
+
+    Examples
+    --------
+    >>> import symdesign as sd
+    >>> G = sd.Dihedral(4)
+    >>> two = [sd.DesignGraph(4), sd.DesignGraph(4)]
+    >>> out = apply_symmetric_skeletons(two, [1, 0, 1, 0, 0, 0, 0, 0], G.subgroup("H_2"))
+    >>> [len(D) for D in out], out[0].nodes[4:]
+    ([6, 4], ((0, 0), (2, 0)))
+    """
+    designs = list(designs)
+    batch = points if isinstance(points, sd.DesignBatch) else sd.DesignBatch(designs, points)
+    sizes = np.diff(batch.offsets)
+    if len(sizes) != len(designs) or any(len(D) != k for D, k in zip(designs, sizes.tolist())):
+        raise ValueError(f"points is a DesignBatch of {len(sizes)} designs with {sizes.tolist()} nodes, not the "
+                         f"batch of designs ({[len(D) for D in designs]} nodes)")
+    a = actions.detach().cpu().numpy() if isinstance(actions, torch.Tensor) else np.asarray(actions)
+    mapped = batch.symmetrize_skeleton(a)
+    if not np.array_equal(mapped, a):
+        i = int(np.flatnonzero(mapped != a)[0])
+        b = int(np.searchsorted(batch.offsets, i, side="right")) - 1
+        raise ValueError(f"actions must be symmetric at each design's point: designs[{b}] node "
+                         f"{designs[b].nodes[i - batch.offsets[b]]} differs from its orbit representative")
+    return [sd.apply_skeleton_actions(D, a[lo:hi], max_depth=max_depth, max_children=max_children,
+                                      delete_root_slots=delete_root_slots)
+            for D, lo, hi in zip(designs, batch.offsets[:-1].tolist(), batch.offsets[1:].tolist())]

@@ -513,8 +513,8 @@ class Agent(nn.Module):
         ``designs`` is a list (then ``point`` is required) or a ready :class:`~symdesign.DesignBatch`. ``check``
         (a list only): require every design to be symmetric at ``point``
         (:func:`symdesign.adapters.transform2act.check_symmetric`); the sampler turns it off for the designs it
-        makes itself, each symmetric by construction (:func:`~symdesign.adapters.transform2act.apply_symmetric_skeleton`
-        raises otherwise).
+        makes itself, each symmetric by construction
+        (:func:`~symdesign.adapters.transform2act.apply_symmetric_skeletons` raises otherwise).
         """
         if isinstance(designs, sd.DesignBatch):
             return self.design(states, skeleton_mask, designs=designs)

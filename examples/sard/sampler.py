@@ -2,7 +2,7 @@
 
 Every episode (the paper's Algorithm 2): from the initial design (torso + ``n`` root slots, zero attributes),
 ``skeleton_steps`` skeleton steps and one attribute step, sampled from the symmetric design distributions at the
-batch's symmetry point and applied with :func:`~symdesign.adapters.transform2act.apply_symmetric_skeleton` and
+batch's symmetry point and applied with :func:`~symdesign.adapters.transform2act.apply_symmetric_skeletons` and
 :func:`~sard.policies.squash_attributes`; then control steps in a :class:`~sard.vec_env.SardVectorEnv` until the
 episode terminates or is truncated. Design steps give reward 0 and cost no physics. Control actions are sampled
 from the Gaussian head and clipped to the action box ``[-1, 1]`` before the env step; PPO stores and scores the
@@ -60,7 +60,7 @@ import numpy as np
 import torch
 
 import symdesign as sd
-from symdesign.adapters.transform2act import apply_symmetric_skeleton
+from symdesign.adapters.transform2act import apply_symmetric_skeletons
 from symdesign.validation import check_int
 
 from .config import TrainConfig
@@ -478,8 +478,8 @@ class Sampler:
                 dd = agent.design_distributions(st, designs, point, mask, check=False)
                 action = dd.skeleton.sample()
                 log_prob = dd.batch.sum_per_design(dd.skeleton.log_prob(action))
-                applied = [apply_symmetric_skeleton(D, a, point, cfg.max_depth, cfg.max_children)
-                           for D, a in zip(designs, dd.split(action))]
+                applied = apply_symmetric_skeletons(designs, action, dd.skeleton.batch, cfg.max_depth,
+                                                    cfg.max_children)
             else:
                 dd = agent.design_distributions(st, designs, point, check=False)
                 action = dd.attributes.sample()

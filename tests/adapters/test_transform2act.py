@@ -21,6 +21,7 @@ from symdesign.adapters.transform2act import (
     SymmetricAttributes,
     SymmetricDesignPolicy,
     apply_symmetric_skeleton,
+    apply_symmetric_skeletons,
 )
 from symdesign.testing import strategies as sst
 
@@ -177,3 +178,28 @@ def test_split_errors():
     batch = sd.DesignBatch([sd.DesignGraph(2), sd.DesignGraph(2)], sd.Dihedral(2).trivial)
     with pytest.raises(ValueError, match="per_node"):
         DesignDistributions(None, None, batch).split(torch.zeros(5))
+
+
+def test_apply_symmetric_skeletons():
+    G = sd.Dihedral(4)
+    rng = np.random.default_rng(1)
+    points = [G.subgroup(name) for name in ("H_4", "K_0", "H_{2,0}", "H_1")] + [sd.SymmetrySpace(G, K=3).point(
+        "H_4->K_0@1/3")]
+    designs = [sd.apply_skeleton_actions(sd.DesignGraph(4), [1, 1, 1, 1]) for _ in points]
+    batch = sd.DesignBatch(designs, points)
+    a = batch.symmetrize_skeleton(rng.integers(0, 3, size=batch.num_nodes))
+    one_by_one = [apply_symmetric_skeleton(D, a[lo:hi], p, 3, 2)
+                  for D, p, lo, hi in zip(designs, points, batch.offsets[:-1], batch.offsets[1:])]
+    for at in (points, batch):
+        out = apply_symmetric_skeletons(designs, torch.as_tensor(a), at, 3, 2)
+        assert out == one_by_one and all(E.nodes == F.nodes for E, F in zip(out, one_by_one))
+    assert all(len(D) == 8 for D in designs)  # the designs given are not edited
+
+
+def test_apply_symmetric_skeletons_errors():
+    G = sd.Dihedral(4)
+    designs = [sd.DesignGraph(4), sd.DesignGraph(4)]
+    with pytest.raises(ValueError, match=r"designs\[1\] node \(2,\) differs from its orbit representative"):
+        apply_symmetric_skeletons(designs, [0, 0, 0, 0, 1, 0, 0, 0], G.subgroup("H_2"))
+    with pytest.raises(ValueError, match="points is a DesignBatch of 1 designs"):
+        apply_symmetric_skeletons(designs, [0] * 8, sd.DesignBatch(designs[:1], G.whole))
