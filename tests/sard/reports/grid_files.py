@@ -1,12 +1,26 @@
 """Shared by the grid tests (imported as `grid_files`: pytest puts this folder on the path): one writer of tiny grid
-files."""
+files, one loader of the benchmarks' scripts."""
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
+
+
+def load_script(path: Path) -> Any:
+    """The script at ``path`` (e.g. ``benchmarks/paper/run.py``) imported as a module named after its file, its
+    folder put on ``sys.path`` first (the scripts import the ones beside them)."""
+    if str(path.parent) not in sys.path:
+        sys.path.insert(0, str(path.parent))
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
 
 #: A tiny real training configuration (real MuJoCo, real PPO; a few seconds a run).
 TINY = {"timesteps": 600, "batch_size": 300, "minibatch_size": 100, "num_envs": 4, "max_episode_steps": 50,

@@ -3,12 +3,11 @@ ones are listed with how far they got."""
 
 from __future__ import annotations
 
-import importlib.util
 import re
 from pathlib import Path
 
 import pytest
-from grid_files import write_grid
+from grid_files import load_script, write_grid
 
 from sard.page import to_markdown
 from sard.report import budget_blocks, load_runs
@@ -17,10 +16,7 @@ RUN = Path(__file__).resolve().parents[3] / "benchmarks" / "paper" / "run.py"
 
 
 def _load():
-    spec = importlib.util.spec_from_file_location("paper_run", RUN)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script(RUN)
 
 
 def _grid(folder: Path, timesteps: int) -> Path:

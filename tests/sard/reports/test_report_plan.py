@@ -4,12 +4,11 @@ stage 3's script (benchmarks/paper/stage3.py) against its committed plan."""
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
 import math
-import sys
 from pathlib import Path
 
 import pytest
+from grid_files import load_script
 
 from sard.experiments import load_grid
 from sard.page import to_markdown
@@ -109,11 +108,7 @@ def test_plan_blocks_and_plot_plan_write_the_tables_and_the_figure(runs, tmp_pat
 
 
 def _stage3():
-    sys.path.insert(0, str(PAPER))  # the script imports run.py beside it
-    spec = importlib.util.spec_from_file_location("stage3", PAPER / "stage3.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script(PAPER / "stage3.py")
 
 
 def test_the_stage3_script_tests_the_plan_on_the_committed_grids():
@@ -152,9 +147,7 @@ def test_the_two_order_files_run_the_plans_runs_once_each_unchanged(task):
 def test_the_pilot_report_is_that_of_the_committed_runs():
     """Issue 27's pilot (benchmarks/paper/pilot27.py): its committed report is what the committed runs give, and D's
     five runs are at the budget."""
-    spec = importlib.util.spec_from_file_location("pilot27", PAPER / "pilot27.py")
-    pilot = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(pilot)
+    pilot = load_script(PAPER / "pilot27.py")
     body = pilot.report()
     assert body in (PAPER / "pilot27" / "report.md").read_text()
     assert body.count("| D: sard (duel), pilot |") == 5

@@ -3,21 +3,17 @@ the finished ones' small files (no checkpoints) so that a later session's queue 
 
 from __future__ import annotations
 
-import importlib.util
 import shutil
 from pathlib import Path
 
 import pytest
-from grid_files import write_grid
+from grid_files import load_script, write_grid
 
 QUEUE = Path(__file__).resolve().parents[3] / "benchmarks" / "paper" / "stage3_queue.py"
 
 
 def _load():
-    spec = importlib.util.spec_from_file_location("stage3_queue", QUEUE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script(QUEUE)
 
 
 def test_the_queue_trains_collects_and_passes_over_committed_runs(tmp_path, capsys):
