@@ -50,6 +50,16 @@ SMALL_FILES = ("metrics.jsonl", "config.toml", "experiment.json", "best_design.j
 STATUS_HEADER = "| Task | Method | Seed | State | Steps |\n| --- | --- | --- | --- | --- |\n"
 
 
+def copy_small_files(run: Path, dest: Path) -> Path:
+    """Copy the small files of the run folder ``run`` (:data:`SMALL_FILES`, no checkpoints) into ``dest``, made if
+    missing; returns ``dest``."""
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in SMALL_FILES:
+        if (run / name).exists():
+            shutil.copyfile(run / name, dest / name)
+    return dest
+
+
 def collect(grid: Grid, results: Path) -> tuple[list[Path], list[Path], list[str]]:
     """Copy the small files of every run of ``grid`` that reached its budget into ``results/runs``; returns the
     copied run folders, their copies and one status line per run of the grid."""
@@ -62,13 +72,8 @@ def collect(grid: Grid, results: Path) -> tuple[list[Path], list[Path], list[str
                       f"{spec.config.timesteps:,} |")
         if state != "done":
             continue
-        dest = results / "runs" / spec.task / slug(spec.method) / f"seed{spec.seed}"
-        dest.mkdir(parents=True, exist_ok=True)
-        for name in SMALL_FILES:
-            if (spec.out / name).exists():
-                shutil.copyfile(spec.out / name, dest / name)
         copied.append(spec.out)
-        copies.append(dest)
+        copies.append(copy_small_files(spec.out, results / "runs" / spec.task / slug(spec.method) / f"seed{spec.seed}"))
     return copied, copies, status
 
 

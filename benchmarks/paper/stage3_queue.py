@@ -24,20 +24,18 @@ the orders at the budget into ``DIR`` (what a session does before it stops). A r
 ends is lost (its checkpoint is not committed), so ``--deadline T --run-minutes M`` starts no run later than ``M``
 minutes before the Unix time ``T``. ``benchmarks/paper/stage3_lanes.sh`` runs the two queues of stage 3.
 
-It uses only what both pinned commits of stage 3 (``2da7c6a``, ``2819db9``) and today's code have in common:
-``load_grid``, ``Grid.runs``, ``run_state``, ``run_one``, ``read_metrics`` and ``RunLockedError``.
+Training uses only what both pinned commits of stage 3 (``2da7c6a``, ``2819db9``) and today's code have in
+common: ``load_grid``, ``Grid.runs``, ``run_state``, ``run_one``, ``read_metrics`` and ``RunLockedError``;
+``--collect`` copies with ``run.py`` beside this script, so it runs with today's interpreter (``.venv`` of main).
 """
 
 from __future__ import annotations
 
 import argparse
-import shutil
 import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
-
-SMALL_FILES = ("metrics.jsonl", "config.toml", "experiment.json", "best_design.json", "best_design.xml")
 
 
 def relative(spec: object, grid: object) -> Path:
@@ -79,22 +77,18 @@ def queue(orders: Sequence[Path], methods: Sequence[str], committed: Sequence[Pa
 
 
 def collect(orders: Sequence[Path], into: Path) -> list[Path]:
-    """Copy the small files of every run of ``orders`` at the budget into ``into/<task>/<method>/seed<k>``;
-    returns the copies made."""
+    """Copy the small files of every run of ``orders`` at the budget into ``into/<task>/<method>/seed<k>``
+    (``run.py``'s :func:`copy_small_files`: run it with today's interpreter); returns the copies made."""
+    from run import copy_small_files
+
     from sard.experiments import load_grid, run_state
 
     copies = []
     for path in orders:
         grid = load_grid(path)
         for spec in grid.runs():
-            if run_state(spec.out, spec.config.timesteps, spec.method) != "done":
-                continue
-            dest = into / relative(spec, grid)
-            dest.mkdir(parents=True, exist_ok=True)
-            for name in SMALL_FILES:
-                if (Path(spec.out) / name).exists():
-                    shutil.copy2(Path(spec.out) / name, dest / name)
-            copies.append(dest)
+            if run_state(spec.out, spec.config.timesteps, spec.method) == "done":
+                copies.append(copy_small_files(Path(spec.out), into / relative(spec, grid)))
     return copies
 
 

@@ -285,7 +285,12 @@ def run_state(out: str | os.PathLike, timesteps: int, method: str = "") -> str:
     records = read_metrics(out / "metrics.jsonl")
     if records and records[-1]["total_steps"] >= timesteps:  # a torn last line (a run killed mid-write) is dropped
         return "done"
-    return "partial" if (out / "checkpoint.pt").exists() or (out / "checkpoint.prev").exists() else "new"
+    return "partial" if _has_checkpoint(out) else "new"
+
+
+def _has_checkpoint(out: Path) -> bool:
+    """Whether the run folder ``out`` holds a training checkpoint (the latest or the one before it)."""
+    return (out / "checkpoint.pt").exists() or (out / "checkpoint.prev").exists()
 
 
 def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
@@ -315,8 +320,7 @@ def run_one(spec: RunSpec, progress: bool = False) -> dict[str, Any]:
     with RunDir.open(spec.out) as run:
         state = run_state(spec.out, spec.config.timesteps)
         if state != "new":
-            has_checkpoint = (spec.out / "checkpoint.pt").exists() or (spec.out / "checkpoint.prev").exists()
-            saved = (TrainConfig.from_dict(latest_checkpoint(spec.out)[0]["config"]) if has_checkpoint
+            saved = (TrainConfig.from_dict(latest_checkpoint(spec.out)[0]["config"]) if _has_checkpoint(spec.out)
                      else load_toml(spec.out / "config.toml"))
             diff = config_differences(saved, spec.config)
             if diff:

@@ -32,7 +32,8 @@ def test_the_queue_trains_collects_and_passes_over_committed_runs(tmp_path, caps
     committed = tmp_path / "committed"
     assert q.main([str(order), "--collect", str(committed)]) == 0
     assert "2 runs at the budget copied" in capsys.readouterr().out
-    assert sorted(p.name for p in (committed / "LocomotionFlat" / "sard" / "seed0").iterdir()) == sorted(q.SMALL_FILES)
+    small = load_script(QUEUE.parent / "run.py").SMALL_FILES
+    assert sorted(p.name for p in (committed / "LocomotionFlat" / "sard" / "seed0").iterdir()) == sorted(small)
     assert not list(committed.rglob("checkpoint.*"))
 
     shutil.rmtree(tmp_path / "runs")  # a new session's checkout: only the committed copies are left
